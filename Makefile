@@ -1,0 +1,141 @@
+# vtolnoise: eVTOL noise footprints as a Unix toolchain.  See README.md.
+#
+#   make            build everything into build/ (installs missing Debian packages)
+#   make check      build and run all tests
+#   make asan       the same tests under AddressSanitizer and UBSan (build-asan/)
+#   make bench      benchmarks (bench/)
+#   make demo       the paper's case study (out/)
+#   make install    PREFIX=/usr/local DESTDIR=
+#   make fuzz       build the libFuzzer target for the record reader (clang)
+#
+# A stage is a top-level folder <stage>/ with <stage>/<stage>.c holding main;
+# it may add <stage>/stage.mk (extra libraries: <stage>_LDLIBS, <stage>_CFLAGS)
+# and <stage>/deps.txt (Debian packages).  Its tests are tests/<stage>/test_*.c
+# (linked with the stage's objects but its main) and tests/<stage>/*.sh.
+
+VERSION := 0.1.0
+PREFIX ?= /usr/local
+DESTDIR ?=
+BUILD ?= build
+CC ?= cc
+OPTFLAGS ?= -O2 -g
+WARNFLAGS := -Wall -Wextra -Wshadow -Wno-unused-parameter
+ifeq ($(WERROR),1)
+WARNFLAGS += -Werror
+endif
+SANFLAGS ?=
+CFLAGS := -std=c11 $(OPTFLAGS) $(WARNFLAGS) $(SANFLAGS) $(EXTRA_CFLAGS)
+CPPFLAGS := -D_GNU_SOURCE -DVTOL_VERSION='"$(VERSION)"' -Ilib
+LDFLAGS := $(SANFLAGS) $(EXTRA_LDFLAGS)
+LDLIBS := -lcsv -lm -lpthread
+
+STAGES := $(patsubst %/,%,$(dir $(wildcard */stage.mk)))
+STAGES += $(filter-out $(STAGES),$(foreach d,trajopt bemt hanson sphere beamtrace footprint,$(if $(wildcard $(d)/$(d).c),$(d))))
+
+DEPLISTS := tools/deps.txt $(wildcard */deps.txt)
+DEPSTAMP := $(BUILD)/.deps
+
+LIB_SRCS := $(wildcard lib/*.c)
+LIB_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(LIB_SRCS)) $(BUILD)/gen/schema_table.o
+LIBA := $(BUILD)/libvtol.a
+SCHEMAS := $(sort $(wildcard schemas/*.schema))
+
+TOOLS := rec
+BINS := $(addprefix $(BUILD)/bin/,$(TOOLS) $(STAGES))
+
+LIB_TESTS := $(patsubst tests/lib/%.c,$(BUILD)/tests/lib/%,$(wildcard tests/lib/test_*.c))
+FUZZ_REPLAY := $(BUILD)/tests/fuzz/replay_rec
+MAN_PAGES := $(wildcard man/man1/*.1 man/man5/*.5 man/man7/*.7)
+
+all: $(BINS)
+
+$(DEPSTAMP): $(DEPLISTS) tools/deps.sh
+	@sh tools/deps.sh $@ $(DEPLISTS)
+
+$(BUILD)/gen/schema_table.c: $(SCHEMAS) tools/schemagen.awk | $(DEPSTAMP)
+	@mkdir -p $(dir $@)
+	awk -f tools/schemagen.awk $(SCHEMAS) > $@.tmp && mv $@.tmp $@
+
+$(BUILD)/%.o: %.c | $(DEPSTAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $($(firstword $(subst /, ,$*))_CFLAGS) -MMD -MP -c -o $@ $<
+
+$(BUILD)/gen/%.o: $(BUILD)/gen/%.c
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(LIBA): $(LIB_OBJS)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/bin/rec: $(BUILD)/tools/rec.o $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+# Stages and their unit tests.
+-include $(wildcard */stage.mk)
+define stage_rules
+$(1)_OBJS := $$(patsubst %.c,$(BUILD)/%.o,$$(wildcard $(1)/*.c))
+$(1)_CORE := $$(filter-out $(BUILD)/$(1)/$(1).o,$$($(1)_OBJS))
+$(1)_TESTS := $$(patsubst tests/$(1)/%.c,$(BUILD)/tests/$(1)/%,$$(wildcard tests/$(1)/test_*.c))
+$(BUILD)/bin/$(1): $$($(1)_OBJS) $(LIBA)
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(LDFLAGS) $$($(1)_CFLAGS) -o $$@ $$^ $$($(1)_LDLIBS) $$(LDLIBS)
+$(BUILD)/tests/$(1)/%: tests/$(1)/%.c $$($(1)_CORE) $(LIBA) | $(DEPSTAMP)
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(CPPFLAGS) -I$(1) -Itests $$(CFLAGS) $$($(1)_CFLAGS) -o $$@ $$< $$($(1)_CORE) $(LIBA) $$(LDFLAGS) $$($(1)_LDLIBS) $$(LDLIBS)
+STAGE_TESTS += $$($(1)_TESTS)
+endef
+$(foreach s,$(STAGES),$(eval $(call stage_rules,$(s))))
+
+$(BUILD)/tests/lib/%: tests/lib/%.c $(LIBA) | $(DEPSTAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests $(CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+$(FUZZ_REPLAY): tests/fuzz/replay.c tests/fuzz/fuzz_rec.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ tests/fuzz/replay.c tests/fuzz/fuzz_rec.c $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+TEST_BINS = $(LIB_TESTS) $(STAGE_TESTS) $(FUZZ_REPLAY) $(BUILD)/bench/gen_loads
+
+$(BUILD)/bench/gen_loads: bench/gen_loads.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
+$(BUILD)/bench/read_bench: bench/read_bench.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -o $@ $< $(LIBA) $(LDFLAGS) $(LDLIBS)
+
+check: all $(TEST_BINS)
+	@BUILD=$(BUILD) sh tests/run
+
+asan:
+	$(MAKE) check BUILD=build-asan OPTFLAGS='-O1 -g -fno-omit-frame-pointer' \
+	    SANFLAGS='-fsanitize=address,undefined -fno-sanitize-recover=undefined'
+
+bench: all $(BUILD)/bench/gen_loads $(BUILD)/bench/read_bench
+	@BUILD=$(BUILD) sh bench/run
+
+demo: all
+	@BUILD=$(BUILD) sh tools/demo.sh
+
+fuzz: $(LIBA)
+	@mkdir -p $(BUILD)/fuzz
+	clang $(CPPFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -o $(BUILD)/fuzz/fuzz_rec \
+	    tests/fuzz/fuzz_rec.c $(LIB_SRCS) $(BUILD)/gen/schema_table.c -lcsv -lm -lpthread
+	@echo "run: $(BUILD)/fuzz/fuzz_rec tests/fuzz/corpus -max_total_time=60"
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/vtolnoise/schemas
+	install -m 755 $(BINS) $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(SCHEMAS) $(DESTDIR)$(PREFIX)/share/vtolnoise/schemas/
+	for s in 1 5 7; do \
+	    install -d $(DESTDIR)$(PREFIX)/share/man/man$$s; \
+	    for f in man/man$$s/*.$$s; do [ -f "$$f" ] && install -m 644 $$f $(DESTDIR)$(PREFIX)/share/man/man$$s/; done; \
+	done; true
+
+clean:
+	rm -rf build build-asan
+
+.PHONY: all check asan bench demo fuzz install clean
+.DELETE_ON_ERROR:
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

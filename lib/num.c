@@ -1,0 +1,266 @@
+#include "num.h"
+
+#include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* One C locale object, created once, for strtod_l and for snprintf under
+ * uselocale: output and input never depend on the process locale. */
+static locale_t c_locale;
+static pthread_once_t c_locale_once = PTHREAD_ONCE_INIT;
+
+static void make_c_locale(void)
+{
+    c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+}
+
+static locale_t get_c_locale(void)
+{
+    pthread_once(&c_locale_once, make_c_locale);
+    return c_locale;
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+/* Exact powers of ten up to 1e22: every one is representable in a double. */
+static const double pow10_exact[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                     1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                     1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+static enum num_status parse_special(const char *s, size_t len, double *out)
+{
+    int neg = 0;
+    const char *p = s;
+    size_t n = len;
+    if (n > 0 && (*p == '+' || *p == '-')) {
+        neg = *p == '-';
+        p++;
+        n--;
+    }
+    if ((n == 3 && strncasecmp(p, "inf", 3) == 0) || (n == 8 && strncasecmp(p, "infinity", 8) == 0)) {
+        *out = neg ? -INFINITY : INFINITY;
+        return NUM_OK;
+    }
+    if (n == 3 && strncasecmp(p, "nan", 3) == 0) {
+        *out = NAN;
+        return NUM_OK;
+    }
+    return NUM_SYNTAX;
+}
+
+enum num_status num_parse_double(const char *s, size_t len, double *out)
+{
+    if (len == 0)
+        return NUM_EMPTY;
+    /* Validate the syntax ourselves (strtod accepts hex, leading spaces, ...),
+     * collecting the decimal significand for Clinger's fast path. */
+    size_t i = 0;
+    int neg = 0;
+    if (s[i] == '+' || s[i] == '-') {
+        neg = s[i] == '-';
+        i++;
+    }
+    uint64_t mant = 0;
+    int ndigits = 0, exp10 = 0, seen_digit = 0;
+    while (i < len && is_digit(s[i])) {
+        seen_digit = 1;
+        if (mant == 0 && s[i] == '0') {
+            i++;
+            continue;
+        }
+        if (ndigits < 19) {
+            mant = mant * 10 + (uint64_t)(s[i] - '0');
+        } else {
+            exp10++;
+        }
+        ndigits++;
+        i++;
+    }
+    if (i < len && s[i] == '.') {
+        i++;
+        while (i < len && is_digit(s[i])) {
+            seen_digit = 1;
+            if (!(mant == 0 && s[i] == '0') && ndigits < 19) {
+                mant = mant * 10 + (uint64_t)(s[i] - '0');
+                ndigits++;
+            } else if (mant != 0) {
+                ndigits++;
+            }
+            if (ndigits <= 19)
+                exp10--;
+            i++;
+        }
+    }
+    if (!seen_digit)
+        return parse_special(s, len, out);
+    if (i < len && (s[i] == 'e' || s[i] == 'E')) {
+        i++;
+        int eneg = 0, e = 0, edigits = 0;
+        if (i < len && (s[i] == '+' || s[i] == '-')) {
+            eneg = s[i] == '-';
+            i++;
+        }
+        while (i < len && is_digit(s[i])) {
+            if (e < 100000)
+                e = e * 10 + (s[i] - '0');
+            edigits++;
+            i++;
+        }
+        if (edigits == 0)
+            return NUM_SYNTAX;
+        exp10 += eneg ? -e : e;
+    }
+    if (i != len)
+        return NUM_SYNTAX;
+
+    /* Clinger's fast path: an exact significand times an exact power of ten
+     * is one correctly rounded operation. */
+    if (ndigits <= 19 && mant <= (UINT64_C(1) << 53) && exp10 >= -22 && exp10 <= 22) {
+        double v = (double)mant;
+        v = exp10 < 0 ? v / pow10_exact[-exp10] : v * pow10_exact[exp10];
+        *out = neg ? -v : v;
+        return NUM_OK;
+    }
+
+    /* Everything else: the C library's correctly rounded conversion. */
+    char stackbuf[128];
+    char *buf = len < sizeof stackbuf ? stackbuf : malloc(len + 1);
+    if (!buf)
+        return NUM_RANGE;
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    char *end;
+    errno = 0;
+    double v = strtod_l(buf, &end, get_c_locale());
+    int bad = end != buf + len;
+    int range = errno == ERANGE && isinf(v);
+    if (buf != stackbuf)
+        free(buf);
+    if (bad)
+        return NUM_SYNTAX;
+    if (range)
+        return NUM_RANGE;
+    *out = v;
+    return NUM_OK;
+}
+
+enum num_status num_parse_int(const char *s, size_t len, long long *out)
+{
+    if (len == 0)
+        return NUM_EMPTY;
+    size_t i = 0;
+    int neg = 0;
+    if (s[0] == '+' || s[0] == '-') {
+        neg = s[0] == '-';
+        i++;
+    }
+    if (i == len)
+        return NUM_SYNTAX;
+    /* Accumulate as a negative number so that INT64_MIN fits. */
+    long long v = 0;
+    for (; i < len; i++) {
+        if (!is_digit(s[i]))
+            return NUM_SYNTAX;
+        int d = s[i] - '0';
+        if (v < (INT64_MIN + d) / 10)
+            return NUM_RANGE;
+        v = v * 10 - d;
+    }
+    if (!neg) {
+        if (v == INT64_MIN)
+            return NUM_RANGE;
+        v = -v;
+    }
+    *out = v;
+    return NUM_OK;
+}
+
+const char *num_status_str(enum num_status st)
+{
+    switch (st) {
+    case NUM_OK:
+        return "ok";
+    case NUM_EMPTY:
+        return "empty field";
+    case NUM_SYNTAX:
+        return "not a number";
+    case NUM_RANGE:
+        return "out of range";
+    }
+    return "?";
+}
+
+int num_format_double(double x, char *buf)
+{
+    if (isnan(x))
+        return (int)(strcpy(buf, "nan"), 3);
+    if (isinf(x))
+        return x > 0 ? (int)(strcpy(buf, "inf"), 3) : (int)(strcpy(buf, "-inf"), 4);
+    if (x == 0) /* keep the sign of -0, which reads back as -0 */
+        return signbit(x) ? (int)(strcpy(buf, "-0"), 2) : (int)(strcpy(buf, "0"), 1);
+    locale_t old = uselocale(get_c_locale());
+    int n = 0;
+    for (int prec = 15; prec <= 17; prec++) {
+        n = snprintf(buf, NUM_BUFSIZE, "%.*g", prec, x);
+        double back;
+        if (prec == 17 || (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x))
+            break;
+    }
+    uselocale(old);
+    return n;
+}
+
+int num_parse_int_list(const char *s, long long *out, int max)
+{
+    int count = 0;
+    const char *p = s;
+    if (!*p)
+        return -1;
+    for (;;) {
+        const char *end = p;
+        while (*end && *end != ',')
+            end++;
+        /* item: a | a-b | a-b:step */
+        const char *dash = NULL, *colon = NULL;
+        for (const char *q = p + 1; q < end; q++) {
+            if (*q == '-' && !dash)
+                dash = q;
+            else if (*q == ':' && dash && !colon)
+                colon = q;
+        }
+        long long a, b, step = 1;
+        if (!dash) {
+            if (num_parse_int(p, (size_t)(end - p), &a) != NUM_OK)
+                return -1;
+            b = a;
+        } else {
+            const char *bend = colon ? colon : end;
+            if (num_parse_int(p, (size_t)(dash - p), &a) != NUM_OK ||
+                num_parse_int(dash + 1, (size_t)(bend - dash - 1), &b) != NUM_OK)
+                return -1;
+            if (colon && (num_parse_int(colon + 1, (size_t)(end - colon - 1), &step) != NUM_OK ||
+                          step <= 0))
+                return -1;
+            if (b < a)
+                return -1;
+        }
+        for (long long v = a; v <= b; v += step) {
+            if (count >= max)
+                return -1;
+            out[count++] = v;
+        }
+        if (!*end)
+            break;
+        p = end + 1;
+    }
+    return count;
+}

@@ -1,0 +1,310 @@
+/* Unit tests of lib/rec through its C interface: chunked input, binding by
+ * name, the forms of CSV and ECSV it must read, the writer, and flat memory. */
+#include "check.h"
+#include "rec.h"
+
+#include <malloc.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A read function over a string, `chunk` bytes at a time. */
+struct src {
+    const char *s;
+    size_t len, pos, chunk;
+};
+
+static ssize_t read_src(void *ctx, char *buf, size_t n)
+{
+    struct src *src = ctx;
+    size_t k = src->len - src->pos;
+    if (k > src->chunk)
+        k = src->chunk;
+    if (k > n)
+        k = n;
+    memcpy(buf, src->s + src->pos, k);
+    src->pos += k;
+    return (ssize_t)k;
+}
+
+static struct rec_reader *open_str(struct src *src, const char *s, size_t chunk,
+                                   const char *schema, struct err *e)
+{
+    *src = (struct src){s, strlen(s), 0, chunk};
+    return rec_open_fn(read_src, src, "test", schema, 0, e);
+}
+
+static const char *ground =
+    "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+    "# - {name: wp, datatype: int64}\n# - {name: t_s, unit: s, datatype: float64}\n"
+    "# - {name: m, datatype: int64}\n# - {name: f_Hz, unit: Hz, datatype: float64}\n"
+    "# - {name: rx_m, unit: m, datatype: float64}\n# - {name: ry_m, unit: m, datatype: float64}\n"
+    "# - {name: rz_m, unit: m, datatype: float64}\n# - {name: surface, datatype: string}\n"
+    "# - {name: spl_dB, unit: dB, datatype: float64}\n"
+    "# meta:\n#   schema: ground/1\n#   history:\n#   - 'a: b'\n#   - 'it''s'\n"
+    "wp,t_s,m,f_Hz,rx_m,ry_m,rz_m,surface,spl_dB\n"
+    "0,2.5,1,34.1,-100,0,0,ground,61.25\n"
+    "0,2.5,1,34.1,-95,0,0,\"roof, high\",-inf\n"
+    "1,3,2,68.2,1e2,5.5,130,roof,58.5\n";
+
+/* Reads the ground stream and sums a checksum of what it bound. */
+static double read_all(struct rec_reader *r, int *rows, struct err *e)
+{
+    int hx, hm, hs, hsurf;
+    double sum = 0;
+    *rows = 0;
+    if (rec_bind(r, "rx_m", "m", REC_FLOAT64, REC_REQUIRED, &hx, e) < 0 ||
+        rec_bind(r, "m", "", REC_INT64, REC_REQUIRED, &hm, e) < 0 ||
+        rec_bind(r, "spl_dB", "dB", REC_FLOAT64, REC_REQUIRED, &hs, e) < 0 ||
+        rec_bind(r, "surface", "", REC_STRING, REC_REQUIRED, &hsurf, e) < 0)
+        return NAN;
+    int st;
+    while ((st = rec_next(r, e)) > 0) {
+        double s = rec_num(r, hs);
+        sum += rec_num(r, hx) + (double)rec_int(r, hm) + (isinf(s) ? 1000 : s) +
+               (double)strlen(rec_str(r, hsurf));
+        (*rows)++;
+    }
+    return st < 0 ? NAN : sum;
+}
+
+static void test_chunks(void)
+{
+    struct src src;
+    struct err e;
+    double want = -100 + 1 + 61.25 + 6 - 95 + 1 + 1000 + 10 + 100 + 2 + 58.5 + 4;
+    size_t chunks[] = {1, 2, 3, 7, 64, 100000};
+    for (size_t i = 0; i < sizeof chunks / sizeof *chunks; i++) {
+        struct rec_reader *r = open_str(&src, ground, chunks[i], "ground/1", &e);
+        int rows = 0;
+        double got = r ? read_all(r, &rows, &e) : NAN;
+        char what[64];
+        snprintf(what, sizeof what, "chunks of %zu bytes read the same rows", chunks[i]);
+        CHECK(r && rows == 3 && got == want, what);
+        if (r && i == 0) {
+            CHECK(rec_nhistory(r) == 2, "two history lines");
+            CHECK_STR(rec_history(r, 1), "it's", "'' in a quoted history line");
+            CHECK_STR(rec_schema(r), "ground/1", "meta.schema");
+            CHECK_STR(rec_col(r, 4)->unit, "m", "unit of rx_m");
+        }
+        rec_close(r);
+    }
+}
+
+static void test_forms(void)
+{
+    struct src src;
+    struct err e;
+    int h, rows;
+    /* plain CSV: leading comments, CRLF, blank lines, a comment between rows,
+     * no newline at the end, a quoted field over two lines */
+    const char *plain = "# a comment\r\n"
+                        "a,b,c\r\n"
+                        "1,x,2.5\r\n"
+                        "\r\n"
+                        "# between rows\n"
+                        "2,\"two\nlines\",3.5\n"
+                        "\n"
+                        "3,z,4.5";
+    struct rec_reader *r = open_str(&src, plain, 5, NULL, &e);
+    CHECK(r && rec_is_plain(r) && rec_ncols(r) == 3, "plain CSV with comments and CRLF");
+    double sum = 0;
+    int hb;
+    if (r && rec_bind(r, "c", "", REC_FLOAT64, REC_REQUIRED, &h, &e) == 0 &&
+        rec_bind(r, "b", "", REC_STRING, REC_REQUIRED, &hb, &e) == 0) {
+        rows = 0;
+        while (rec_next(r, &e) > 0) {
+            sum += rec_num(r, h);
+            if (rows == 1) {
+                CHECK_STR(rec_str(r, hb), "two\nlines", "a quoted field over two lines");
+                CHECK(rec_line(r) == 6, "a record's line is where it starts");
+            }
+            rows++;
+        }
+        CHECK(rows == 3 && sum == 10.5, "rows across blank lines, comments, no final newline");
+    }
+    rec_close(r);
+
+    /* astropy's !!omap form of meta */
+    const char *omap = "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+                       "# - {name: x_m, unit: m, datatype: float64, description: 'x, in m'}\n"
+                       "# meta: !!omap\n# - schema: none/1\n# - history:\n#   - one\n#   - 'two'\n"
+                       "# - other: 5\n"
+                       "x_m\n1.5\n";
+    r = open_str(&src, omap, 1000, NULL, &e);
+    CHECK(r && strcmp(rec_schema(r), "none/1") == 0 && rec_nhistory(r) == 2,
+          "the !!omap form of meta");
+    if (r)
+        CHECK_STR(rec_col(r, 0)->description, "x, in m", "a quoted description");
+    rec_close(r);
+
+    /* binding errors */
+    r = open_str(&src, ground, 1000, NULL, &e);
+    CHECK(r && rec_bind(r, "rx_m", "ft", REC_FLOAT64, REC_REQUIRED, &h, &e) < 0 &&
+              strstr(e.msg, "has unit 'm', expected 'ft'"),
+          "binding with the wrong unit fails");
+    CHECK(r && rec_bind(r, "nope_m", "m", REC_FLOAT64, REC_REQUIRED, &h, &e) < 0 &&
+              strstr(e.msg, "missing required column 'nope_m'"),
+          "binding a missing required column fails");
+    CHECK(r && rec_bind(r, "nope_m", "m", REC_FLOAT64, 0, &h, &e) == 0 && h == -1,
+          "an optional missing column binds to -1");
+    CHECK(r && rec_bind(r, "surface", "", REC_INT64, 0, &h, &e) < 0, "a string is not an integer");
+    rec_close(r);
+
+    r = open_str(&src, ground, 1000, "sphere/1", &e);
+    CHECK(!r && strstr(e.msg, "wrong schema: the stream is 'ground/1', expected 'sphere/1'"),
+          "the wrong schema is refused");
+}
+
+static void test_reorder(void)
+{
+    /* the same rows with the columns in another order bind to the same values */
+    const char *a = "x_m,y_m,name\n1,2,p\n3,4,q\n";
+    const char *b = "name,y_m,x_m\np,2,1\nq,4,3\n";
+    struct src sa, sb;
+    struct err e;
+    struct rec_reader *ra = open_str(&sa, a, 3, NULL, &e), *rb = open_str(&sb, b, 3, NULL, &e);
+    int hx[2], hy[2], ok = ra && rb;
+    for (int k = 0; k < 2 && ok; k++) {
+        struct rec_reader *r = k ? rb : ra;
+        ok = rec_bind(r, "x_m", "", REC_FLOAT64, REC_REQUIRED, &hx[k], &e) == 0 &&
+             rec_bind(r, "y_m", "", REC_FLOAT64, REC_REQUIRED, &hy[k], &e) == 0;
+    }
+    while (ok) {
+        int s1 = rec_next(ra, &e), s2 = rec_next(rb, &e);
+        if (s1 != s2) {
+            ok = 0;
+            break;
+        }
+        if (s1 <= 0)
+            break;
+        ok = rec_num(ra, hx[0]) == rec_num(rb, hx[1]) && rec_num(ra, hy[0]) == rec_num(rb, hy[1]);
+    }
+    CHECK(ok, "columns in another order give the same values");
+    rec_close(ra);
+    rec_close(rb);
+}
+
+static void test_writer(void)
+{
+    struct src src;
+    struct err e;
+    char *out = NULL;
+    size_t outlen = 0;
+    FILE *fp = open_memstream(&out, &outlen);
+    struct rec_reader *r = open_str(&src, ground, 1000, "ground/1", &e);
+    struct rec_writer *w = rec_writer_new(fp, "mem", "footprint/1", REC_HEADER_FULL);
+    int cx = rec_w_schema_col(w, "rx_m", &e);
+    int cy = rec_w_schema_col(w, "ry_m", &e);
+    int cz = rec_w_schema_col(w, "rz_m", &e);
+    int cs = rec_w_schema_col(w, "surface", &e);
+    int cl = rec_w_schema_col(w, "lmax_dB", &e);
+    CHECK(rec_w_schema_col(w, "nope", &e) < 0 && strstr(e.msg, "has no column 'nope'"),
+          "a column outside the writer's schema is refused");
+    rec_w_history(w, r, "test: writer");
+    CHECK(rec_w_begin(w, &e) == 0, "footprint/1 header with its required columns");
+    int hx, hy, hz, hs, hl;
+    rec_bind(r, "rx_m", "m", REC_FLOAT64, REC_REQUIRED, &hx, &e);
+    rec_bind(r, "ry_m", "m", REC_FLOAT64, REC_REQUIRED, &hy, &e);
+    rec_bind(r, "rz_m", "m", REC_FLOAT64, REC_REQUIRED, &hz, &e);
+    rec_bind(r, "surface", "", REC_STRING, REC_REQUIRED, &hs, &e);
+    rec_bind(r, "spl_dB", "dB", REC_FLOAT64, REC_REQUIRED, &hl, &e);
+    int n = 0;
+    while (rec_next(r, &e) > 0) {
+        rec_w_num(w, cx, rec_num(r, hx));
+        rec_w_num(w, cy, rec_num(r, hy));
+        rec_w_num(w, cz, rec_num(r, hz));
+        rec_w_str(w, cs, rec_str(r, hs));
+        rec_w_num(w, cl, rec_num(r, hl));
+        n += rec_w_row(w, &e) == 0;
+    }
+    rec_w_num(w, cx, 1);
+    CHECK(rec_w_row(w, &e) < 0 && strstr(e.msg, "column 'ry_m' was not set"),
+          "a row with a column not set is refused");
+    CHECK(rec_w_end(w, &e) == 0 && n == 3, "three rows written");
+    fclose(fp);
+    CHECK(strstr(out, "-95,0,0,\"roof, high\",-inf\n") != NULL, "a field with a comma is quoted");
+    CHECK(strstr(out, "#   - 'a: b'\n#   - 'it''s'\n#   - 'test: writer'\n") != NULL,
+          "history carried and appended");
+    CHECK(strstr(out, "100,5.5,130,roof,58.5\n") != NULL, "1e2 is written as 100");
+    rec_close(r);
+    free(out);
+
+    /* a writer missing a required column fails at begin */
+    fp = open_memstream(&out, &outlen);
+    w = rec_writer_new(fp, "mem", "footprint/1", REC_HEADER_FULL);
+    rec_w_schema_col(w, "rx_m", &e);
+    CHECK(rec_w_begin(w, &e) < 0 && strstr(e.msg, "lacks its required column 'ry_m'"),
+          "a stream without a required column is refused");
+    rec_w_end(w, &e);
+    fclose(fp);
+    free(out);
+}
+
+/* An endless generator of rows: memory must not depend on how many are read. */
+struct gen {
+    long rows, made;
+    char line[128];
+    size_t len, pos;
+    int header_done;
+};
+
+static ssize_t read_gen(void *ctx, char *buf, size_t n)
+{
+    struct gen *g = ctx;
+    size_t k = 0;
+    while (k < n) {
+        if (g->pos == g->len) {
+            if (!g->header_done) {
+                g->len = (size_t)snprintf(g->line, sizeof g->line, "a_m,b,c\n");
+                g->header_done = 1;
+            } else if (g->made < g->rows) {
+                g->len = (size_t)snprintf(g->line, sizeof g->line, "%ld,%.17g,name%ld\n",
+                                          g->made, g->made * 0.1, g->made % 7);
+                g->made++;
+            } else {
+                break;
+            }
+            g->pos = 0;
+        }
+        buf[k++] = g->line[g->pos++];
+    }
+    return (ssize_t)k;
+}
+
+static size_t heap_after(long rows)
+{
+    struct gen g = {rows, 0, {0}, 0, 0, 0};
+    struct err e;
+    struct rec_reader *r = rec_open_fn(read_gen, &g, "gen", NULL, 0, &e);
+    int h;
+    rec_bind(r, "b", "", REC_FLOAT64, REC_REQUIRED, &h, &e);
+    size_t peak = 0;
+    while (rec_next(r, &e) > 0) {
+        if (g.made % 1000 == 0) {
+            struct mallinfo2 mi = mallinfo2();
+            if (mi.uordblks > peak)
+                peak = mi.uordblks;
+        }
+    }
+    rec_close(r);
+    return peak;
+}
+
+static void test_memory(void)
+{
+    size_t small = heap_after(2000), large = heap_after(400000);
+    char what[128];
+    snprintf(what, sizeof what, "memory is flat in the row count (%zu B at 2e3 rows, %zu B at 4e5)",
+             small, large);
+    CHECK(large <= small + 4096, what);
+}
+
+int main(void)
+{
+    test_chunks();
+    test_forms();
+    test_reorder();
+    test_writer();
+    test_memory();
+    return check_done();
+}
