@@ -9,6 +9,7 @@
  *
  * See rec(1). */
 #include "err.h"
+#include "kv.h"
 #include "num.h"
 #include "opt.h"
 #include "rec.h"
@@ -137,9 +138,40 @@ static void cmd_cols(const struct options *o)
     rec_close(r);
 }
 
+/* A key file named *.vehicle, *.mission or *.scene has the schema of its kind. */
+static const char *schema_by_suffix(const char *file)
+{
+    static const char *kinds[] = {"vehicle", "mission", "scene"};
+    const char *dot = file ? strrchr(file, '.') : NULL;
+    for (int i = 0; dot && i < 3; i++)
+        if (strcmp(dot + 1, kinds[i]) == 0) {
+            static char name[32];
+            snprintf(name, sizeof name, "%s/1", kinds[i]);
+            return name;
+        }
+    return NULL;
+}
+
+static void check_keys(const char *file, const char *schema)
+{
+    struct err e;
+    if (!file)
+        err_die(EXIT_DATA, "check -s %s: name the key file (it is not read from stdin)", schema);
+    struct kv *kv = kv_load(file, schema, &e);
+    if (!kv)
+        die_err(&e);
+    printf("%s: %s: ok\n", file, schema);
+    kv_free(kv);
+}
+
 static void cmd_check(const struct options *o)
 {
     struct err e;
+    const char *keys = o->schema ? o->schema : schema_by_suffix(o->file);
+    if (keys && schema_find(keys) && schema_find(keys)->kind == SCHEMA_KEYS) {
+        check_keys(o->file, keys);
+        return;
+    }
     if (o->schema && !schema_find(o->schema))
         err_die(EXIT_DATA, "unknown schema '%s' (rec schema lists them)", o->schema);
     /* The header is checked against the schema on open. */

@@ -104,3 +104,16 @@ t_sh "quoted fields keep their text" "rec select -c note --header=none tests/cli
 t_sh "dropping a required column drops the schema claim" "! rec select -c rx_m,ry_m tests/cli/ground.ecsv | grep -q 'schema: ground/1'"
 t_sh "info lists the columns with units" "rec info tests/cli/ground.ecsv | grep -q 'rx_m  *m  *float64'"
 t_sh "info flags a column outside the schema" "rec info tests/cli/ground.ecsv | grep -q 'note.*not in schema'"
+
+# --- key files (vehicle, mission, scene) against their schema ---
+t_sh "a vehicle file checks by its suffix" "rec check $D/test.vehicle | grep -q 'vehicle/1: ok'"
+t_fail "key with the wrong unit" 1 "wrong_unit.vehicle:3: key 'mass_lb': wrong unit; vehicle/1 wants 'mass_kg'" rec check $B/wrong_unit.vehicle
+t_fail "missing required key" 1 "missing_key.vehicle: missing required key 'R_m'" rec check $B/missing_key.vehicle
+t_fail "key value not a number" 1 "bad_number.vehicle:16: key 'cd0': value 1 '0.0.11': not a number" rec check $B/bad_number.vehicle
+t_fail "key value not an integer" 1 "bad_int.vehicle:12: key 'blades': value 1 '3.5': not an integer" rec check $B/bad_int.vehicle
+t_fail "key with too many values" 1 "wrong_count.vehicle:11: key 'R_m' takes 1 value, not 2" rec check $B/wrong_count.vehicle
+t_fail "unknown key" 1 "unknown_key.vehicle:5: unknown key 'wingspan_m'" rec check $B/unknown_key.vehicle
+t_fail "key set twice" 1 "repeated_key.vehicle:12: key 'R_m' is set again \(first on line 11\)" rec check $B/repeated_key.vehicle
+t_fail "unterminated quoted value" 1 "unterminated.vehicle:2: unterminated quoted value" rec check $B/unterminated.vehicle
+t_fail "line without =" 1 "no_equals.vehicle:4: expected 'key = value'" rec check $B/no_equals.vehicle
+t_fail "key file against a stream schema" 1 "rec:" rec check -s vehicle/1
