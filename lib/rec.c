@@ -415,7 +415,8 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, int *had_n
                 return NULL;
             }
             if (!delim_ok) {
-                err_set(e, "%s:%ld: ECSV header must declare delimiter: ',' (only commas are read)",
+                err_set(e, "%s:%ld: ECSV header must declare delimiter: ',' (only commas are "
+                        "read; astropy: write with delimiter=',')",
                         r->filename, r->lineno);
                 return NULL;
             }
@@ -511,7 +512,15 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, int *had_n
                 }
                 continue;
             }
+            /* astropy writes omap entries as one-key flow mappings: "- {schema: x}" */
+            char *flow = NULL;
+            if (*q == '{') {
+                const char *in = skip_ws(q + 1), *close = strrchr(in, '}');
+                if (close)
+                    q = flow = xstrndup(in, (size_t)(close - in));
+            }
             if (!is_key_line(q, &kl)) {
+                free(flow);
                 err_set(e, "%s:%ld: cannot read this meta line", r->filename, r->lineno);
                 return NULL;
             }
@@ -522,19 +531,27 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, int *had_n
                 r->schema_name = yaml_scalar(&v, "", &bad);
             } else if (kl == 7 && strncmp(q, "history", 7) == 0) {
                 v = skip_ws(v);
-                if (*v != '\0') {
-                    err_set(e, "%s:%ld: meta.history must be a block list of strings",
-                            r->filename, r->lineno);
-                    return NULL;
+                if (*v == '[') { /* flow sequence: [a, 'b', ...] */
+                    for (v++; !bad && *(v = skip_ws(v)) && *v != ']';) {
+                        push_str(&r->history, &r->nhist, yaml_scalar(&v, ",]", &bad));
+                        if (*v == ',')
+                            v++;
+                    }
+                    bad = bad || *v != ']';
+                } else if (*v != '\0') {
+                    bad = 1;
+                } else {
+                    in_history = 1;
                 }
-                in_history = 1;
             } else {
                 char *raw = xrealloc(NULL, strlen(q) + 4);
                 sprintf(raw, "  %s", q);
                 push_str(&r->meta_extra, &r->nextra, raw);
             }
+            free(flow);
             if (bad) {
-                err_set(e, "%s:%ld: unterminated quoted string", r->filename, r->lineno);
+                err_set(e, "%s:%ld: malformed meta value (an unterminated quote or list?)",
+                        r->filename, r->lineno);
                 return NULL;
             }
         }
