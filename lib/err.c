@@ -84,3 +84,11 @@ void err_die(int status, const char *fmt, ...)
     va_end(ap);
     exit(status);
 }
+
+void *err_xrealloc(void *p, size_t n)
+{
+    void *q = realloc(p, n ? n : 1);
+    if (!q)
+        err_die(EXIT_DATA, "out of memory");
+    return q;
+}

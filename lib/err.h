@@ -7,6 +7,7 @@
 #define VTOL_ERR_H
 
 #include <stdarg.h>
+#include <stddef.h>
 
 enum { EXIT_DATA = 1, EXIT_USAGE = 2 };
 
@@ -28,6 +29,11 @@ void err_verbosity(int level);
 int err_is_verbose(void);
 void err_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void err_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-_Noreturn void err_die(int status, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+_Noreturn void err_die(int status, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3), noreturn));
+
+/* realloc that never returns NULL: running out of memory ends the program
+ * with "prog: out of memory", exit 1. */
+void *err_xrealloc(void *p, size_t n);
 
 #endif

@@ -28,11 +28,8 @@ struct kv {
 
 static void *xmalloc(size_t n)
 {
-    void *p = calloc(1, n ? n : 1);
-    if (!p) {
-        fprintf(stderr, "%s: out of memory\n", err_prog());
-        exit(EXIT_DATA);
-    }
+    void *p = err_xrealloc(NULL, n);
+    memset(p, 0, n);
     return p;
 }
 
@@ -72,7 +69,7 @@ static int split_values(char *p, struct entry *en, const char *file, long line, 
                 *o++ = *p++;
         }
         if (en->nvals == cap)
-            en->vals = realloc(en->vals, (size_t)(cap *= 2) * sizeof *en->vals);
+            en->vals = err_xrealloc(en->vals, (size_t)(cap *= 2) * sizeof *en->vals);
         en->vals[en->nvals++] = tok;
     }
     return 0;
@@ -153,7 +150,7 @@ static int parse_line(struct kv *kv, char *line, long lineno, struct err *e)
               *q == '_'))
             return err_set(e, "%s:%ld: key '%.*s' has a character other than letters, digits, _",
                            kv->file, lineno, (int)(kend - p), p);
-    kv->ent = realloc(kv->ent, (size_t)(kv->nent + 1) * sizeof *kv->ent);
+    kv->ent = err_xrealloc(kv->ent, (size_t)(kv->nent + 1) * sizeof *kv->ent);
     struct entry *en = &kv->ent[kv->nent++];
     memset(en, 0, sizeof *en);
     en->key = xmalloc((size_t)(kend - p) + 1);
@@ -177,7 +174,8 @@ struct kv *kv_load(const char *path, const char *schema, struct err *e)
         return NULL;
     }
     struct kv *kv = xmalloc(sizeof *kv);
-    kv->file = strdup(path);
+    kv->file = xmalloc(strlen(path) + 1);
+    strcpy(kv->file, path);
     kv->schema = s;
     char *line = NULL;
     size_t cap = 0;

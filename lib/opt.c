@@ -36,9 +36,7 @@ static void append_word(char **buf, size_t *len, size_t *cap, const char *w)
     size_t need = *len + 4 * strlen(w) + 4;
     if (need > *cap) {
         *cap = 2 * need;
-        *buf = realloc(*buf, *cap);
-        if (!*buf)
-            err_die(EXIT_DATA, "out of memory");
+        *buf = err_xrealloc(*buf, *cap);
     }
     char *o = *buf + *len;
     if (*len)
@@ -95,9 +93,7 @@ void opt_init(struct opt_state *st, const struct opt_prog *prog, int argc, char 
     char head[128];
     snprintf(head, sizeof head, "%s %s:", prog->name, VTOL_VERSION);
     size_t len = strlen(head), cap = 2 * len + 64;
-    char *cmd = malloc(cap);
-    if (!cmd)
-        err_die(EXIT_DATA, "out of memory");
+    char *cmd = err_xrealloc(NULL, cap);
     memcpy(cmd, head, len + 1);
     append_word(&cmd, &len, &cap, prog->name);
     for (int i = 1; i < argc; i++)

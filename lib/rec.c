@@ -58,15 +58,7 @@ struct rec_reader {
 
 /* ---- small helpers ---- */
 
-static void *xrealloc(void *p, size_t n)
-{
-    void *q = realloc(p, n ? n : 1);
-    if (!q) {
-        fprintf(stderr, "%s: out of memory\n", err_prog());
-        exit(EXIT_DATA);
-    }
-    return q;
-}
+#define xrealloc err_xrealloc
 
 static char *xstrndup(const char *s, size_t n)
 {

@@ -237,7 +237,7 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
             if (i < 0)
                 err_die(EXIT_DATA, "%s: no column '%s'", rec_filename(r), tok);
             const struct rec_col *c = rec_col(r, i);
-            map = realloc(map, (size_t)(nmap + 1) * sizeof *map);
+            map = err_xrealloc(map, (size_t)(nmap + 1) * sizeof *map);
             map[nmap++] = i;
             rec_w_col(w, c->name, c->unit, *c->datatype ? c->datatype : "string", c->description);
         }

@@ -1,5 +1,7 @@
 /* replay: runs the fuzz target over every file of the corpus directories
  * given, one "ok" line per file (a crash fails the test run). */
+#include "err.h"
+
 #include <dirent.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -27,11 +29,12 @@ int main(int argc, char **argv)
         for (struct dirent *de; (de = readdir(d));) {
             if (de->d_name[0] == '.')
                 continue;
-            names = realloc(names, (size_t)(n + 1) * sizeof *names);
+            names = err_xrealloc(names, (size_t)(n + 1) * sizeof *names);
             names[n++] = strdup(de->d_name);
         }
         closedir(d);
-        qsort(names, (size_t)n, sizeof *names, cmp);
+        if (n > 0)
+            qsort(names, (size_t)n, sizeof *names, cmp);
         for (int i = 0; i < n; i++) {
             char path[4096];
             snprintf(path, sizeof path, "%s/%s", argv[a], names[i]);
@@ -44,7 +47,7 @@ int main(int argc, char **argv)
             size_t len = 0, cap = 0;
             for (;;) {
                 if (len == cap)
-                    buf = realloc(buf, cap = cap ? 2 * cap : 4096);
+                    buf = err_xrealloc(buf, cap = cap ? 2 * cap : 4096);
                 size_t k = fread(buf + len, 1, cap - len, f);
                 if (k == 0)
                     break;
