@@ -1,6 +1,7 @@
 #include "num.h"
 
 #include <errno.h>
+#include <float.h>
 #include <locale.h>
 #include <math.h>
 #include <pthread.h>
@@ -130,6 +131,31 @@ enum num_status num_parse_double(const char *s, size_t len, double *out)
         *out = neg ? -v : v;
         return NUM_OK;
     }
+
+#if LDBL_MANT_DIG == 64
+    /* x87 extended precision: a significand below 10^19 < 2^64 and 10^|e| for
+     * |e| <= 27 are exact, so one extended operation rounds once to 64 bits
+     * (error <= 1/2 ulp).  Rounding that to 53 bits gives the correctly
+     * rounded double unless the 64-bit value lies on (or next to) a 53-bit
+     * halfway point, which the 11 dropped bits show; those rare cases, and
+     * results near the subnormal range, go to strtod below. */
+    if (ndigits <= 19 && exp10 >= -27 && exp10 <= 27 && mant != 0) {
+        long double v = (long double)mant;
+        long double p10 = 1.0L;
+        for (int k = exp10 < 0 ? -exp10 : exp10; k > 0; k--)
+            p10 *= 10.0L;
+        v = exp10 < 0 ? v / p10 : v * p10;
+        int bexp;
+        long double frac = frexpl(v, &bexp);
+        uint64_t bits = (uint64_t)ldexpl(frac, 64);
+        unsigned low = (unsigned)(bits & 0x7ff);
+        if (low < 0x3ff || low > 0x401) {
+            double d = (double)v;
+            *out = neg ? -d : d;
+            return NUM_OK;
+        }
+    }
+#endif
 
     /* Everything else: the C library's correctly rounded conversion. */
     char stackbuf[128];

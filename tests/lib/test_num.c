@@ -90,6 +90,22 @@ static void test_parse(void)
         }
     }
     CHECK(agree, "200000 random decimals parse as strtod does");
+    /* 19-digit decimals next to the halfway points between two doubles: the
+     * cases where rounding twice (to 64 bits, then 53) would go wrong */
+    agree = 1;
+    for (int i = 0; i < 200000 && agree; i++) {
+        uint64_t u = next_u64();
+        double x = ldexp(1.0 + (double)(u >> 12) * 0x1p-52, (int)(u % 120) - 60);
+        long double half = (long double)x + (long double)(nextafter(x, INFINITY) - x) / 2.0L;
+        char buf[64];
+        snprintf(buf, sizeof buf, "%.18Le", half);
+        double a, b = strtod(buf, NULL);
+        if (num_parse_double(buf, strlen(buf), &a) != NUM_OK || a != b) {
+            agree = 0;
+            CHECK(0, buf);
+        }
+    }
+    CHECK(agree, "200000 decimals next to halfway points parse as strtod does");
 }
 
 static void test_int(void)
