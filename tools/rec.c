@@ -90,10 +90,15 @@ static int holds(const struct cond *c, const char *text, size_t len)
 {
     int cmp;
     double v;
-    if (c->numeric && num_parse_double(text, len, &v) == NUM_OK)
+    if (c->numeric && num_parse_double(text, len, &v) == NUM_OK) {
+        if (v != v || c->num != c->num) /* nan equals only nan, and is not ordered */
+            return strcmp(c->op, "=") == 0    ? (v != v) == (c->num != c->num)
+                   : strcmp(c->op, "!=") == 0 ? (v != v) != (c->num != c->num)
+                                              : 0;
         cmp = v < c->num ? -1 : v > c->num ? 1 : 0;
-    else
+    } else {
         cmp = strcmp(text, c->value);
+    }
     if (strcmp(c->op, "=") == 0)
         return cmp == 0;
     if (strcmp(c->op, "!=") == 0)
@@ -238,8 +243,11 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
                 err_die(EXIT_DATA, "%s: no column '%s'", rec_filename(r), tok);
             const struct rec_col *c = rec_col(r, i);
             map = err_xrealloc(map, (size_t)(nmap + 1) * sizeof *map);
-            map[nmap++] = i;
-            rec_w_col(w, c->name, c->unit, *c->datatype ? c->datatype : "string", c->description);
+            map[nmap] = i;
+            if (rec_w_col(w, c->name, c->unit, *c->datatype ? c->datatype : "string",
+                          c->description) != nmap)
+                opt_usage_error(st, "--columns: '%s' is named twice", tok);
+            nmap++;
         }
         free(list);
     } else {

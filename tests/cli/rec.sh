@@ -117,3 +117,8 @@ t_fail "key set twice" 1 "repeated_key.vehicle:12: key 'R_m' is set again \(firs
 t_fail "unterminated quoted value" 1 "unterminated.vehicle:2: unterminated quoted value" rec check $B/unterminated.vehicle
 t_fail "line without =" 1 "no_equals.vehicle:4: expected 'key = value'" rec check $B/no_equals.vehicle
 t_fail "key file against a stream schema" 1 "rec:" rec check -s vehicle/1
+t_fail "a column named twice in -c" 2 "'wp' is named twice" rec select -c wp,wp,t_s $D/ground.ecsv
+printf 'a,b\n1,nan\n2,5\n3,7\n' > "$T/nan.csv"
+t_sh "nan matches no ordered condition" "test \$(rec select -w 'b>=5' --header=none $T/nan.csv | wc -l) = 2"
+t_sh "nan matches = nan only" "test \"\$(rec select -w b=nan --header=none $T/nan.csv)\" = '1,nan' && test \$(rec select -w b=5 --header=none $T/nan.csv | wc -l) = 1"
+t_sh "nan is != a number" "test \$(rec select -w 'b!=5' --header=none $T/nan.csv | wc -l) = 2"
