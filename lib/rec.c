@@ -92,9 +92,10 @@ static ssize_t read_fd(void *ctx, char *buf, size_t n)
     }
 }
 
-/* Returns the next line (without its newline, NUL-terminated in place) or
- * NULL at the end of input; *had_nl tells whether a newline ended it. */
-static char *next_line(struct rec_reader *r, size_t *len, int *had_nl, struct err *e)
+/* Returns the next line (its newline replaced by a NUL; the buffer keeps room
+ * for one more byte) or NULL at the end of input, or on a read error with e set
+ * and r->eof < 0. */
+static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
 {
     size_t scan = r->beg;
     for (;;) {
@@ -103,7 +104,6 @@ static char *next_line(struct rec_reader *r, size_t *len, int *had_nl, struct er
             char *line = r->buf + r->beg;
             *len = (size_t)(nl - line);
             *nl = '\0';
-            *had_nl = 1;
             r->beg += *len + 1;
             r->lineno++;
             return line;
@@ -113,7 +113,6 @@ static char *next_line(struct rec_reader *r, size_t *len, int *had_nl, struct er
                 return NULL;
             char *line = r->buf + r->beg;
             *len = r->end - r->beg;
-            *had_nl = 0;
             /* room for the NUL and an added newline was kept by the refill */
             line[*len] = '\0';
             r->beg = r->end;
@@ -204,8 +203,7 @@ static int read_record(struct rec_reader *r, struct err *e)
     r->pending = 0;
     for (;;) {
         size_t len;
-        int had_nl;
-        char *line = next_line(r, &len, &had_nl, e);
+        char *line = next_line(r, &len, e);
         if (!line) {
             if (r->eof < 0)
                 return -1;
@@ -391,14 +389,14 @@ enum section { SEC_NONE, SEC_DATATYPE, SEC_META, SEC_OTHER };
 
 /* Parses the "# " lines after "# %ECSV 1.0", up to the names row, which is
  * returned (or NULL, with e set on error, or with *eof at the end). */
-static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, int *had_nl, struct err *e)
+static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, struct err *e)
 {
     enum section sec = SEC_NONE;
     int seen_dashes = 0, delim_ok = 0, in_history = 0;
     int meta_key_indent = -1, omap = 0;
     size_t len;
     char *line;
-    while ((line = next_line(r, &len, had_nl, e))) {
+    while ((line = next_line(r, &len, e))) {
         if (len > 0 && line[len - 1] == '\r')
             line[--len] = '\0';
         if (line[0] != '#') {
@@ -618,8 +616,7 @@ static int check_schema(struct rec_reader *r, struct err *e)
 static int read_header(struct rec_reader *r, unsigned flags, struct err *e)
 {
     size_t len;
-    int had_nl;
-    char *line = next_line(r, &len, &had_nl, e);
+    char *line = next_line(r, &len, e);
     if (!line) {
         if (r->eof >= 0)
             err_set(e, "%s: empty stream (no header)", r->filename);
@@ -631,7 +628,7 @@ static int read_header(struct rec_reader *r, unsigned flags, struct err *e)
         if (strncmp(line + 8, "1.", 2) != 0)
             return err_set(e, "%s:1: ECSV version %s is not read (1.0 is)", r->filename,
                            line + 8);
-        line = parse_ecsv_header(r, &len, &had_nl, e);
+        line = parse_ecsv_header(r, &len, e);
         if (!line)
             return -1;
     } else {
@@ -639,7 +636,7 @@ static int read_header(struct rec_reader *r, unsigned flags, struct err *e)
         if (flags & REC_ECSV_ONLY)
             return err_set(e, "%s:1: not an ECSV stream (no '# %%ECSV 1.0' line)", r->filename);
         while (line[0] == '#' || len == 0) {
-            line = next_line(r, &len, &had_nl, e);
+            line = next_line(r, &len, e);
             if (!line) {
                 if (r->eof >= 0)
                     err_set(e, "%s:%ld: no header row", r->filename, r->lineno);
@@ -965,8 +962,6 @@ struct rec_writer {
     size_t len, cap;
     size_t *off, *flen;
     unsigned char *set;
-    char *line;
-    size_t linecap;
 };
 
 struct rec_writer *rec_writer_new(FILE *fp, const char *filename, const char *schema,
@@ -1262,7 +1257,6 @@ int rec_w_end(struct rec_writer *w, struct err *e)
     free(w->off);
     free(w->flen);
     free(w->set);
-    free(w->line);
     free(w);
     return st;
 }
