@@ -122,3 +122,11 @@ printf 'a,b\n1,nan\n2,5\n3,7\n' > "$T/nan.csv"
 t_sh "nan matches no ordered condition" "test \$(rec select -w 'b>=5' --header=none $T/nan.csv | wc -l) = 2"
 t_sh "nan matches = nan only" "test \"\$(rec select -w b=nan --header=none $T/nan.csv)\" = '1,nan' && test \$(rec select -w b=5 --header=none $T/nan.csv | wc -l) = 1"
 t_sh "nan is != a number" "test \$(rec select -w 'b!=5' --header=none $T/nan.csv | wc -l) = 2"
+
+# --- golden outputs ---
+G=tests/cli/golden
+t_out "golden: rec info" $G/info_ground.txt rec info tests/cli/ground.ecsv
+t_out "golden: rec cols" $G/cols_ground.txt rec cols tests/cli/ground.ecsv
+t_out "golden: rec schema ground/1" $G/schema_ground.txt rec schema ground/1
+rec select -c rx_m,spl_dB,note -w surface=roof tests/cli/ground.ecsv | grep -v "rec select" > "$T/sel.ecsv"
+t_same "golden: rec select" $G/select_ground.ecsv "$T/sel.ecsv"
