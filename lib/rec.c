@@ -36,6 +36,7 @@ struct rec_reader {
     struct csv_parser csv;
     int plain;
     char *schema_name;
+    long schema_line; /* header line of meta.schema */
     struct rec_col *cols;
     long *col_line; /* header line that declared the column */
     int ncols;
@@ -209,8 +210,12 @@ static int read_record(struct rec_reader *r, struct err *e)
                 return -1;
             if (r->pending) {
                 if (csv_fini(&r->csv, on_field, on_record, r) != 0 || !r->row_done)
-                    return err_set(e, "%s:%ld: unterminated quoted field (the record starts here)",
-                                   r->filename, r->row_line);
+                    return err_set(e, "%s:%ld: field %d%s%s%s: unterminated quoted field (the "
+                                   "record starts here)",
+                                   r->filename, r->row_line, r->nfields + 1,
+                                   r->nfields < r->ncols ? " '" : "",
+                                   r->nfields < r->ncols ? r->cols[r->nfields].name : "",
+                                   r->nfields < r->ncols ? "'" : "");
                 break;
             }
             return 0;
@@ -519,6 +524,7 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, struct err
             if (kl == 6 && strncmp(q, "schema", 6) == 0) {
                 free(r->schema_name);
                 r->schema_name = yaml_scalar(&v, "", &bad);
+                r->schema_line = r->lineno;
             } else if (kl == 7 && strncmp(q, "history", 7) == 0) {
                 v = skip_ws(v);
                 if (*v == '[') { /* flow sequence: [a, 'b', ...] */
@@ -590,7 +596,8 @@ static int check_schema(struct rec_reader *r, struct err *e)
 {
     const struct schema *s = r->expect;
     if (!r->plain && strcmp(r->schema_name, s->name) != 0)
-        return err_set(e, "%s: wrong schema: the stream is '%s', expected '%s'", r->filename,
+        return err_set(e, "%s:%ld: wrong schema: the stream is '%s', expected '%s'", r->filename,
+                       r->schema_line ? r->schema_line : r->lineno,
                        *r->schema_name ? r->schema_name : "(none: no meta.schema)", s->name);
     for (int i = 0; i < s->nfields; i++) {
         const struct schema_field *f = &s->fields[i];

@@ -9,9 +9,9 @@ t_fail "wrong unit" 1 "bad/wrong_unit.ecsv:9: column 'rx_m' has unit 'ft', groun
 t_fail "unparsable number" 1 "bad/bad_number.ecsv:21: column 5 'rx_m': not a number: '-9.5.1'" rec check $B/bad_number.ecsv
 t_fail "not an integer" 1 "bad/bad_int.ecsv:22: column 3 'm': not an integer: '1.5'" rec check $B/bad_int.ecsv
 t_fail "wrong field count" 1 "bad/field_count.ecsv:22: 11 fields, expected 10" rec check $B/field_count.ecsv
-t_fail "unterminated quote" 1 "bad/unterminated_quote.ecsv:22: unterminated quoted field" rec check $B/unterminated_quote.ecsv
+t_fail "unterminated quote" 1 "bad/unterminated_quote.ecsv:22: field 10 'note': unterminated quoted field" rec check $B/unterminated_quote.ecsv
 t_fail "stray quote" 1 "bad/stray_quote.ecsv:20: field 8 'surface': malformed field" rec check $B/stray_quote.ecsv
-t_fail "wrong schema" 1 "wrong_schema.ecsv: wrong schema: the stream is 'sphere/1', expected 'ground/1'" rec check -s ground/1 $B/wrong_schema.ecsv
+t_fail "wrong schema" 1 "wrong_schema.ecsv:16: wrong schema: the stream is 'sphere/1', expected 'ground/1'" rec check -s ground/1 $B/wrong_schema.ecsv
 t_fail "names row differs from the header" 1 "names_mismatch.ecsv:19: column 5 is named 'x_m' here but 'rx_m'" rec check $B/names_mismatch.ecsv
 t_fail "nan where the schema forbids it" 1 "nan_not_allowed.ecsv:22: column 5 'rx_m': nan is not allowed" rec check $B/nan_not_allowed.ecsv
 t_fail "empty stream" 1 "empty.ecsv: empty stream" rec check $B/empty.ecsv
