@@ -9,7 +9,8 @@
 #   make fuzz       build the libFuzzer target for the record reader (clang)
 #
 # A stage is a top-level folder <stage>/ with <stage>/<stage>.c holding main;
-# it may add <stage>/stage.mk (extra libraries: <stage>_LDLIBS, <stage>_CFLAGS)
+# it may add <stage>/stage.mk (extra libraries: <stage>_LDLIBS, <stage>_CFLAGS,
+# set with = so that pkg-config runs after tools/deps.sh has installed them)
 # and <stage>/deps.txt (Debian packages).  Its tests are tests/<stage>/test_*.c
 # (linked with the stage's objects but its main) and tests/<stage>/*.sh.
 
@@ -41,7 +42,8 @@ LIBA := $(BUILD)/libvtol.a
 SCHEMAS := $(sort $(wildcard schemas/*.schema))
 
 TOOLS := rec
-BINS := $(addprefix $(BUILD)/bin/,$(TOOLS) $(STAGES))
+# A stage folder whose main is not written yet builds its tests only.
+BINS := $(addprefix $(BUILD)/bin/,$(TOOLS) $(foreach s,$(STAGES),$(if $(wildcard $(s)/$(s).c),$(s))))
 
 LIB_TESTS := $(patsubst tests/lib/%.c,$(BUILD)/tests/lib/%,$(wildcard tests/lib/test_*.c))
 FUZZ_REPLAY := $(BUILD)/tests/fuzz/replay_rec
