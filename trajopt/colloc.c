@@ -31,13 +31,53 @@ static int nsteady(const struct ocp *o)
     return n;
 }
 
+/* Structural nonzeros: of d f_i/d z_j, of d g_r/d z_j, of the point Hessian. */
+static int jnz(const struct ocp *o, int i, int j)
+{
+    return !o->jac_pattern || o->jac_pattern[i * (o->nx + o->nu) + j];
+}
+static int gnz(const struct ocp *o, int r, int j)
+{
+    return !o->gjac_pattern || o->gjac_pattern[r * (o->nx + o->nu) + j];
+}
+static int hnz(const struct ocp *o, int j, int l)
+{
+    return !o->hess_pattern || o->hess_pattern[j * (o->nx + o->nu) + l];
+}
+
+/* Entry (i, j) of a defect block: part 0 Hermite, 1 Simpson; b 0, 1, 2 for
+ * the interval's start, midpoint and end. */
+static int defect_nz(const struct ocp *o, int part, int b, int i, int j)
+{
+    if (b == 1 && part == 0)
+        return j == i;
+    return jnz(o, i, j) || (b != 1 && j == i);
+}
+
 void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess)
 {
-    int nz = o->nx + o->nu, P = npoints(N), ns = nsteady(o);
+    int nx = o->nx, nz = nx + o->nu, P = npoints(N), ns = nsteady(o);
     *n = P * nz + 1;
-    *m = 2 * N * o->nx + P * o->ng + ns;
-    *nnz_jac = 2 * N * o->nx * (3 * nz + 1) + P * o->ng * nz + ns * nz;
-    *nnz_hess = P * nz * (nz + 1) / 2 + P * nz + 1;
+    *m = 2 * N * nx + P * o->ng + ns;
+    int per_interval = 0, per_point = 0, steady = 0, hess = 0;
+    for (int part = 0; part < 2; part++)
+        for (int i = 0; i < nx; i++) {
+            for (int b = 0; b < 3; b++)
+                for (int j = 0; j < nz; j++)
+                    per_interval += defect_nz(o, part, b, i, j);
+            per_interval++; /* t_f */
+        }
+    for (int r = 0; r < o->ng; r++)
+        for (int j = 0; j < nz; j++)
+            per_point += gnz(o, r, j);
+    for (int i = 0; o->steady && i < nx; i++)
+        for (int j = 0; o->steady[i] && j < nz; j++)
+            steady += jnz(o, i, j);
+    for (int j = 0; j < nz; j++)
+        for (int l = 0; l <= j; l++)
+            hess += hnz(o, j, l);
+    *nnz_jac = N * per_interval + P * per_point + steady;
+    *nnz_hess = P * hess + P * nz + 1;
 }
 
 int colloc_init(struct colloc *c, const struct ocp *o, int N, const double *tau, struct err *e)
@@ -101,6 +141,7 @@ struct nlp {
     const double *xcur;
     const struct colloc_options *opt;
     int iterations;
+    double *tfrow; /* scratch: the Hessian's t_f row */
 };
 
 static void eval_points(struct nlp *s, const double *z, int jac)
@@ -227,10 +268,12 @@ static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *i
                 for (int b = 0; b < 3; b++) {
                     int p = pa + b;
                     const double *Jp = b == 0 ? Ja : b == 1 ? Jm : Jb;
-                    for (int j = 0; j < nz; j++, e++) {
+                    for (int j = 0; j < nz; j++) {
+                        if (!defect_nz(o, part, b, i, j))
+                            continue;
                         if (iRow) {
                             iRow[e] = row;
-                            jCol[e] = p * nz + j;
+                            jCol[e++] = p * nz + j;
                             continue;
                         }
                         double d = (j == i), v;
@@ -242,7 +285,7 @@ static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *i
                             v = b == 0 ? -d - h / 6 * Jp[i * nz + j]
                               : b == 1 ? -4 * h / 6 * Jp[i * nz + j]
                                        : d - h / 6 * Jp[i * nz + j];
-                        val[e] = v;
+                        val[e++] = v;
                     }
                 }
                 if (iRow) {
@@ -258,25 +301,31 @@ static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *i
     }
     for (int p = 0; p < s->P; p++)
         for (int r = 0; r < o->ng; r++, row++)
-            for (int j = 0; j < nz; j++, e++) {
+            for (int j = 0; j < nz; j++) {
+                if (!gnz(o, r, j))
+                    continue;
+                e++;
                 if (iRow) {
-                    iRow[e] = row;
-                    jCol[e] = p * nz + j;
+                    iRow[e - 1] = row;
+                    jCol[e - 1] = p * nz + j;
                 } else {
-                    val[e] = s->GJ[(p * o->ng + r) * nz + j];
+                    val[e - 1] = s->GJ[(p * o->ng + r) * nz + j];
                 }
             }
     for (int i = 0; o->steady && i < nx; i++) {
         if (!o->steady[i])
             continue;
         int p = s->P - 1;
-        for (int j = 0; j < nz; j++, e++) {
+        for (int j = 0; j < nz; j++) {
+            if (!jnz(o, i, j))
+                continue;
             if (iRow) {
                 iRow[e] = row;
                 jCol[e] = p * nz + j;
             } else {
                 val[e] = s->J[(p * nx + i) * nz + j];
             }
+            e++;
         }
         row++;
     }
@@ -296,9 +345,11 @@ static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Numbe
     if (iRow) {
         for (int p = 0; p < P; p++)
             for (int j = 0; j < nz; j++)
-                for (int l = 0; l <= j; l++, e++) {
+                for (int l = 0; l <= j; l++) {
+                    if (!hnz(o, j, l))
+                        continue;
                     iRow[e] = p * nz + j;
-                    jCol[e] = p * nz + l;
+                    jCol[e++] = p * nz + l;
                 }
         for (int p = 0; p < P; p++)
             for (int j = 0; j < nz; j++, e++) {
@@ -326,7 +377,7 @@ static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Numbe
     }
     const double *lg = lam + 2 * s->c->N * nx, *lsteady = lg + P * o->ng;
     double tftf = 0;
-    double *tfrow = val + P * nz * (nz + 1) / 2;
+    double *tfrow = s->tfrow;
     for (int p = 0; p < P; p++) {
         const double *x = z + p * nz, *u = x + nx;
         double w[COLLOC_MAX_NZ], H[COLLOC_MAX_NZ * COLLOC_MAX_NZ], Hs[COLLOC_MAX_NZ * COLLOC_MAX_NZ];
@@ -360,8 +411,10 @@ static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Numbe
         }
         for (int j = 0; j < nz; j++)
             for (int l = 0; l <= j; l++)
-                val[e++] = H[j * nz + l];
+                if (hnz(o, j, l))
+                    val[e++] = H[j * nz + l];
     }
+    memcpy(val + e, tfrow, sizeof(double) * P * nz);
     e += P * nz;
     val[e++] = tftf;
     free(eta);
@@ -485,6 +538,7 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     s.GJ = err_xrealloc(NULL, sizeof(double) * (P * o->ng * nz + 1));
     s.cost = xcalloc((size_t)2 * P, sizeof(double));
     s.cgrad = xcalloc((size_t)2 * P * nz, sizeof(double));
+    s.tfrow = xcalloc((size_t)P * nz, sizeof(double));
 
     IpoptProblem ip = CreateIpoptProblem(n, xl, xu, m, gl, gu, nnz_jac, nnz_hess, 0, cb_f,
                                          cb_g, cb_grad_f, cb_jac, cb_hess);
@@ -500,9 +554,10 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     set_num(ip, "constr_viol_tol", opt && opt->constr_tol > 0 ? opt->constr_tol : 1e-8);
     set_int(ip, "max_iter", opt && opt->max_iter > 0 ? opt->max_iter : 3000);
     set_num(ip, "max_cpu_time", opt && opt->max_cpu_s > 0 ? opt->max_cpu_s : 600);
-    set_str(ip, "mu_strategy", "adaptive");
+    /* monotone: fewer iterations and a third of the time of adaptive here */
+    set_str(ip, "mu_strategy", "monotone");
     set_str(ip, "nlp_scaling_method", "user-scaling");
-    SetIpoptProblemScaling(ip, 1.0, xs, gs);
+    SetIpoptProblemScaling(ip, o->obj_scale > 0 ? o->obj_scale : 1.0, xs, gs);
     if (opt && opt->derivative_test) {
         set_str(ip, "derivative_test", opt->derivative_test > 1 ? "second-order" : "first-order");
         set_int(ip, "print_level", 4);
@@ -512,6 +567,10 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     struct colloc_options none = {0};
     if (!opt)
         s.opt = opt = &none;
+    if (opt->print_level > 0) {
+        set_int(ip, "print_level", opt->print_level);
+        set_str(ip, "print_timing_statistics", "yes");
+    }
     SetIntermediateCallback(ip, cb_progress);
 
     /* Ipopt writes to stdout, the record stream: point fd 1 at stderr */
@@ -544,7 +603,7 @@ out:
     if (ip)
         FreeIpoptProblem(ip);
     free(xl), free(xu), free(gl), free(gu), free(xs), free(gs), free(z);
-    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad);
+    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad), free(s.tfrow);
     return rc;
 }
 
@@ -565,6 +624,7 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
     s.GJ = err_xrealloc(NULL, sizeof(double) * (s.P * o->ng * s.nz + 1));
     s.cost = xcalloc((size_t)2 * s.P, sizeof(double));
     s.cgrad = xcalloc((size_t)2 * s.P * s.nz, sizeof(double));
+    s.tfrow = xcalloc((size_t)s.P * s.nz, sizeof(double));
     double *z = err_xrealloc(NULL, sizeof(double) * n), *lam = err_xrealloc(NULL, sizeof(double) * m);
     int *ri = err_xrealloc(NULL, sizeof(int) * (nj + nh)), *ci = err_xrealloc(NULL, sizeof(int) * (nj + nh));
     double *jv = err_xrealloc(NULL, sizeof(double) * nj), *hv = err_xrealloc(NULL, sizeof(double) * nh);
@@ -630,7 +690,7 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
         z[j] = zj;
         worst = fmax(worst, fabs((f1 - f2) / (2 * hstep) - Lp[j]) / fmax(1, fabs(Lp[j])));
     }
-    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad);
+    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad), free(s.tfrow);
     free(z), free(lam), free(ri), free(ci), free(jv), free(hv), free(gp), free(gm);
     free(Lp), free(Lm), free(Jd), free(Hd);
     return worst;

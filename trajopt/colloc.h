@@ -32,11 +32,16 @@ struct ocp {
     void (*gjac)(void *ctx, const double *x, const double *u, double *J);
     void (*ghess)(void *ctx, const double *x, const double *u, const double *lam, double *H);
     const double *g_lo, *g_hi, *g_scale;
+    /* structural nonzeros (1) of d f/dz (nx x nz), d g/dz (ng x nz) and of
+     * the point Hessians of f, g and the costs together (nz x nz,
+     * symmetric); NULL: dense.  An entry left out must be zero everywhere. */
+    const unsigned char *jac_pattern, *gjac_pattern, *hess_pattern;
     /* running costs L[0] = L1, L[1] = L2 with gradients grad[0..nz) and
      * [nz..2nz), Hessians hess[0..nz^2) and [nz^2..2nz^2) (full); NULL: none */
     void (*cost)(void *ctx, const double *x, const double *u, double L[2], double *grad,
                  double *hess);
     double c_time;
+    double obj_scale; /* typical inverse magnitude of J for Ipopt (0: 1) */
     /* bounds along the path, and at the first and last node (these replace
      * the path bounds there; equal bounds fix a value) */
     const double *x_lo, *x_hi, *u_lo, *u_hi;
@@ -68,6 +73,7 @@ struct colloc_options {
     int verbose;       /* > 0: iterations on stderr */
     const char *prog;  /* prefix of progress lines */
     int derivative_test; /* 1 first-order, 2 second-order (unit tests) */
+    int print_level;     /* > 0: Ipopt's own log at this level, on stderr */
 };
 
 /* Allocates N intervals on a uniform mesh (tau NULL) or the given nodes.

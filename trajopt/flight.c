@@ -1,0 +1,429 @@
+#include "flight.h"
+
+#include "atmos.h"
+
+#include <math.h>
+#include <string.h>
+
+#define ALTITUDE_BAND_M 0.01
+
+/* ------------------------------------------------------------------ */
+/* Callbacks: z = (x[NX], c[FU]) */
+
+static void fl_f(void *ctx, const double *x, const double *u, double *f)
+{
+    const struct flight *fl = ctx;
+    model_f(&fl->m, x, u, f);
+}
+
+static void fl_jac(void *ctx, const double *x, const double *u, double *J)
+{
+    const struct flight *fl = ctx;
+    double Jm[NX][NZ];
+    model_jacobian(&fl->m, x, u, Jm);
+    memset(J, 0, sizeof(double) * NX * FZ);
+    for (int i = 0; i < NX; i++)
+        for (int j = 0; j < NZ; j++)
+            J[i * FZ + j] = Jm[i][j];
+}
+
+static void fl_hess(void *ctx, const double *x, const double *u, const double *lam, double *H)
+{
+    const struct flight *fl = ctx;
+    double Hm[NZ][NZ];
+    model_hessian(&fl->m, x, u, lam, Hm);
+    memset(H, 0, sizeof(double) * FZ * FZ);
+    for (int i = 0; i < NZ; i++)
+        for (int j = 0; j < NZ; j++)
+            H[i * FZ + j] = Hm[i][j];
+}
+
+/* Glauert residual F = 2 l s - C_T with l = w_in/vt, mu = u/vt, lw = w/vt,
+ * s = sqrt(mu^2 + (l - lw)^2), and its derivatives in (l, mu, lw). */
+struct glauert {
+    double F, dl, dmu, dlw;
+    double ll, lmu, llw, mumu, mulw, lwlw;
+};
+
+static void glauert(double l, double mu, double lw, double ct, struct glauert *g)
+{
+    double d = l - lw, s = sqrt(mu * mu + d * d);
+    if (s < 1e-12)
+        s = 1e-12;
+    double s3 = s * s * s;
+    double sl = d / s, smu = mu / s, slw = -d / s;
+    double sll = mu * mu / s3, smumu = d * d / s3, slmu = -d * mu / s3;
+    double slwlw = mu * mu / s3, sllw = -mu * mu / s3, smulw = d * mu / s3;
+    g->F = 2 * l * s - ct;
+    g->dl = 2 * s + 2 * l * sl;
+    g->dmu = 2 * l * smu;
+    g->dlw = 2 * l * slw;
+    g->ll = 4 * sl + 2 * l * sll;
+    g->lmu = 2 * smu + 2 * l * slmu;
+    g->llw = 2 * slw + 2 * l * sllw;
+    g->mumu = 2 * l * smumu;
+    g->mulw = 2 * l * smulw;
+    g->lwlw = 2 * l * slwlw;
+}
+
+static const int group_ct[2] = {X_CTF, X_CTR}, group_wi[2] = {NX + F_WIF, NX + F_WIR};
+
+static int group_n(const struct flight *fl, int g)
+{
+    return g == 0 ? fl->m.n_front : fl->m.n_rear;
+}
+
+double flight_power(const struct flight *fl, const double *z)
+{
+    double vt = fl->vt_mps, mu = z[X_U] / vt, P = 0;
+    double prof = fl->rp.solidity * fl->rp.cd0 / 8 * (1 + 4.65 * mu * mu);
+    for (int g = 0; g < 2; g++) {
+        double ct = z[group_ct[g]], wi = z[group_wi[g]];
+        P += group_n(fl, g) * fl->kP_W * (ct * (fl->rp.k_induced * wi - z[X_W]) / vt + prof);
+    }
+    return P;
+}
+
+static void fl_g(void *ctx, const double *x, const double *u, double *g)
+{
+    const struct flight *fl = ctx;
+    double vt = fl->vt_mps, z[FZ];
+    memcpy(z, x, sizeof(double) * NX);
+    memcpy(z + NX, u, sizeof(double) * FU);
+    for (int k = 0; k < 2; k++) {
+        struct glauert gl;
+        glauert(z[group_wi[k]] / vt, z[X_U] / vt, z[X_W] / vt, z[group_ct[k]], &gl);
+        g[G_GLAUERT_F + k] = gl.F;
+    }
+    g[G_POWER] = flight_power(fl, z);
+}
+
+static void fl_gjac(void *ctx, const double *x, const double *u, double *J)
+{
+    const struct flight *fl = ctx;
+    double vt = fl->vt_mps, kap = fl->rp.k_induced;
+    memset(J, 0, sizeof(double) * FG * FZ);
+    double *Jp = J + G_POWER * FZ;
+    double prof = fl->rp.solidity * fl->rp.cd0 / 8;
+    for (int k = 0; k < 2; k++) {
+        double wi = u[group_wi[k] - NX], ct = x[group_ct[k]];
+        struct glauert gl;
+        glauert(wi / vt, x[X_U] / vt, x[X_W] / vt, ct, &gl);
+        double *Jg = J + (G_GLAUERT_F + k) * FZ;
+        Jg[group_wi[k]] = gl.dl / vt;
+        Jg[X_U] = gl.dmu / vt;
+        Jg[X_W] = gl.dlw / vt;
+        Jg[group_ct[k]] = -1;
+        double nk = group_n(fl, k) * fl->kP_W;
+        Jp[group_ct[k]] = nk * (kap * wi - x[X_W]) / vt;
+        Jp[group_wi[k]] = nk * ct * kap / vt;
+        Jp[X_W] += -nk * ct / vt;
+        Jp[X_U] += nk * prof * 9.3 * x[X_U] / (vt * vt);
+    }
+}
+
+static void fl_ghess(void *ctx, const double *x, const double *u, const double *lam, double *H)
+{
+    const struct flight *fl = ctx;
+    double vt = fl->vt_mps, v2 = vt * vt, kap = fl->rp.k_induced;
+    double prof = fl->rp.solidity * fl->rp.cd0 / 8;
+    memset(H, 0, sizeof(double) * FZ * FZ);
+#define ADD(a, b, v)                                                                               \
+    do {                                                                                           \
+        H[(a) * FZ + (b)] += (v);                                                                  \
+        if ((a) != (b))                                                                            \
+            H[(b) * FZ + (a)] += (v);                                                              \
+    } while (0)
+    for (int k = 0; k < 2; k++) {
+        int wi = group_wi[k], ct = group_ct[k];
+        struct glauert gl;
+        glauert(u[wi - NX] / vt, x[X_U] / vt, x[X_W] / vt, x[ct], &gl);
+        double l = lam[G_GLAUERT_F + k] / v2;
+        ADD(wi, wi, l * gl.ll);
+        ADD(wi, X_U, l * gl.lmu);
+        ADD(wi, X_W, l * gl.llw);
+        ADD(X_U, X_U, l * gl.mumu);
+        ADD(X_U, X_W, l * gl.mulw);
+        ADD(X_W, X_W, l * gl.lwlw);
+        double lp = lam[G_POWER] * group_n(fl, k) * fl->kP_W;
+        ADD(ct, wi, lp * kap / vt);
+        ADD(ct, X_W, -lp / vt);
+        ADD(X_U, X_U, lp * prof * 9.3 / v2);
+    }
+#undef ADD
+}
+
+/* L1 = w_energy P, L2 = rate_weight (dC_T,f^2 + dC_T,r^2) */
+static void fl_cost(void *ctx, const double *x, const double *u, double L[2], double *grad,
+                    double *hess)
+{
+    struct flight *fl = ctx;
+    double z[FZ], Jg[FG * FZ], Hg[FZ * FZ];
+    memcpy(z, x, sizeof(double) * NX);
+    memcpy(z + NX, u, sizeof(double) * FU);
+    memset(grad, 0, sizeof(double) * 2 * FZ);
+    L[0] = L[1] = 0;
+    if (fl->w_energy > 0) {
+        L[0] = fl->w_energy * flight_power(fl, z);
+        fl_gjac(ctx, x, u, Jg);
+        for (int j = 0; j < FZ; j++)
+            grad[j] = fl->w_energy * Jg[G_POWER * FZ + j];
+    }
+    double rw = fl->rate_weight;
+    L[1] = rw * (u[F_DCTF] * u[F_DCTF] + u[F_DCTR] * u[F_DCTR]);
+    grad[FZ + NX + F_DCTF] = 2 * rw * u[F_DCTF];
+    grad[FZ + NX + F_DCTR] = 2 * rw * u[F_DCTR];
+    if (!hess)
+        return;
+    memset(hess, 0, sizeof(double) * 2 * FZ * FZ);
+    if (fl->w_energy > 0) {
+        double lam[FG] = {0, 0, fl->w_energy};
+        fl_ghess(ctx, x, u, lam, Hg);
+        memcpy(hess, Hg, sizeof Hg);
+    }
+    double *H2 = hess + FZ * FZ;
+    H2[(NX + F_DCTF) * FZ + NX + F_DCTF] = 2 * rw;
+    H2[(NX + F_DCTR) * FZ + NX + F_DCTR] = 2 * rw;
+}
+
+/* ------------------------------------------------------------------ */
+/* Set-up */
+
+static int trim_power(const struct flight *fl, const double x[NX], double wi[2], double *P,
+                      struct err *e)
+{
+    double z[FZ] = {0};
+    memcpy(z, x, sizeof(double) * NX);
+    for (int k = 0; k < 2; k++) {
+        if (rotor_inflow(&fl->rp, x[group_ct[k]], x[X_U], x[X_W], &wi[k], e))
+            return -1;
+        z[group_wi[k]] = wi[k];
+    }
+    *P = flight_power(fl, z);
+    return 0;
+}
+
+int flight_setup(struct flight *fl, const struct vehicle *v, const struct mission *mis,
+                 struct err *e)
+{
+    memset(fl, 0, sizeof *fl);
+    fl->mis = *mis;
+    struct atmos_state a;
+    if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &a, e))
+        return -1;
+    fl->c_mps = a.c_mps;
+    fl->T_K = a.T_K;
+    struct model *m = &fl->m;
+    m->mass_kg = v->mass_kg;
+    m->g_mps2 = 9.80665;
+    m->Iyy_kgm2 = v->Iyy_kgm2;
+    m->rho_kgpm3 = a.rho_kgpm3;
+    m->drag_area_m2 = v->drag_area_m2;
+    m->kT_N = a.rho_kgpm3 * M_PI * v->omega_radps * v->omega_radps * pow(v->R_m, 4);
+    m->n_front = v->n_front;
+    m->n_rear = v->n_rear;
+    m->x_front_m = v->x_front_m;
+    m->x_rear_m = v->x_rear_m;
+    m->v_smooth_mps = 1e-3;
+    fl->rp = (struct rotor_params){.R_m = v->R_m, .omega_radps = v->omega_radps,
+                                   .rho_kgpm3 = a.rho_kgpm3, .solidity = v->solidity,
+                                   .cd0 = v->cd0, .k_induced = v->k_induced,
+                                   .lift_slope_prad = v->lift_slope_prad,
+                                   .twist_rad = v->twist_rad};
+    if (rotor_params_check(&fl->rp, e))
+        return -1;
+    fl->vt_mps = v->omega_radps * v->R_m;
+    fl->kP_W = m->kT_N * fl->vt_mps;
+    fl->power_available_W = v->power_available_W;
+    fl->ct_max = v->ct_max;
+    fl->rate_weight = mis->rate_weight;
+
+    double hover[NX], cruise[NX], wi_h[2], wi_c[2];
+    if (model_trim(m, 0, mis->altitude_m, hover, e) ||
+        model_trim(m, mis->cruise_speed_mps, mis->altitude_m, cruise, e))
+        return -1;
+    if (trim_power(fl, hover, wi_h, &fl->hover_power_W, e) ||
+        trim_power(fl, cruise, wi_c, &fl->cruise_power_W, e))
+        return -1;
+    const char *what[2] = {"hover", "cruise"};
+    const double *tr[2] = {hover, cruise};
+    double pw[2] = {fl->hover_power_W, fl->cruise_power_W};
+    for (int k = 0; k < 2; k++) {
+        double ct = fmax(tr[k][X_CTF], tr[k][X_CTR]);
+        if (ct > fl->ct_max)
+            return err_set(e, "%s trim at %g m/s needs C_T = %.5g, beyond ct_max = %g of the "
+                              "vehicle",
+                           what[k], k ? mis->cruise_speed_mps : 0.0, ct, fl->ct_max);
+        if (pw[k] > fl->power_available_W)
+            return err_set(e, "%s trim at %g m/s needs %.4g kW, beyond the power available "
+                              "(%.4g kW): the mission cannot be flown",
+                           what[k], k ? mis->cruise_speed_mps : 0.0, pw[k] / 1e3,
+                           fl->power_available_W / 1e3);
+        if (fabs(tr[k][X_TH]) > mis->pitch_max_rad)
+            return err_set(e, "%s trim pitch %.3g deg is beyond pitch_max_deg", what[k],
+                           tr[k][X_TH] * 180 / M_PI);
+    }
+    int app = mis->manoeuvre == MISSION_APPROACH;
+    memcpy(fl->start, app ? cruise : hover, sizeof hover);
+    memcpy(fl->end, app ? hover : cruise, sizeof hover);
+    if (app)
+        fl->end[X_XE] = mis->x_end_m;
+    else
+        fl->start[X_XE] = mis->x_start_m;
+
+    const double inf = 2e19;
+    double um = mis->u_max_mps;
+    /* h is held by a narrow band, not fixed: fixed, its defects would
+     * make the constraints degenerate at hover (dh/dt has no gradient in the
+     * free variables there) */
+    double hb = ALTITUDE_BAND_M;
+    double lo[NX] = {-um, -um, -mis->q_max_radps, -inf, mis->altitude_m - hb,
+                     -mis->pitch_max_rad, 0, 0};
+    double hi[NX] = {um, um, mis->q_max_radps, inf, mis->altitude_m + hb, mis->pitch_max_rad,
+                     fl->ct_max, fl->ct_max};
+    memcpy(fl->x_lo, lo, sizeof lo);
+    memcpy(fl->x_hi, hi, sizeof hi);
+    double vh = fl->vt_mps * sqrt(fl->ct_max / 2);
+    double ulo[FU] = {-mis->ct_rate_max_ps, -mis->ct_rate_max_ps, 0, 0};
+    double uhi[FU] = {mis->ct_rate_max_ps, mis->ct_rate_max_ps, 4 * vh, 4 * vh};
+    memcpy(fl->u_lo, ulo, sizeof ulo);
+    memcpy(fl->u_hi, uhi, sizeof uhi);
+    /* start: the trim, fixed (approach: x_E free); end: speeds, q, h and
+     * (approach) x_E fixed, theta and C_T free but steady (u' = w' = q' = 0) */
+    memcpy(fl->x0_lo, fl->start, sizeof hover);
+    memcpy(fl->x0_hi, fl->start, sizeof hover);
+    memcpy(fl->xf_lo, lo, sizeof lo);
+    memcpy(fl->xf_hi, hi, sizeof hi);
+    static const int fixed_end[] = {X_U, X_W, X_Q, X_H};
+    for (int i = 0; i < 4; i++)
+        fl->xf_lo[fixed_end[i]] = fl->xf_hi[fixed_end[i]] = fl->end[fixed_end[i]];
+    if (app) {
+        fl->x0_lo[X_XE] = -inf;
+        fl->x0_hi[X_XE] = inf;
+        fl->xf_lo[X_XE] = fl->xf_hi[X_XE] = mis->x_end_m;
+    }
+    memset(fl->steady, 0, sizeof fl->steady);
+    fl->steady[X_U] = fl->steady[X_W] = fl->steady[X_Q] = 1;
+    fl->g_lo[G_GLAUERT_F] = fl->g_hi[G_GLAUERT_F] = 0;
+    fl->g_lo[G_GLAUERT_R] = fl->g_hi[G_GLAUERT_R] = 0;
+    fl->g_lo[G_POWER] = -inf;
+    fl->g_hi[G_POWER] = fl->power_available_W;
+    double ct_h = hover[X_CTF];
+    fl->g_scale[G_GLAUERT_F] = fl->g_scale[G_GLAUERT_R] = ct_h;
+    fl->g_scale[G_POWER] = fl->power_available_W;
+    double V = fmax(mis->cruise_speed_mps, 1);
+    double xs[NX] = {V, V, mis->q_max_radps, V * 10, fmax(fabs(mis->altitude_m), 10),
+                     mis->pitch_max_rad, ct_h, ct_h};
+    memcpy(fl->x_scale, xs, sizeof xs);
+    double us[FU] = {mis->ct_rate_max_ps, mis->ct_rate_max_ps, wi_h[0], wi_h[0]};
+    memcpy(fl->u_scale, us, sizeof us);
+    switch (mis->cost) {
+    case COST_TIME: fl->w_energy = 0; break;
+    case COST_ENERGY: fl->w_energy = 1 / fl->hover_power_W; break;
+    case COST_MIX: fl->w_energy = mis->energy_weight_pJ; break;
+    }
+    return 0;
+}
+
+/* Structural nonzeros of the model, the path constraints and the costs. */
+static unsigned char jac_pat[NX * FZ], gjac_pat[FG * FZ], hess_pat[FZ * FZ];
+
+static void set_row(unsigned char *pat, int row, const int *cols, int n)
+{
+    for (int k = 0; k < n; k++)
+        pat[row * FZ + cols[k]] = 1;
+}
+
+static void set_sym(int a, int b)
+{
+    hess_pat[a * FZ + b] = hess_pat[b * FZ + a] = 1;
+}
+
+static void build_patterns(void)
+{
+    const int WF = NX + F_WIF, WR = NX + F_WIR, DF = NX + F_DCTF, DR = NX + F_DCTR;
+    const int fu[] = {X_U, X_W, X_Q, X_TH}, fw[] = {X_U, X_W, X_Q, X_TH, X_CTF, X_CTR},
+              fq[] = {X_CTF, X_CTR}, fx[] = {X_U, X_W, X_TH}, fth[] = {X_Q}, fcf[] = {DF},
+              fcr[] = {DR};
+    memset(jac_pat, 0, sizeof jac_pat);
+    set_row(jac_pat, X_U, fu, 4);
+    set_row(jac_pat, X_W, fw, 6);
+    set_row(jac_pat, X_Q, fq, 2);
+    set_row(jac_pat, X_XE, fx, 3);
+    set_row(jac_pat, X_H, fx, 3);
+    set_row(jac_pat, X_TH, fth, 1);
+    set_row(jac_pat, X_CTF, fcf, 1);
+    set_row(jac_pat, X_CTR, fcr, 1);
+    const int gf[] = {X_U, X_W, X_CTF, WF}, gr[] = {X_U, X_W, X_CTR, WR},
+              gp[] = {X_U, X_W, X_CTF, X_CTR, WF, WR};
+    memset(gjac_pat, 0, sizeof gjac_pat);
+    set_row(gjac_pat, G_GLAUERT_F, gf, 4);
+    set_row(gjac_pat, G_GLAUERT_R, gr, 4);
+    set_row(gjac_pat, G_POWER, gp, 6);
+    memset(hess_pat, 0, sizeof hess_pat);
+    /* drag V u, V w; the q w, q u terms; gravity and kinematics in theta */
+    set_sym(X_U, X_U), set_sym(X_U, X_W), set_sym(X_W, X_W);
+    set_sym(X_Q, X_W), set_sym(X_Q, X_U);
+    set_sym(X_TH, X_TH), set_sym(X_U, X_TH), set_sym(X_W, X_TH);
+    /* Glauert in (w_in, u, w); power C_T w_in, C_T w; the input damping */
+    set_sym(WF, WF), set_sym(WF, X_U), set_sym(WF, X_W);
+    set_sym(WR, WR), set_sym(WR, X_U), set_sym(WR, X_W);
+    set_sym(X_CTF, WF), set_sym(X_CTF, X_W), set_sym(X_CTR, WR), set_sym(X_CTR, X_W);
+    set_sym(DF, DF), set_sym(DR, DR);
+}
+
+void flight_ocp(struct flight *fl, struct ocp *o)
+{
+    build_patterns();
+    const struct mission *mis = &fl->mis;
+    *o = (struct ocp){.nx = NX, .nu = FU, .ng = FG, .ctx = fl, .f = fl_f, .jac = fl_jac,
+                      .hess = fl_hess, .g = fl_g, .gjac = fl_gjac, .ghess = fl_ghess,
+                      .g_lo = fl->g_lo, .g_hi = fl->g_hi, .g_scale = fl->g_scale,
+                      .jac_pattern = jac_pat, .gjac_pattern = gjac_pat,
+                      .hess_pattern = hess_pat,
+                      .cost = fl_cost, .c_time = mis->cost == COST_ENERGY ? 0 : 1,
+                      .x_lo = fl->x_lo, .x_hi = fl->x_hi, .u_lo = fl->u_lo, .u_hi = fl->u_hi,
+                      .x0_lo = fl->x0_lo, .x0_hi = fl->x0_hi, .xf_lo = fl->xf_lo,
+                      .xf_hi = fl->xf_hi, .steady = fl->steady, .tf_lo = 0.5,
+                      .tf_hi = mis->t_max_s, .x_scale = fl->x_scale, .u_scale = fl->u_scale};
+    double V = mis->cruise_speed_mps;
+    o->tf_scale = V / (fl->m.g_mps2 * tan(mis->pitch_max_rad)) + 2 * mis->pitch_max_rad / mis->q_max_radps;
+    if (o->tf_scale > mis->t_max_s)
+        o->tf_scale = mis->t_max_s;
+    o->obj_scale = 1 / o->tf_scale;
+}
+
+void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c)
+{
+    int app = fl->mis.manoeuvre == MISSION_APPROACH;
+    double tf = o->tf_scale, V = fl->mis.cruise_speed_mps;
+    c->tf = tf;
+    for (int p = 0; p <= 2 * c->N; p++) {
+        int k = p / 2;
+        double tau = p % 2 ? 0.5 * (c->tau[k] + c->tau[k + 1]) : c->tau[k];
+        double *z = c->z + p * c->nz;
+        /* speed falls (approach) or rises (departure) linearly in time */
+        double s = app ? 1 - tau : tau;
+        for (int i = 0; i < NX; i++)
+            z[i] = (1 - tau) * fl->start[i] + tau * fl->end[i];
+        double th = (app ? 1 : -1) * 0.7 * fl->mis.pitch_max_rad * sin(M_PI * tau);
+        z[X_TH] = th + (1 - tau) * fl->start[X_TH] + tau * fl->end[X_TH];
+        z[X_Q] = (app ? 1 : -1) * 0.7 * fl->mis.pitch_max_rad * M_PI / tf * cos(M_PI * tau);
+        z[X_Q] = fmax(fmin(z[X_Q], 0.9 * fl->mis.q_max_radps), -0.9 * fl->mis.q_max_radps);
+        z[X_U] = V * s * cos(z[X_TH]);
+        z[X_W] = V * s * sin(z[X_TH]);
+        if (app)
+            z[X_XE] = fl->end[X_XE] - V * tf * (1 - tau) * (1 - tau) / 2;
+        else
+            z[X_XE] = fl->start[X_XE] + V * tf * tau * tau / 2;
+        z[NX + F_DCTF] = (fl->end[X_CTF] - fl->start[X_CTF]) / tf;
+        z[NX + F_DCTR] = (fl->end[X_CTR] - fl->start[X_CTR]) / tf;
+        struct err e;
+        for (int g = 0; g < 2; g++) {
+            double wi;
+            if (rotor_inflow(&fl->rp, z[group_ct[g]], z[X_U], z[X_W], &wi, &e))
+                wi = o->u_scale[F_WIF];
+            z[group_wi[g]] = wi;
+        }
+    }
+}

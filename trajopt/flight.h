@@ -1,0 +1,58 @@
+/* flight: the quadrotor's optimal-control problem (seed Section II.A and
+ * III.B; PHYSICS.md §2) stated for colloc.
+ *
+ * States are the model's (model.h); controls are the two thrust-coefficient
+ * rates and, as algebraic controls, the two groups' induced velocities w_in,
+ * tied to the thrust coefficients by Glauert's equation as an equality path
+ * constraint (PHYSICS.md §2.6).  The power is then explicit and the
+ * power-available path constraint and the energy cost have exact second
+ * derivatives. */
+#ifndef TRAJOPT_FLIGHT_H
+#define TRAJOPT_FLIGHT_H
+
+#include "colloc.h"
+#include "mission.h"
+#include "model.h"
+#include "rotor.h"
+#include "vehicle.h"
+
+enum { F_DCTF, F_DCTR, F_WIF, F_WIR, FU };          /* controls */
+enum { G_GLAUERT_F, G_GLAUERT_R, G_POWER, FG };     /* path constraints */
+#define FZ (NX + FU)
+
+struct flight {
+    struct model m;
+    struct rotor_params rp;
+    double vt_mps;      /* tip speed Omega R */
+    double kP_W;        /* rho pi Omega^3 R^5: power per unit C_P of one rotor */
+    double power_available_W, ct_max;
+    double w_energy;    /* weight of the energy in the cost [1/J] */
+    double rate_weight;
+    double c_mps, T_K;  /* speed of sound and temperature at the altitude */
+    struct mission mis;
+    double start[NX], end[NX];        /* the two trims */
+    double x_lo[NX], x_hi[NX], u_lo[FU], u_hi[FU];
+    double x0_lo[NX], x0_hi[NX], xf_lo[NX], xf_hi[NX];
+    double g_lo[FG], g_hi[FG], g_scale[FG];
+    double x_scale[NX], u_scale[FU];
+    int steady[NX];
+    double hover_power_W, cruise_power_W;
+};
+
+/* Sets up the problem for a vehicle and mission: atmosphere at the altitude,
+ * the trims at both ends (hover and cruise), bounds, scales and cost.  Fails
+ * with a clear message if a trim is infeasible: thrust beyond C_T,max, or
+ * power beyond the power available (the mission's cruise speed too high). */
+int flight_setup(struct flight *fl, const struct vehicle *v, const struct mission *mis,
+                 struct err *e);
+
+/* The colloc problem of fl (callbacks with ctx = fl). */
+void flight_ocp(struct flight *fl, struct ocp *o);
+
+/* An initial guess on c: a blend of the two trims over t_f. */
+void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c);
+
+/* Total shaft power [W] at a point z = (x, u) of the problem. */
+double flight_power(const struct flight *fl, const double *z);
+
+#endif

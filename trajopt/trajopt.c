@@ -1,0 +1,319 @@
+/* trajopt: the minimum-time (or minimum-energy) approach or departure of the
+ * quadrotor by Hermite-Simpson collocation on Ipopt, written as waypoints/1
+ * (or states/1 with --states). */
+#include "atmos.h"
+#include "colloc.h"
+#include "err.h"
+#include "flight.h"
+#include "mission.h"
+#include "num.h"
+#include "opt.h"
+#include "rec.h"
+#include "vehicle.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF };
+
+static const struct opt_spec specs[] = {
+    {"dt", OPT_DT, "S", "waypoint spacing in seconds (default: the mission's dt_s, 0.5)"},
+    {"at", OPT_AT, "T1,T2,...", "waypoints at these times instead [s]"},
+    {"nodes", OPT_NODES, NULL, "waypoints at the collocation nodes instead"},
+    {"states", OPT_STATES, NULL, "write the state history (states/1) instead of waypoints"},
+    {"intervals", 'N', "N", "collocation intervals (default: the mission's nodes, 100)"},
+    {"check-tol", OPT_TOL, "X", "largest forward-integration error allowed, in state scales (default 5e-3)"},
+    {"refine", OPT_MAXREF, "K", "mesh doublings allowed when the check fails (default 2)"},
+    {0, 0, 0, 0},
+};
+
+static const struct opt_prog prog = {
+    "trajopt", "[options] VEHICLE MISSION",
+    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1,
+};
+
+#define MAX_AT 10000
+
+struct options {
+    double dt;
+    double at[MAX_AT];
+    int nat, nodes, states, N, maxref;
+    double tol;
+};
+
+static double deg(double rad) { return rad * 180 / M_PI; }
+
+/* The state, controls and consistent induced velocities at time t. */
+static void sample(const struct flight *fl, const struct ocp *o, const struct colloc *c, double t,
+                   double z[FZ])
+{
+    colloc_eval(o, c, t, z, z + NX);
+    /* the algebraic controls from Glauert at the interpolated state */
+    struct err e;
+    const int ct[2] = {X_CTF, X_CTR}, wi[2] = {NX + F_WIF, NX + F_WIR};
+    for (int g = 0; g < 2; g++) {
+        double w;
+        if (rotor_inflow(&fl->rp, fmax(z[ct[g]], 0), z[X_U], z[X_W], &w, &e) == 0)
+            z[wi[g]] = w;
+    }
+}
+
+static int write_states(struct rec_writer *w, const struct flight *fl, const struct ocp *o,
+                        const struct colloc *c, const double *ts, const int *node, int n,
+                        struct err *e)
+{
+    static const char *names[] = {"t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m",
+                                  "pitch_deg", "V_mps", "ct_front", "ct_rear",
+                                  "ct_rate_front_ps", "ct_rate_rear_ps", "w_in_front_mps",
+                                  "w_in_rear_mps", "power_W"};
+    int col[16];
+    for (int k = 0; k < 16; k++)
+        if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0)
+            return -1;
+    if (rec_w_begin(w, e))
+        return -1;
+    for (int i = 0; i < n; i++) {
+        double z[FZ];
+        sample(fl, o, c, ts[i], z);
+        double v[16] = {ts[i], 0, z[X_U], z[X_W], deg(z[X_Q]), z[X_XE], z[X_H], deg(z[X_TH]),
+                        hypot(z[X_U], z[X_W]), z[X_CTF], z[X_CTR], z[NX + F_DCTF],
+                        z[NX + F_DCTR], z[NX + F_WIF], z[NX + F_WIR], flight_power(fl, z)};
+        for (int k = 0; k < 16; k++)
+            if (k == 1)
+                rec_w_int(w, col[k], node[i]);
+            else
+                rec_w_num(w, col[k], v[k]);
+        if (rec_w_row(w, e))
+            return -1;
+    }
+    return 0;
+}
+
+static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const struct flight *fl,
+                           const struct ocp *o, const struct colloc *c, const double *ts, int n,
+                           double dT, struct err *e)
+{
+    static const char *names[] = {"wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg",
+                                  "gamma_deg", "V_mps", "alpha_disk_deg", "rho_kgpm3", "c_mps",
+                                  "rotor", "blades", "R_m", "hub_x_m", "hub_y_m", "hub_z_m",
+                                  "spin", "omega_radps", "ct", "w_in_mps", "collective_deg",
+                                  "power_W"};
+    enum { NC = sizeof names / sizeof *names };
+    int col[NC];
+    for (int k = 0; k < NC; k++)
+        if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0)
+            return -1;
+    if (rec_w_begin(w, e))
+        return -1;
+    for (int i = 0; i < n; i++) {
+        double z[FZ], f[NX];
+        sample(fl, o, c, ts[i], z);
+        model_f(&fl->m, z, z + NX, f);
+        struct atmos_state a;
+        if (atmos_isa(z[X_H], dT, &a, e))
+            return -1;
+        double V = hypot(z[X_U], z[X_W]);
+        double gamma = V > 1e-6 ? atan2(f[X_H], f[X_XE]) : 0;
+        double th = z[X_TH];
+        struct rotor_params rp = fl->rp;
+        rp.rho_kgpm3 = a.rho_kgpm3;
+        for (int r = 0; r < v->nrotors; r++) {
+            const struct vehicle_rotor *ro = &v->rotor[r];
+            double ct = ro->front ? z[X_CTF] : z[X_CTR];
+            double wi = ro->front ? z[NX + F_WIF] : z[NX + F_WIR];
+            double cp = rotor_power_coefficient(&rp, ct, z[X_U], z[X_W], wi);
+            double num[NC] = {0};
+            num[1] = ts[i];
+            num[2] = z[X_XE];
+            num[3] = 0;
+            num[4] = z[X_H];
+            num[5] = 0;
+            num[6] = deg(th);
+            num[7] = deg(gamma);
+            num[8] = V;
+            num[9] = deg(th - gamma);
+            num[10] = a.rho_kgpm3;
+            num[11] = a.c_mps;
+            num[14] = v->R_m;
+            num[15] = ro->hub_x_m;
+            num[16] = ro->hub_y_m;
+            num[17] = ro->hub_z_m;
+            num[19] = v->omega_radps;
+            num[20] = ct;
+            num[21] = wi;
+            num[22] = deg(rotor_collective_rad(&rp, ct, z[X_U], z[X_W], wi));
+            num[23] = rotor_power_W(&rp, cp);
+            for (int k = 0; k < NC; k++) {
+                switch (k) {
+                case 0: rec_w_int(w, col[k], i); break;
+                case 12: rec_w_str(w, col[k], ro->name); break;
+                case 13: rec_w_int(w, col[k], v->blades); break;
+                case 18: rec_w_int(w, col[k], ro->spin); break;
+                default: rec_w_num(w, col[k], num[k]);
+                }
+            }
+            if (rec_w_row(w, e))
+                return -1;
+        }
+    }
+    return 0;
+}
+
+/* Solves on N intervals, doubling the mesh while the forward check fails. */
+static int solve(struct flight *fl, struct ocp *o, struct colloc *c, const struct options *op,
+                 int verbose, struct err *e)
+{
+    flight_ocp(fl, o);
+    int N = op->N > 0 ? op->N : fl->mis.nodes;
+    if (colloc_init(c, o, N, NULL, e))
+        return -1;
+    flight_guess(fl, o, c);
+    struct colloc_options co = {.verbose = verbose > 0, .prog = "trajopt",
+                                .print_level = verbose > 1 ? 5 : 0};
+    for (int ref = 0;; ref++) {
+        if (colloc_solve(o, c, &co, e))
+            return -1;
+        double errs[NX];
+        double worst = colloc_simulate(o, c, errs, e);
+        if (worst < 0)
+            return -1;
+        if (verbose >= 0)
+            fprintf(stderr,
+                    "trajopt: Ipopt: %s after %d iterations (%.3g s): N = %d, t_f = %.6g s, "
+                    "objective %.9g, defect %.2g, forward check %.2g\n",
+                    c->status == 0 ? "solved" : "acceptable", c->iterations, c->cpu_s, c->N,
+                    c->tf, c->objective, c->constr_viol, worst);
+        if (worst <= op->tol)
+            return 0;
+        if (ref >= op->maxref) {
+            static const char *nm[NX] = {"u", "w", "q", "x", "h", "theta", "C_T,front",
+                                         "C_T,rear"};
+            int iw = 0;
+            for (int i = 1; i < NX; i++)
+                if (errs[i] > errs[iw])
+                    iw = i;
+            return err_set(e, "the forward integration of the controls departs from the "
+                              "collocated states by %.3g state scales (in %s) with N = %d, "
+                              "above --check-tol %g: give more intervals",
+                           worst, nm[iw], c->N, op->tol);
+        }
+        struct colloc fine;
+        if (colloc_init(&fine, o, 2 * c->N, NULL, e))
+            return -1;
+        colloc_resample(o, c, &fine);
+        colloc_free(c);
+        *c = fine;
+        if (verbose >= 0)
+            fprintf(stderr, "trajopt: refining the mesh to N = %d\n", c->N);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    struct opt_state st;
+    static struct options op;
+    op.dt = -1;
+    op.tol = 5e-3;
+    op.maxref = 2;
+    opt_init(&st, &prog, argc, argv);
+    const char *arg;
+    int c;
+    while ((c = opt_next(&st, &arg)) != -1) {
+        switch (c) {
+        case OPT_DT: op.dt = opt_double(&st, "--dt", arg, 1e-4, 1e4); break;
+        case OPT_AT: {
+            char *copy = strdup(arg), *save = NULL;
+            for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                if (op.nat == MAX_AT)
+                    opt_usage_error(&st, "--at: at most %d times", MAX_AT);
+                if (num_parse_double(tok, strlen(tok), &op.at[op.nat]) != NUM_OK ||
+                    !isfinite(op.at[op.nat]))
+                    opt_usage_error(&st, "--at: '%s' is not a time in seconds", tok);
+                op.nat++;
+            }
+            free(copy);
+            if (!op.nat)
+                opt_usage_error(&st, "--at: no times");
+            break;
+        }
+        case OPT_NODES: op.nodes = 1; break;
+        case OPT_STATES: op.states = 1; break;
+        case 'N': op.N = (int)opt_int(&st, "--intervals", arg, 2, 20000); break;
+        case OPT_TOL: op.tol = opt_double(&st, "--check-tol", arg, 1e-12, 1); break;
+        case OPT_MAXREF: op.maxref = (int)opt_int(&st, "--refine", arg, 0, 6); break;
+        }
+    }
+    if (argc - optind != 2)
+        opt_usage_error(&st, "need a vehicle file and a mission file");
+    if ((op.dt > 0) + (op.nat > 0) + op.nodes > 1)
+        opt_usage_error(&st, "--dt, --at and --nodes exclude each other");
+    struct err e;
+    struct vehicle v;
+    struct mission mis;
+    if (vehicle_load(argv[optind], &v, &e) || mission_load(argv[optind + 1], &mis, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    static struct flight fl;
+    if (flight_setup(&fl, &v, &mis, &e))
+        err_die(EXIT_DATA, "%s: %s", argv[optind + 1], e.msg);
+    struct ocp o;
+    struct colloc col;
+    if (solve(&fl, &o, &col, &op, st.verbosity, &e))
+        err_die(EXIT_DATA, "%s: %s", argv[optind + 1], e.msg);
+
+    /* sample times */
+    int n = 0;
+    double *ts;
+    int *node;
+    if (op.nat) {
+        for (int i = 0; i < op.nat; i++)
+            if (op.at[i] < 0 || op.at[i] > col.tf * (1 + 1e-12))
+                err_die(EXIT_DATA, "--at: %g s is outside the manoeuvre [0, %.6g s]", op.at[i],
+                        col.tf);
+        ts = err_xrealloc(NULL, sizeof(double) * op.nat);
+        memcpy(ts, op.at, sizeof(double) * op.nat);
+        n = op.nat;
+        node = NULL;
+    } else if (op.nodes) {
+        n = col.N + 1;
+        ts = err_xrealloc(NULL, sizeof(double) * n);
+        for (int k = 0; k < n; k++)
+            ts[k] = col.tau[k] * col.tf;
+        node = NULL;
+    } else {
+        double dt = op.dt > 0 ? op.dt : mis.dt_s;
+        long m = (long)floor(col.tf / dt * (1 + 1e-12)) + 2;
+        if (m > 10000000)
+            err_die(EXIT_DATA, "--dt %g s gives more than 1e7 waypoints", dt);
+        ts = err_xrealloc(NULL, sizeof(double) * m);
+        for (long k = 0; k * dt < col.tf - 1e-9 * dt; k++)
+            ts[n++] = k * dt;
+        ts[n++] = col.tf; /* the end of the manoeuvre is always a waypoint */
+        node = NULL;
+    }
+    node = err_xrealloc(NULL, sizeof(int) * n);
+    for (int i = 0; i < n; i++) {
+        node[i] = -1;
+        if (op.nodes)
+            node[i] = i;
+        else
+            for (int k = 0; k <= col.N; k++)
+                if (fabs(ts[i] - col.tau[k] * col.tf) < 1e-9)
+                    node[i] = k;
+    }
+    struct rec_writer *w =
+        rec_writer_new(stdout, "standard output", op.states ? "states/1" : "waypoints/1",
+                       st.header_mode);
+    rec_w_history(w, NULL, st.command);
+    int rc = op.states ? write_states(w, &fl, &o, &col, ts, node, n, &e)
+                       : write_waypoints(w, &v, &fl, &o, &col, ts, n, mis.temperature_offset_K, &e);
+    if (rc || rec_w_end(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    free(ts);
+    free(node);
+    colloc_free(&col);
+    opt_finish();
+    opt_free(&st);
+    return 0;
+}
