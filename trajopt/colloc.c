@@ -54,32 +54,6 @@ static int defect_nz(const struct ocp *o, int part, int b, int i, int j)
     return jnz(o, i, j) || (b != 1 && j == i);
 }
 
-void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess)
-{
-    int nx = o->nx, nz = nx + o->nu, P = npoints(N), ns = nsteady(o);
-    *n = P * nz + 1;
-    *m = 2 * N * nx + P * o->ng + ns;
-    int per_interval = 0, per_point = 0, steady = 0, hess = 0;
-    for (int part = 0; part < 2; part++)
-        for (int i = 0; i < nx; i++) {
-            for (int b = 0; b < 3; b++)
-                for (int j = 0; j < nz; j++)
-                    per_interval += defect_nz(o, part, b, i, j);
-            per_interval++; /* t_f */
-        }
-    for (int r = 0; r < o->ng; r++)
-        for (int j = 0; j < nz; j++)
-            per_point += gnz(o, r, j);
-    for (int i = 0; o->steady && i < nx; i++)
-        for (int j = 0; o->steady[i] && j < nz; j++)
-            steady += jnz(o, i, j);
-    for (int j = 0; j < nz; j++)
-        for (int l = 0; l <= j; l++)
-            hess += hnz(o, j, l);
-    *nnz_jac = N * per_interval + P * per_point + steady;
-    *nnz_hess = P * hess + P * nz + 1;
-}
-
 int colloc_init(struct colloc *c, const struct ocp *o, int N, const double *tau, struct err *e)
 {
     memset(c, 0, sizeof *c);
@@ -113,46 +87,114 @@ void colloc_free(struct colloc *c)
     c->tau = c->z = NULL;
 }
 
-/* Simpson weight of point p: the quadrature of int_0^1 L dtau. */
-static double simpson_weight(const struct colloc *c, int p)
-{
-    if (p % 2)
-        return 4 * (c->tau[p / 2 + 1] - c->tau[p / 2]) / 6;
-    int k = p / 2;
-    double w = 0;
-    if (k > 0)
-        w += (c->tau[k] - c->tau[k - 1]) / 6;
-    if (k < c->N)
-        w += (c->tau[k + 1] - c->tau[k]) / 6;
-    return w;
-}
-
 /* ------------------------------------------------------------------ */
-/* The NLP: callbacks for Ipopt */
+/* The NLP
+ *
+ * Ipopt sees t_f once per node 0..N-1 (T_k, used by interval k), tied by
+ * T_k+1 = T_k: every constraint then touches one interval, and the KKT
+ * matrix is banded; one t_f shared by all defects is a dense column whose
+ * fill made MUMPS superlinear in N.  Variables, interval by interval:
+ *   [x_k u_k T_k | x_k+.5 u_k+.5] ... [x_N u_N];
+ * rows: the 2 nx defects of each interval, the N - 1 ties, the path
+ * constraints at every point, the steady rows.
+ * The cost splits over the intervals, each with its own T_k:
+ *   J = c_time T_0 + sum_k sum_{p in k} w_kp (T_k L1_p + T_k^2 L2_p),
+ * w_kp the interval's Simpson weights (dtau/6, 4 dtau/6, dtau/6). */
+
+/* Offsets in the NLP vector: of point p's (x, u), of T_k. */
+static int off_point(int nz, int p)
+{
+    return p / 2 * (2 * nz + 1) + (p % 2 ? nz + 1 : 0);
+}
+static int off_T(int nz, int k) { return k * (2 * nz + 1) + nz; }
+
+static double point_weight(int b, double dt) { return (b == 1 ? 4 : 1) * dt / 6; }
+
+void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess)
+{
+    int nx = o->nx, nz = nx + o->nu, P = npoints(N), ns = nsteady(o);
+    *n = N * (2 * nz + 1) + nz;
+    *m = 2 * N * nx + (N - 1) + P * o->ng + ns;
+    int per_interval = 0, per_point = 0, steady = 0, hess = 0;
+    for (int part = 0; part < 2; part++)
+        for (int i = 0; i < nx; i++) {
+            for (int b = 0; b < 3; b++)
+                for (int j = 0; j < nz; j++)
+                    per_interval += defect_nz(o, part, b, i, j);
+            per_interval++; /* T_k */
+        }
+    for (int r = 0; r < o->ng; r++)
+        for (int j = 0; j < nz; j++)
+            per_point += gnz(o, r, j);
+    for (int i = 0; o->steady && i < nx; i++)
+        for (int j = 0; o->steady[i] && j < nz; j++)
+            steady += jnz(o, i, j);
+    for (int j = 0; j < nz; j++)
+        for (int l = 0; l <= j; l++)
+            hess += hnz(o, j, l);
+    *nnz_jac = N * per_interval + 2 * (N - 1) + P * per_point + steady;
+    /* point blocks; per interval T_k with its three points, and T_k^2 */
+    *nnz_hess = P * hess + N * (3 * nz + 1);
+}
 
 struct nlp {
     const struct ocp *o;
     struct colloc *c;
     int nx, nu, nz, P, n, m;
-    double *F, *J;      /* per point: f (nx), Jacobian (nx * nz) */
-    double *G, *GJ;     /* per point: g (ng), its Jacobian (ng * nz) */
+    double *F, *J;        /* per point: f (nx), Jacobian (nx * nz) */
+    double *G, *GJ;       /* per point: g (ng), its Jacobian (ng * nz) */
     double *cost, *cgrad; /* per point: L1, L2; gradients (2 nz) */
     int have_f, have_j;
     const double *xcur;
     const struct colloc_options *opt;
     int iterations;
-    double *tfrow; /* scratch: the Hessian's t_f row */
+    double *omega;        /* scratch: per point, the weights of the f Hessians */
 };
 
-static void eval_points(struct nlp *s, const double *z, int jac)
+static void nlp_alloc(struct nlp *s)
 {
     const struct ocp *o = s->o;
-    if (s->xcur != z)
+    int P = s->P, nx = s->nx, nz = s->nz;
+    s->F = xcalloc((size_t)P * nx, sizeof(double));
+    s->J = xcalloc((size_t)P * nx * nz, sizeof(double));
+    s->G = xcalloc((size_t)P * o->ng + 1, sizeof(double));
+    s->GJ = xcalloc((size_t)P * o->ng * nz + 1, sizeof(double));
+    s->cost = xcalloc((size_t)2 * P, sizeof(double));
+    s->cgrad = xcalloc((size_t)2 * P * nz, sizeof(double));
+    s->omega = xcalloc((size_t)P * nx, sizeof(double));
+}
+
+static void nlp_free(struct nlp *s)
+{
+    free(s->F), free(s->J), free(s->G), free(s->GJ), free(s->cost), free(s->cgrad);
+    free(s->omega);
+}
+
+/* The NLP vector from c, and back. */
+static void pack(const struct nlp *s, const struct colloc *c, double *z)
+{
+    for (int p = 0; p < s->P; p++)
+        memcpy(z + off_point(s->nz, p), c->z + p * s->nz, sizeof(double) * s->nz);
+    for (int k = 0; k < c->N; k++)
+        z[off_T(s->nz, k)] = c->tf;
+}
+
+static void unpack(const struct nlp *s, const double *z, struct colloc *c)
+{
+    for (int p = 0; p < s->P; p++)
+        memcpy(c->z + p * s->nz, z + off_point(s->nz, p), sizeof(double) * s->nz);
+    c->tf = z[off_T(s->nz, 0)];
+}
+
+static void eval_points(struct nlp *s, const double *z, int new_x, int jac)
+{
+    const struct ocp *o = s->o;
+    if (new_x || s->xcur != z)
         s->have_f = s->have_j = 0;
     s->xcur = z;
     if (!s->have_f) {
         for (int p = 0; p < s->P; p++) {
-            const double *x = z + p * s->nz, *u = x + s->nx;
+            const double *x = z + off_point(s->nz, p), *u = x + s->nx;
             o->f(o->ctx, x, u, s->F + p * s->nx);
             if (o->ng)
                 o->g(o->ctx, x, u, s->G + p * o->ng);
@@ -165,7 +207,7 @@ static void eval_points(struct nlp *s, const double *z, int jac)
     }
     if (jac && !s->have_j) {
         for (int p = 0; p < s->P; p++) {
-            const double *x = z + p * s->nz, *u = x + s->nx;
+            const double *x = z + off_point(s->nz, p), *u = x + s->nx;
             o->jac(o->ctx, x, u, s->J + p * s->nx * s->nz);
             if (o->ng)
                 o->gjac(o->ctx, x, u, s->GJ + p * o->ng * s->nz);
@@ -182,35 +224,40 @@ static Bool cb_f(Index n, Number *z, Bool new_x, Number *obj, UserDataPtr user)
 {
     (void)n;
     struct nlp *s = user;
-    if (new_x)
-        s->xcur = NULL;
-    eval_points(s, z, 0);
-    double tf = z[s->P * s->nz], i1 = 0, i2 = 0;
-    for (int p = 0; s->o->cost && p < s->P; p++) {
-        double w = simpson_weight(s->c, p);
-        i1 += w * s->cost[2 * p];
-        i2 += w * s->cost[2 * p + 1];
+    eval_points(s, z, new_x, 0);
+    double J = s->o->c_time * z[off_T(s->nz, 0)];
+    for (int k = 0; s->o->cost && k < s->c->N; k++) {
+        double T = z[off_T(s->nz, k)], dt = s->c->tau[k + 1] - s->c->tau[k];
+        for (int b = 0; b < 3; b++) {
+            double w = point_weight(b, dt);
+            const double *L = s->cost + 2 * (2 * k + b);
+            J += w * (T * L[0] + T * T * L[1]);
+        }
     }
-    *obj = s->o->c_time * tf + tf * i1 + tf * tf * i2;
+    *obj = J;
     return TRUE;
 }
 
 static Bool cb_grad_f(Index n, Number *z, Bool new_x, Number *grad, UserDataPtr user)
 {
     struct nlp *s = user;
-    if (new_x)
-        s->xcur = NULL;
-    eval_points(s, z, 1);
+    int nz = s->nz;
+    eval_points(s, z, new_x, 1);
     memset(grad, 0, sizeof(double) * n);
-    double tf = z[s->P * s->nz], dtf = s->o->c_time;
-    for (int p = 0; s->o->cost && p < s->P; p++) {
-        double w = simpson_weight(s->c, p);
-        const double *g1 = s->cgrad + 2 * p * s->nz, *g2 = g1 + s->nz;
-        for (int j = 0; j < s->nz; j++)
-            grad[p * s->nz + j] = w * (tf * g1[j] + tf * tf * g2[j]);
-        dtf += w * (s->cost[2 * p] + 2 * tf * s->cost[2 * p + 1]);
+    grad[off_T(nz, 0)] = s->o->c_time;
+    for (int k = 0; s->o->cost && k < s->c->N; k++) {
+        int it = off_T(nz, k);
+        double T = z[it], dt = s->c->tau[k + 1] - s->c->tau[k];
+        for (int b = 0; b < 3; b++) {
+            int p = 2 * k + b;
+            double w = point_weight(b, dt);
+            const double *L = s->cost + 2 * p, *g1 = s->cgrad + 2 * p * nz, *g2 = g1 + nz;
+            double *gp = grad + off_point(nz, p);
+            for (int j = 0; j < nz; j++)
+                gp[j] += w * (T * g1[j] + T * T * g2[j]);
+            grad[it] += w * (L[0] + 2 * T * L[1]);
+        }
     }
-    grad[s->P * s->nz] = dtf;
     return TRUE;
 }
 
@@ -220,20 +267,20 @@ static Bool cb_g(Index n, Number *z, Bool new_x, Index m, Number *g, UserDataPtr
     (void)m;
     struct nlp *s = user;
     const struct ocp *o = s->o;
-    if (new_x)
-        s->xcur = NULL;
-    eval_points(s, z, 0);
+    eval_points(s, z, new_x, 0);
     int nx = s->nx, nz = s->nz, row = 0;
-    double tf = z[s->P * nz];
     for (int k = 0; k < s->c->N; k++) {
-        double h = tf * (s->c->tau[k + 1] - s->c->tau[k]);
-        const double *xa = z + 2 * k * nz, *xm = xa + nz, *xb = xm + nz;
+        double h = z[off_T(nz, k)] * (s->c->tau[k + 1] - s->c->tau[k]);
+        const double *xa = z + off_point(nz, 2 * k), *xm = z + off_point(nz, 2 * k + 1),
+                     *xb = z + off_point(nz, 2 * k + 2);
         const double *fa = s->F + 2 * k * nx, *fm = fa + nx, *fb = fm + nx;
         for (int i = 0; i < nx; i++)
             g[row++] = xm[i] - 0.5 * (xa[i] + xb[i]) - h / 8 * (fa[i] - fb[i]);
         for (int i = 0; i < nx; i++)
             g[row++] = xb[i] - xa[i] - h / 6 * (fa[i] + 4 * fm[i] + fb[i]);
     }
+    for (int k = 0; k + 1 < s->c->N; k++)
+        g[row++] = z[off_T(nz, k + 1)] - z[off_T(nz, k)];
     for (int p = 0; p < s->P; p++)
         for (int r = 0; r < o->ng; r++)
             g[row++] = s->G[p * o->ng + r];
@@ -243,6 +290,24 @@ static Bool cb_g(Index n, Number *z, Bool new_x, Index m, Number *g, UserDataPtr
     return TRUE;
 }
 
+/* One Jacobian entry: its place on the structure pass, its value after. */
+struct jw {
+    Index *iRow, *jCol;
+    Number *val;
+    int e;
+};
+
+static void put(struct jw *w, int row, int col, double v)
+{
+    if (w->iRow) {
+        w->iRow[w->e] = row;
+        w->jCol[w->e] = col;
+    } else {
+        w->val[w->e] = v;
+    }
+    w->e++;
+}
+
 static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *iRow,
                    Index *jCol, Number *val, UserDataPtr user)
 {
@@ -250,86 +315,61 @@ static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *i
     (void)m;
     struct nlp *s = user;
     const struct ocp *o = s->o;
-    int nx = s->nx, nz = s->nz, tfcol = s->P * nz, e = 0, row = 0;
-    if (!iRow) {
-        if (new_x)
-            s->xcur = NULL;
-        eval_points(s, z, 1);
-    }
-    double tf = iRow ? 0 : z[tfcol];
+    int nx = s->nx, nz = s->nz, row = 0;
+    struct jw w = {iRow, jCol, val, 0};
+    if (!iRow)
+        eval_points(s, z, new_x, 1);
     for (int k = 0; k < s->c->N; k++) {
-        double dt = s->c->tau[k + 1] - s->c->tau[k], h = tf * dt;
-        int pa = 2 * k, pm = pa + 1, pb = pa + 2;
-        const double *Ja = s->J + pa * nx * nz, *Jm = s->J + pm * nx * nz,
-                     *Jb = s->J + pb * nx * nz;
-        const double *fa = s->F + pa * nx, *fm = fa + nx, *fb = fm + nx;
+        int it = off_T(nz, k);
+        double dt = s->c->tau[k + 1] - s->c->tau[k], h = iRow ? 0 : z[it] * dt;
+        const double *fa = s->F + 2 * k * nx, *fm = fa + nx, *fb = fm + nx;
         for (int part = 0; part < 2; part++)
             for (int i = 0; i < nx; i++, row++) {
                 for (int b = 0; b < 3; b++) {
-                    int p = pa + b;
-                    const double *Jp = b == 0 ? Ja : b == 1 ? Jm : Jb;
+                    int p = 2 * k + b, op = off_point(nz, p);
+                    const double *Jp = s->J + p * nx * nz;
                     for (int j = 0; j < nz; j++) {
                         if (!defect_nz(o, part, b, i, j))
                             continue;
-                        if (iRow) {
-                            iRow[e] = row;
-                            jCol[e++] = p * nz + j;
-                            continue;
-                        }
-                        double d = (j == i), v;
+                        double d = (j == i), Jv = iRow ? 0 : Jp[i * nz + j], v;
                         if (part == 0) /* Hermite */
-                            v = b == 0 ? -0.5 * d - h / 8 * Jp[i * nz + j]
-                              : b == 1 ? d
-                                       : -0.5 * d + h / 8 * Jp[i * nz + j];
+                            v = b == 0 ? -0.5 * d - h / 8 * Jv : b == 1 ? d : -0.5 * d + h / 8 * Jv;
                         else /* Simpson */
-                            v = b == 0 ? -d - h / 6 * Jp[i * nz + j]
-                              : b == 1 ? -4 * h / 6 * Jp[i * nz + j]
-                                       : d - h / 6 * Jp[i * nz + j];
-                        val[e++] = v;
+                            v = b == 0 ? -d - h / 6 * Jv : b == 1 ? -4 * h / 6 * Jv : d - h / 6 * Jv;
+                        put(&w, row, op + j, v);
                     }
                 }
-                if (iRow) {
-                    iRow[e] = row;
-                    jCol[e] = tfcol;
-                } else if (part == 0) {
-                    val[e] = -dt / 8 * (fa[i] - fb[i]);
-                } else {
-                    val[e] = -dt / 6 * (fa[i] + 4 * fm[i] + fb[i]);
-                }
-                e++;
+                double vT = part == 0 ? -dt / 8 * (fa[i] - fb[i])
+                                      : -dt / 6 * (fa[i] + 4 * fm[i] + fb[i]);
+                put(&w, row, it, iRow ? 0 : vT);
             }
+    }
+    for (int k = 0; k + 1 < s->c->N; k++, row++) {
+        put(&w, row, off_T(nz, k), -1);
+        put(&w, row, off_T(nz, k + 1), 1);
     }
     for (int p = 0; p < s->P; p++)
         for (int r = 0; r < o->ng; r++, row++)
-            for (int j = 0; j < nz; j++) {
-                if (!gnz(o, r, j))
-                    continue;
-                e++;
-                if (iRow) {
-                    iRow[e - 1] = row;
-                    jCol[e - 1] = p * nz + j;
-                } else {
-                    val[e - 1] = s->GJ[(p * o->ng + r) * nz + j];
-                }
-            }
+            for (int j = 0; j < nz; j++)
+                if (gnz(o, r, j))
+                    put(&w, row, off_point(nz, p) + j,
+                        iRow ? 0 : s->GJ[(p * o->ng + r) * nz + j]);
     for (int i = 0; o->steady && i < nx; i++) {
         if (!o->steady[i])
             continue;
         int p = s->P - 1;
-        for (int j = 0; j < nz; j++) {
-            if (!jnz(o, i, j))
-                continue;
-            if (iRow) {
-                iRow[e] = row;
-                jCol[e] = p * nz + j;
-            } else {
-                val[e] = s->J[(p * nx + i) * nz + j];
-            }
-            e++;
-        }
+        for (int j = 0; j < nz; j++)
+            if (jnz(o, i, j))
+                put(&w, row, off_point(nz, p) + j, iRow ? 0 : s->J[(p * nx + i) * nz + j]);
         row++;
     }
-    return e == nele;
+    return w.e == nele;
+}
+
+/* Lower triangle: the larger index is the row. */
+static void put_sym(struct jw *w, int a, int b, double v)
+{
+    put(w, a > b ? a : b, a > b ? b : a, v);
 }
 
 static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Number *lam,
@@ -341,84 +381,96 @@ static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Numbe
     (void)new_lambda;
     struct nlp *s = user;
     const struct ocp *o = s->o;
-    int nx = s->nx, nz = s->nz, P = s->P, tfcol = P * nz, e = 0;
-    if (iRow) {
-        for (int p = 0; p < P; p++)
-            for (int j = 0; j < nz; j++)
-                for (int l = 0; l <= j; l++) {
-                    if (!hnz(o, j, l))
-                        continue;
-                    iRow[e] = p * nz + j;
-                    jCol[e++] = p * nz + l;
-                }
-        for (int p = 0; p < P; p++)
-            for (int j = 0; j < nz; j++, e++) {
-                iRow[e] = tfcol;
-                jCol[e] = p * nz + j;
+    int nx = s->nx, nz = s->nz, P = s->P, N = s->c->N;
+    struct jw w = {iRow, jCol, val, 0};
+    if (!iRow)
+        eval_points(s, z, new_x, 1);
+    /* the defects' weights on the f Hessians: omega_p = sum_k T_k eta_kp */
+    const double *lg = lam + 2 * N * nx + (N - 1), *lsteady = lg + P * o->ng;
+    if (!iRow) {
+        memset(s->omega, 0, sizeof(double) * P * nx);
+        for (int k = 0; k < N; k++) {
+            double dt = s->c->tau[k + 1] - s->c->tau[k], T = z[off_T(nz, k)];
+            const double *lh = lam + 2 * k * nx, *ls = lh + nx;
+            double *ea = s->omega + 2 * k * nx, *em = ea + nx, *eb = em + nx;
+            for (int i = 0; i < nx; i++) {
+                ea[i] += T * (-dt / 8 * lh[i] - dt / 6 * ls[i]);
+                em[i] += T * (-4 * dt / 6 * ls[i]);
+                eb[i] += T * (dt / 8 * lh[i] - dt / 6 * ls[i]);
             }
-        iRow[e] = jCol[e] = tfcol;
-        return e + 1 == nele;
-    }
-    if (new_x)
-        s->xcur = NULL;
-    eval_points(s, z, 1);
-    double tf = z[tfcol];
-    /* eta[p]: the defect multipliers' weight on f at point p, divided by t_f */
-    double *eta = xcalloc((size_t)P * nx, sizeof(double));
-    for (int k = 0; k < s->c->N; k++) {
-        double dt = s->c->tau[k + 1] - s->c->tau[k];
-        const double *lh = lam + 2 * k * nx, *ls = lh + nx;
-        double *ea = eta + 2 * k * nx, *em = ea + nx, *eb = em + nx;
-        for (int i = 0; i < nx; i++) {
-            ea[i] += -dt / 8 * lh[i] - dt / 6 * ls[i];
-            em[i] += -4 * dt / 6 * ls[i];
-            eb[i] += dt / 8 * lh[i] - dt / 6 * ls[i];
         }
-    }
-    const double *lg = lam + 2 * s->c->N * nx, *lsteady = lg + P * o->ng;
-    double tftf = 0;
-    double *tfrow = s->tfrow;
-    for (int p = 0; p < P; p++) {
-        const double *x = z + p * nz, *u = x + nx;
-        double w[COLLOC_MAX_NZ], H[COLLOC_MAX_NZ * COLLOC_MAX_NZ], Hs[COLLOC_MAX_NZ * COLLOC_MAX_NZ];
-        for (int i = 0; i < nx; i++)
-            w[i] = tf * eta[p * nx + i];
-        if (p == P - 1 && o->steady)
+        if (o->steady)
             for (int i = 0, r = 0; i < nx; i++)
                 if (o->steady[i])
-                    w[i] += lsteady[r++];
-        o->hess(o->ctx, x, u, w, H);
-        if (o->ng) {
-            o->ghess(o->ctx, x, u, lg + p * o->ng, Hs);
-            for (int j = 0; j < nz * nz; j++)
-                H[j] += Hs[j];
-        }
-        double wq = simpson_weight(s->c, p);
-        for (int j = 0; j < nz; j++) {
-            double t = 0;
-            for (int i = 0; i < nx; i++)
-                t += eta[p * nx + i] * s->J[(p * nx + i) * nz + j];
-            tfrow[p * nz + j] = t;
-        }
-        if (o->cost) {
-            double L[2], grad[2 * COLLOC_MAX_NZ], Hc[2 * COLLOC_MAX_NZ * COLLOC_MAX_NZ];
-            o->cost(o->ctx, x, u, L, grad, Hc);
-            for (int j = 0; j < nz * nz; j++)
-                H[j] += sigma * wq * (tf * Hc[j] + tf * tf * Hc[nz * nz + j]);
-            for (int j = 0; j < nz; j++)
-                tfrow[p * nz + j] += sigma * wq * (grad[j] + 2 * tf * grad[nz + j]);
-            tftf += sigma * 2 * wq * L[1];
+                    s->omega[(P - 1) * nx + i] += lsteady[r++];
+    }
+    /* point blocks */
+    for (int p = 0; p < P; p++) {
+        int op = off_point(nz, p);
+        double H[COLLOC_MAX_NZ * COLLOC_MAX_NZ] = {0};
+        if (!iRow) {
+            const double *x = z + op, *u = x + nx;
+            double Hs[COLLOC_MAX_NZ * COLLOC_MAX_NZ];
+            o->hess(o->ctx, x, u, s->omega + p * nx, H);
+            if (o->ng) {
+                o->ghess(o->ctx, x, u, lg + p * o->ng, Hs);
+                for (int j = 0; j < nz * nz; j++)
+                    H[j] += Hs[j];
+            }
+            if (o->cost) {
+                double L[2], grad[2 * COLLOC_MAX_NZ], Hc[2 * COLLOC_MAX_NZ * COLLOC_MAX_NZ];
+                o->cost(o->ctx, x, u, L, grad, Hc);
+                /* the intervals that hold p, with their T and weights */
+                for (int side = 0; side < 2; side++) {
+                    int k = p % 2 ? p / 2 : p / 2 - 1 + side;
+                    if ((p % 2 && side) || k < 0 || k >= N)
+                        continue;
+                    int b = p - 2 * k;
+                    double T = z[off_T(nz, k)];
+                    double wq = sigma * point_weight(b, s->c->tau[k + 1] - s->c->tau[k]);
+                    for (int j = 0; j < nz * nz; j++)
+                        H[j] += wq * (T * Hc[j] + T * T * Hc[nz * nz + j]);
+                }
+            }
         }
         for (int j = 0; j < nz; j++)
             for (int l = 0; l <= j; l++)
                 if (hnz(o, j, l))
-                    val[e++] = H[j * nz + l];
+                    put(&w, op + j, op + l, H[j * nz + l]);
     }
-    memcpy(val + e, tfrow, sizeof(double) * P * nz);
-    e += P * nz;
-    val[e++] = tftf;
-    free(eta);
-    return e == nele;
+    /* T_k with the points of interval k, and T_k^2 */
+    for (int k = 0; k < N; k++) {
+        int it = off_T(nz, k);
+        double dt = s->c->tau[k + 1] - s->c->tau[k], T = iRow ? 0 : z[it], tt = 0;
+        const double *lh = lam + 2 * k * nx, *ls = lh + nx;
+        for (int b = 0; b < 3; b++) {
+            int p = 2 * k + b, op = off_point(nz, p);
+            double wq = point_weight(b, dt), eta[COLLOC_MAX_NZ], grad[2 * COLLOC_MAX_NZ] = {0};
+            double L[2] = {0, 0};
+            if (!iRow) {
+                for (int i = 0; i < nx; i++)
+                    eta[i] = b == 0 ? -dt / 8 * lh[i] - dt / 6 * ls[i]
+                           : b == 1 ? -4 * dt / 6 * ls[i]
+                                    : dt / 8 * lh[i] - dt / 6 * ls[i];
+                if (o->cost) {
+                    const double *x = z + op;
+                    o->cost(o->ctx, x, x + nx, L, grad, NULL);
+                }
+                tt += sigma * 2 * wq * L[1];
+            }
+            for (int j = 0; j < nz; j++) {
+                double v = 0;
+                if (!iRow) {
+                    for (int i = 0; i < nx; i++)
+                        v += eta[i] * s->J[(p * nx + i) * nz + j];
+                    v += sigma * wq * (grad[j] + 2 * T * grad[nz + j]);
+                }
+                put_sym(&w, it, op + j, v);
+            }
+        }
+        put(&w, it, it, tt);
+    }
+    return w.e == nele;
 }
 
 static Bool cb_progress(Index mode, Index iter, Number obj, Number inf_pr, Number inf_du,
@@ -481,40 +533,46 @@ static double bound(const double *override, const double *path, int i, double in
 int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_options *opt,
                  struct err *e)
 {
+    static const struct colloc_options none = {0};
+    if (!opt)
+        opt = &none;
     struct nlp s = {.o = o, .c = c, .nx = o->nx, .nu = o->nu, .nz = o->nx + o->nu,
                     .P = npoints(c->N), .opt = opt};
     int nnz_jac, nnz_hess;
     colloc_sizes(o, c->N, &s.n, &s.m, &nnz_jac, &nnz_hess);
-    int nx = s.nx, nz = s.nz, P = s.P, n = s.n, m = s.m;
-    double *xl = err_xrealloc(NULL, sizeof(double) * n), *xu = err_xrealloc(NULL, sizeof(double) * n);
-    double *gl = err_xrealloc(NULL, sizeof(double) * m), *gu = err_xrealloc(NULL, sizeof(double) * m);
-    double *xs = err_xrealloc(NULL, sizeof(double) * n), *gs = err_xrealloc(NULL, sizeof(double) * m);
-    double *z = err_xrealloc(NULL, sizeof(double) * n);
+    int nx = s.nx, nz = s.nz, P = s.P, n = s.n, m = s.m, N = c->N;
+    double *xl = xcalloc(n, sizeof(double)), *xu = xcalloc(n, sizeof(double));
+    double *gl = xcalloc(m, sizeof(double)), *gu = xcalloc(m, sizeof(double));
+    double *xs = xcalloc(n, sizeof(double)), *gs = xcalloc(m, sizeof(double));
+    double *z = xcalloc(n, sizeof(double));
     const double inf = 2e19;
     for (int p = 0; p < P; p++) {
+        int op = off_point(nz, p);
+        const double *ol = p == 0 ? o->x0_lo : p == P - 1 ? o->xf_lo : NULL;
+        const double *oh = p == 0 ? o->x0_hi : p == P - 1 ? o->xf_hi : NULL;
         for (int i = 0; i < nx; i++) {
-            const double *ol = p == 0 ? o->x0_lo : p == P - 1 ? o->xf_lo : NULL;
-            const double *oh = p == 0 ? o->x0_hi : p == P - 1 ? o->xf_hi : NULL;
-            xl[p * nz + i] = bound(ol, o->x_lo, i, -inf);
-            xu[p * nz + i] = bound(oh, o->x_hi, i, inf);
-            xs[p * nz + i] = 1 / o->x_scale[i];
+            xl[op + i] = bound(ol, o->x_lo, i, -inf);
+            xu[op + i] = bound(oh, o->x_hi, i, inf);
+            xs[op + i] = 1 / o->x_scale[i];
         }
         for (int j = 0; j < o->nu; j++) {
-            xl[p * nz + nx + j] = o->u_lo ? o->u_lo[j] : -inf;
-            xu[p * nz + nx + j] = o->u_hi ? o->u_hi[j] : inf;
-            xs[p * nz + nx + j] = 1 / o->u_scale[j];
+            xl[op + nx + j] = o->u_lo ? o->u_lo[j] : -inf;
+            xu[op + nx + j] = o->u_hi ? o->u_hi[j] : inf;
+            xs[op + nx + j] = 1 / o->u_scale[j];
         }
     }
-    xl[n - 1] = o->tf_lo;
-    xu[n - 1] = o->tf_hi;
-    xs[n - 1] = 1 / o->tf_scale;
+    for (int k = 0; k < N; k++) {
+        xl[off_T(nz, k)] = o->tf_lo;
+        xu[off_T(nz, k)] = o->tf_hi;
+        xs[off_T(nz, k)] = 1 / o->tf_scale;
+    }
     int row = 0;
-    for (int k = 0; k < c->N; k++)
+    for (int k = 0; k < N; k++)
         for (int part = 0; part < 2; part++)
-            for (int i = 0; i < nx; i++, row++) {
-                gl[row] = gu[row] = 0;
+            for (int i = 0; i < nx; i++, row++)
                 gs[row] = 1 / o->x_scale[i];
-            }
+    for (int k = 0; k + 1 < N; k++, row++)
+        gs[row] = 1 / o->tf_scale;
     for (int p = 0; p < P; p++)
         for (int r = 0; r < o->ng; r++, row++) {
             gl[row] = o->g_lo[r];
@@ -522,23 +580,13 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
             gs[row] = 1 / o->g_scale[r];
         }
     for (int i = 0; o->steady && i < nx; i++)
-        if (o->steady[i]) {
-            gl[row] = gu[row] = 0;
+        if (o->steady[i])
             gs[row++] = o->tf_scale / o->x_scale[i];
-        }
-    memcpy(z, c->z, sizeof(double) * (n - 1));
-    z[n - 1] = c->tf;
+    pack(&s, c, z);
     /* start inside the bounds */
     for (int j = 0; j < n; j++)
         z[j] = fmin(fmax(z[j], xl[j]), xu[j]);
-
-    s.F = err_xrealloc(NULL, sizeof(double) * P * nx);
-    s.J = err_xrealloc(NULL, sizeof(double) * P * nx * nz);
-    s.G = err_xrealloc(NULL, sizeof(double) * (P * o->ng + 1));
-    s.GJ = err_xrealloc(NULL, sizeof(double) * (P * o->ng * nz + 1));
-    s.cost = xcalloc((size_t)2 * P, sizeof(double));
-    s.cgrad = xcalloc((size_t)2 * P * nz, sizeof(double));
-    s.tfrow = xcalloc((size_t)P * nz, sizeof(double));
+    nlp_alloc(&s);
 
     IpoptProblem ip = CreateIpoptProblem(n, xl, xu, m, gl, gu, nnz_jac, nnz_hess, 0, cb_f,
                                          cb_g, cb_grad_f, cb_jac, cb_hess);
@@ -550,23 +598,14 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     set_str(ip, "option_file_name", "");
     set_int(ip, "print_level", 0);
     set_str(ip, "sb", "yes");
-    set_num(ip, "tol", opt && opt->tol > 0 ? opt->tol : 1e-9);
-    set_num(ip, "constr_viol_tol", opt && opt->constr_tol > 0 ? opt->constr_tol : 1e-8);
-    set_int(ip, "max_iter", opt && opt->max_iter > 0 ? opt->max_iter : 3000);
-    set_num(ip, "max_cpu_time", opt && opt->max_cpu_s > 0 ? opt->max_cpu_s : 600);
+    set_num(ip, "tol", opt->tol > 0 ? opt->tol : 1e-9);
+    set_num(ip, "constr_viol_tol", opt->constr_tol > 0 ? opt->constr_tol : 1e-8);
+    set_int(ip, "max_iter", opt->max_iter > 0 ? opt->max_iter : 3000);
+    set_num(ip, "max_cpu_time", opt->max_cpu_s > 0 ? opt->max_cpu_s : 600);
     /* monotone: fewer iterations and a third of the time of adaptive here */
     set_str(ip, "mu_strategy", "monotone");
     set_str(ip, "nlp_scaling_method", "user-scaling");
     SetIpoptProblemScaling(ip, o->obj_scale > 0 ? o->obj_scale : 1.0, xs, gs);
-    if (opt && opt->derivative_test) {
-        set_str(ip, "derivative_test", opt->derivative_test > 1 ? "second-order" : "first-order");
-        set_int(ip, "print_level", 4);
-        set_num(ip, "derivative_test_tol", 1e-5);
-        set_int(ip, "max_iter", 0);
-    }
-    struct colloc_options none = {0};
-    if (!opt)
-        s.opt = opt = &none;
     if (opt->print_level > 0) {
         set_int(ip, "print_level", opt->print_level);
         set_str(ip, "print_timing_statistics", "yes");
@@ -587,15 +626,13 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     dup2(keep, 1);
     close(keep);
 
-    memcpy(c->z, z, sizeof(double) * (n - 1));
-    c->tf = z[n - 1];
+    unpack(&s, z, c);
     c->status = st;
     c->objective = obj;
     c->constr_viol = colloc_defect(o, c);
     c->iterations = s.iterations;
     c->cpu_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
-    if (st != Solve_Succeeded && st != Solved_To_Acceptable_Level &&
-        !(opt->derivative_test && st == Maximum_Iterations_Exceeded))
+    if (st != Solve_Succeeded && st != Solved_To_Acceptable_Level)
         rc = err_set(e, "Ipopt failed: %s (status %d)", status_text(st), (int)st);
     else if (st == Solved_To_Acceptable_Level)
         err_warn("Ipopt: %s", status_text(st));
@@ -603,36 +640,32 @@ out:
     if (ip)
         FreeIpoptProblem(ip);
     free(xl), free(xu), free(gl), free(gu), free(xs), free(gs), free(z);
-    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad), free(s.tfrow);
+    nlp_free(&s);
     return rc;
 }
 
 /* Central differences of the NLP's own functions against its analytic
- * derivatives at the point in c, with the given multipliers (or 1, -1, ...). */
+ * derivatives at the point in c, with the given multipliers (or a fixed
+ * pattern), and the T_k spread a little so that the ties are exercised. */
 double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, double sigma,
                                 const double *lambda)
 {
-    struct colloc_options none = {0};
+    static const struct colloc_options none = {0};
     struct nlp s = {.o = o, .c = (struct colloc *)c, .nx = o->nx, .nu = o->nu,
                     .nz = o->nx + o->nu, .P = npoints(c->N), .opt = &none};
     int nj, nh;
     colloc_sizes(o, c->N, &s.n, &s.m, &nj, &nh);
     int n = s.n, m = s.m;
-    s.F = err_xrealloc(NULL, sizeof(double) * s.P * s.nx);
-    s.J = err_xrealloc(NULL, sizeof(double) * s.P * s.nx * s.nz);
-    s.G = err_xrealloc(NULL, sizeof(double) * (s.P * o->ng + 1));
-    s.GJ = err_xrealloc(NULL, sizeof(double) * (s.P * o->ng * s.nz + 1));
-    s.cost = xcalloc((size_t)2 * s.P, sizeof(double));
-    s.cgrad = xcalloc((size_t)2 * s.P * s.nz, sizeof(double));
-    s.tfrow = xcalloc((size_t)s.P * s.nz, sizeof(double));
-    double *z = err_xrealloc(NULL, sizeof(double) * n), *lam = err_xrealloc(NULL, sizeof(double) * m);
-    int *ri = err_xrealloc(NULL, sizeof(int) * (nj + nh)), *ci = err_xrealloc(NULL, sizeof(int) * (nj + nh));
-    double *jv = err_xrealloc(NULL, sizeof(double) * nj), *hv = err_xrealloc(NULL, sizeof(double) * nh);
-    double *gp = err_xrealloc(NULL, sizeof(double) * m), *gm = err_xrealloc(NULL, sizeof(double) * m);
-    double *Lp = err_xrealloc(NULL, sizeof(double) * n), *Lm = err_xrealloc(NULL, sizeof(double) * n);
+    nlp_alloc(&s);
+    double *z = xcalloc(n, sizeof(double)), *lam = xcalloc(m, sizeof(double));
+    int *ri = xcalloc(nj + nh, sizeof(int)), *ci = xcalloc(nj + nh, sizeof(int));
+    double *jv = xcalloc(nj, sizeof(double)), *hv = xcalloc(nh, sizeof(double));
+    double *gp = xcalloc(m, sizeof(double)), *gm = xcalloc(m, sizeof(double));
+    double *Lp = xcalloc(n, sizeof(double)), *Lm = xcalloc(n, sizeof(double));
     double *Jd = xcalloc((size_t)m * n, sizeof(double)), *Hd = xcalloc((size_t)n * n, sizeof(double));
-    memcpy(z, c->z, sizeof(double) * (n - 1));
-    z[n - 1] = c->tf;
+    pack(&s, c, z);
+    for (int k = 0; k < c->N; k++)
+        z[off_T(s.nz, k)] *= 1 + 0.01 * k;
     for (int i = 0; i < m; i++)
         lam[i] = lambda ? lambda[i] : (i % 2 ? -1.0 : 1.0) * (1 + 0.1 * (i % 7));
     cb_jac(n, z, TRUE, m, nj, ri, ci, NULL, &s);
@@ -642,31 +675,28 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
     int *hr = ri + nj, *hc = ci + nj;
     cb_hess(n, z, TRUE, sigma, m, lam, TRUE, nh, hr, hc, NULL, &s);
     cb_hess(n, z, TRUE, sigma, m, lam, TRUE, nh, NULL, NULL, hv, &s);
+    double worst = 0;
     for (int k = 0; k < nh; k++) {
+        if (hr[k] < hc[k])
+            worst = 1; /* not the lower triangle */
         Hd[(size_t)hr[k] * n + hc[k]] += hv[k];
         if (hr[k] != hc[k])
             Hd[(size_t)hc[k] * n + hr[k]] += hv[k];
     }
-    /* gradient of the Lagrangian sigma f + lam' g, from the analytic Jacobian */
-    double worst = 0;
+    /* the Lagrangian's gradient sigma grad f + J' lam, differenced */
     for (int j = 0; j < n; j++) {
         double zj = z[j], hstep = 1e-6 * fmax(1, fabs(zj));
-        z[j] = zj + hstep;
-        cb_g(n, z, TRUE, m, gp, &s);
-        cb_grad_f(n, z, TRUE, Lp, &s);
-        cb_jac(n, z, TRUE, m, nj, NULL, NULL, jv, &s);
-        for (int i = 0; i < n; i++)
-            Lp[i] *= sigma;
-        for (int k = 0; k < nj; k++)
-            Lp[ci[k]] += lam[ri[k]] * jv[k];
-        z[j] = zj - hstep;
-        cb_g(n, z, TRUE, m, gm, &s);
-        cb_grad_f(n, z, TRUE, Lm, &s);
-        cb_jac(n, z, TRUE, m, nj, NULL, NULL, jv, &s);
-        for (int i = 0; i < n; i++)
-            Lm[i] *= sigma;
-        for (int k = 0; k < nj; k++)
-            Lm[ci[k]] += lam[ri[k]] * jv[k];
+        for (int side = 0; side < 2; side++) {
+            double *g = side ? gm : gp, *L = side ? Lm : Lp;
+            z[j] = zj + (side ? -hstep : hstep);
+            cb_g(n, z, TRUE, m, g, &s);
+            cb_grad_f(n, z, TRUE, L, &s);
+            cb_jac(n, z, TRUE, m, nj, NULL, NULL, jv, &s);
+            for (int i = 0; i < n; i++)
+                L[i] *= sigma;
+            for (int k = 0; k < nj; k++)
+                L[ci[k]] += lam[ri[k]] * jv[k];
+        }
         z[j] = zj;
         for (int i = 0; i < m; i++) {
             double fd = (gp[i] - gm[i]) / (2 * hstep), an = Jd[(size_t)i * n + j];
@@ -678,9 +708,8 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
         }
     }
     /* the objective's gradient */
-    double f0, f1, f2;
+    double f1, f2;
     cb_grad_f(n, z, TRUE, Lp, &s);
-    cb_f(n, z, TRUE, &f0, &s);
     for (int j = 0; j < n; j++) {
         double zj = z[j], hstep = 1e-6 * fmax(1, fabs(zj));
         z[j] = zj + hstep;
@@ -690,7 +719,7 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
         z[j] = zj;
         worst = fmax(worst, fabs((f1 - f2) / (2 * hstep) - Lp[j]) / fmax(1, fabs(Lp[j])));
     }
-    free(s.F), free(s.J), free(s.G), free(s.GJ), free(s.cost), free(s.cgrad), free(s.tfrow);
+    nlp_free(&s);
     free(z), free(lam), free(ri), free(ci), free(jv), free(hv), free(gp), free(gm);
     free(Lp), free(Lm), free(Jd), free(Hd);
     return worst;

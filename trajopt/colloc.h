@@ -72,7 +72,6 @@ struct colloc_options {
     double max_cpu_s;  /* default 600 if 0 */
     int verbose;       /* > 0: iterations on stderr */
     const char *prog;  /* prefix of progress lines */
-    int derivative_test; /* 1 first-order, 2 second-order (unit tests) */
     int print_level;     /* > 0: Ipopt's own log at this level, on stderr */
 };
 

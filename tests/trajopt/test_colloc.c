@@ -271,7 +271,8 @@ static void test_derivatives(void)
     double x0[2], xf[2];
     struct ocp q = double_integrator(1, -1, 1, 10, xf, x0);
     colloc_sizes(&q, 50, &n, &m, &nj, &nh);
-    CHECK(n == 101 * 3 + 1 && m == 200, "sizes: 3 (2N + 1) + 1 variables, 2 N nx defects");
+    CHECK(n == 50 * 7 + 3 && m == 200 + 49,
+          "sizes: N (2 nz + 1) + nz variables (t_f per interval), 2 N nx defects, N - 1 ties");
 }
 
 int main(void)
