@@ -32,8 +32,9 @@ t_sh() {
     [ $_s = 0 ]; _report $? "$_n" "exit $_s"
 }
 
-# t_fail NAME STATUS REGEX CMD...: CMD exits STATUS, stdout holds no records,
-# and stderr matches the extended regular expression REGEX.
+# t_fail NAME STATUS REGEX CMD...: CMD exits STATUS, stdout holds no records
+# (at most a header and its names row), and stderr matches the extended
+# regular expression REGEX.
 t_fail() {
     _n=$1; _want=$2; _re=$3; shift 3
     "$@" >"$_out" 2>"$_err"
@@ -42,6 +43,8 @@ t_fail() {
         _report 1 "$_n" "exit $_s, expected $_want"
     elif ! grep -Eq -- "$_re" "$_err"; then
         _report 1 "$_n" "stderr does not match /$_re/"
+    elif [ "$(grep -cv '^#' "$_out")" -gt 1 ]; then
+        _report 1 "$_n" "stdout holds records: $(grep -v '^#' "$_out" | sed -n 2p)"
     else
         _report 0 "$_n"
     fi

@@ -3,6 +3,7 @@
 #include "atmos.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #define ALTITUDE_BAND_M 0.01
@@ -427,3 +428,51 @@ void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c
         }
     }
 }
+
+int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
+                 int maxref, int verbose, struct err *e)
+{
+    flight_ocp(fl, o);
+    if (colloc_init(c, o, N, NULL, e))
+        return -1;
+    flight_guess(fl, o, c);
+    struct colloc_options co = {.verbose = verbose > 0, .prog = "trajopt",
+                                .print_level = verbose > 1 ? 5 : 0};
+    for (int ref = 0;; ref++) {
+        if (colloc_solve(o, c, &co, e))
+            return -1;
+        double errs[NX];
+        double worst = colloc_simulate(o, c, errs, e);
+        if (worst < 0)
+            return -1;
+        if (verbose >= 0)
+            fprintf(stderr,
+                    "trajopt: Ipopt: %s after %d iterations (%.3g s): N = %d, t_f = %.6g s, "
+                    "objective %.9g, defect %.2g, forward check %.2g\n",
+                    c->status == 0 ? "solved" : "acceptable", c->iterations, c->cpu_s, c->N,
+                    c->tf, c->objective, c->constr_viol, worst);
+        if (worst <= tol)
+            return 0;
+        if (ref >= maxref) {
+            static const char *nm[NX] = {"u", "w", "q", "x", "h", "theta", "C_T,front",
+                                         "C_T,rear"};
+            int iw = 0;
+            for (int i = 1; i < NX; i++)
+                if (errs[i] > errs[iw])
+                    iw = i;
+            return err_set(e, "the forward integration of the controls departs from the "
+                              "collocated states by %.3g state scales (in %s) with N = %d, "
+                              "above --check-tol %g: give more intervals",
+                           worst, nm[iw], c->N, tol);
+        }
+        struct colloc fine;
+        if (colloc_init(&fine, o, 2 * c->N, NULL, e))
+            return -1;
+        colloc_resample(o, c, &fine);
+        colloc_free(c);
+        *c = fine;
+        if (verbose >= 0)
+            fprintf(stderr, "trajopt: refining the mesh to N = %d\n", c->N);
+    }
+}
+

@@ -55,4 +55,12 @@ void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c
 /* Total shaft power [W] at a point z = (x, u) of the problem. */
 double flight_power(const struct flight *fl, const double *z);
 
+/* Sets up o from fl, solves on N intervals from flight_guess, checks the
+ * solution by forward integration and doubles the mesh (at most maxref
+ * times) while the largest error exceeds tol state scales.  verbose >= 0:
+ * a summary line per solve on stderr; > 0: Ipopt's iterations; > 1: its log.
+ * On success c holds the solution (colloc_free it). */
+int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
+                 int maxref, int verbose, struct err *e);
+
 #endif

@@ -24,7 +24,8 @@ t_fail "plain CSV missing a column" 1 "plain_missing_column.csv:1: missing requi
 t_fail "plain CSV without -s" 1 "no meta.schema in the stream; say which with -s" rec check $B/plain_missing_column.csv
 t_fail "missing file" 1 "rec: nosuch.ecsv: No such file or directory" rec check nosuch.ecsv
 t_fail "unknown schema" 1 "unknown schema 'nope/1'" rec check -s nope/1 $D/ground.ecsv
-t_fail "bad stream on stdin" 1 "<stdin>:21: column 5 'rx_m'" sh -c "rec cat < $B/bad_number.ecsv"
+# a filter streams: the rows before the bad one are out already, the exit status says it failed
+t_sh "bad stream on stdin: exit 1, named" "rec cat < $B/bad_number.ecsv > /dev/null 2> $T/stdin.err; test \$? = 1 && grep -q \"<stdin>:21: column 5 'rx_m'\" $T/stdin.err"
 # a bad record stops the stream: nothing after it, and no success
 t_sh "cat stops at the bad record and fails" "rec cat $B/bad_number.ecsv > $T/part.ecsv; test \$? = 1 && ! grep -q '^1,3,' $T/part.ecsv"
 
