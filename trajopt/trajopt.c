@@ -19,6 +19,7 @@
 enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF };
 
 static const struct opt_spec specs[] = {
+    {"mission", 'm', "FILE", "the mission file (mission/1); required"},
     {"dt", OPT_DT, "S", "waypoint spacing in seconds (default: the mission's dt_s, 0.5)"},
     {"at", OPT_AT, "T1,T2,...", "waypoints at these times instead [s]"},
     {"nodes", OPT_NODES, NULL, "waypoints at the collocation nodes instead"},
@@ -30,13 +31,14 @@ static const struct opt_spec specs[] = {
 };
 
 static const struct opt_prog prog = {
-    "trajopt", "[options] VEHICLE MISSION",
+    "trajopt", "[options] VEHICLE -m MISSION",
     "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1,
 };
 
 #define MAX_AT 10000
 
 struct options {
+    const char *mission;
     double dt;
     double at[MAX_AT];
     int nat, nodes, states, N, maxref;
@@ -189,6 +191,7 @@ int main(int argc, char **argv)
                 opt_usage_error(&st, "--at: no times");
             break;
         }
+        case 'm': op.mission = arg; break;
         case OPT_NODES: op.nodes = 1; break;
         case OPT_STATES: op.states = 1; break;
         case 'N': op.N = (int)opt_int(&st, "--intervals", arg, 2, 20000); break;
@@ -196,23 +199,27 @@ int main(int argc, char **argv)
         case OPT_MAXREF: op.maxref = (int)opt_int(&st, "--refine", arg, 0, 6); break;
         }
     }
-    if (argc - optind != 2)
-        opt_usage_error(&st, "need a vehicle file and a mission file");
+    if (argc - optind == 0)
+        opt_usage_error(&st, "need a vehicle file");
+    if (argc - optind > 1)
+        opt_usage_error(&st, "one vehicle file, not %d operands", argc - optind);
+    if (!op.mission)
+        opt_usage_error(&st, "need a mission file (-m FILE)");
     if ((op.dt > 0) + (op.nat > 0) + op.nodes > 1)
         opt_usage_error(&st, "--dt, --at and --nodes exclude each other");
     struct err e;
     struct vehicle v;
     struct mission mis;
-    if (vehicle_load(argv[optind], &v, &e) || mission_load(argv[optind + 1], &mis, &e))
+    if (vehicle_load(argv[optind], &v, &e) || mission_load(op.mission, &mis, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     static struct flight fl;
     if (flight_setup(&fl, &v, &mis, &e))
-        err_die(EXIT_DATA, "%s: %s", argv[optind + 1], e.msg);
+        err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
     struct ocp o;
     struct colloc col;
     if (flight_solve(&fl, &o, &col, op.N > 0 ? op.N : mis.nodes, op.tol, op.maxref,
                      st.verbosity, &e))
-        err_die(EXIT_DATA, "%s: %s", argv[optind + 1], e.msg);
+        err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
 
     /* sample times */
     int n = 0;
