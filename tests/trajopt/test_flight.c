@@ -97,6 +97,22 @@ static void check_bounds(struct run *r, const char *name)
     snprintf(what, sizeof what, "%s: bounds, Glauert and power hold at all %d points (%.2g)",
              name, 2 * r->c.N + 1, worst);
     CHECK(worst < 1e-8, what);
+    /* and the induced velocities are the branch continuous with hover, the
+     * root rotor_inflow picks (Glauert has others in the windmill range) */
+    double dev = 0;
+    struct err e;
+    for (int p = 0; p <= 2 * r->c.N; p++) {
+        const double *z = r->c.z + p * r->c.nz;
+        double wf, wr;
+        if (rotor_inflow(&r->fl.rp, fmax(z[X_CTF], 0), z[X_U], z[X_W], &wf, &e) ||
+            rotor_inflow(&r->fl.rp, fmax(z[X_CTR], 0), z[X_U], z[X_W], &wr, &e))
+            dev = INFINITY;
+        else
+            dev = fmax(dev, fmax(fabs(wf - z[NX + F_WIF]), fabs(wr - z[NX + F_WIR])));
+    }
+    snprintf(what, sizeof what, "%s: w_in on the hover branch at every point (%.2g m/s)", name,
+             dev);
+    CHECK(dev < 1e-6, what);
 }
 
 static void check_steady_end(struct run *r, const char *name)
