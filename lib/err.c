@@ -2,6 +2,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 #include <string.h>
 
 /* The program name and verbosity are set once by main and read afterwards:
@@ -76,13 +77,19 @@ void err_info(const char *fmt, ...)
     va_end(ap);
 }
 
+void err_exit(int status)
+{
+    fflush(NULL);
+    _exit(status);
+}
+
 void err_die(int status, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     vprint("", fmt, ap);
     va_end(ap);
-    exit(status);
+    err_exit(status);
 }
 
 void *err_xrealloc(void *p, size_t n)

@@ -29,6 +29,10 @@ void err_verbosity(int level);
 int err_is_verbose(void);
 void err_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void err_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* Ends the process at once after flushing stdio: error exits do not free
+ * what the program holds, and a leak checker (LSan) checks only the exits
+ * that go through exit().  err_die and usage errors end this way. */
+_Noreturn void err_exit(int status);
 _Noreturn void err_die(int status, const char *fmt, ...)
     __attribute__((format(printf, 2, 3), noreturn));
 

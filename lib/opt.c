@@ -154,7 +154,7 @@ void opt_usage_error(const struct opt_state *st, const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fprintf(stderr, "\nTry '%s --help'.\n", st->prog->name);
-    exit(EXIT_USAGE);
+    err_exit(EXIT_USAGE);
 }
 
 static const char *optname(const struct opt_state *st, int key, char *buf, size_t n)
