@@ -1,0 +1,21 @@
+# bemt: GSL (Brent roots); XFOIL runs as a separate program.
+bemt_CFLAGS = $(shell pkg-config --cflags gsl 2>/dev/null)
+bemt_LDLIBS = $(shell pkg-config --libs gsl 2>/dev/null)
+
+# XFOIL's floating-point traps off in batch mode (PHYSICS.md 3.4): a no-op
+# _gfortran_set_fpe loaded with LD_PRELOAD, next to the programs.
+BEMT_SHIM := $(BUILD)/lib/vtolnoise/xfoil_nofpe.so
+$(BEMT_SHIM): bemt/shim/nofpe.c | $(DEPSTAMP)
+	@mkdir -p $(dir $@)
+	$(CC) -shared -fPIC -O2 -o $@ $<
+
+# The case-study blade: generated from its table by bemt-genblade.
+$(BUILD)/bin/bemt-genblade: $(BUILD)/bemt/tools/genblade.o $(BUILD)/bemt/naca.o \
+		$(BUILD)/bemt/stl.o $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+data/blades/quad1.stl: data/blades/quad1.blade $(BUILD)/bin/bemt-genblade
+	$(BUILD)/bin/bemt-genblade data/blades/quad1.blade $@
+
+all: $(BEMT_SHIM)
+# all: data/blades/quad1.stl   (when bemt/tools/genblade.c exists)
