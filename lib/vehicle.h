@@ -1,10 +1,10 @@
-/* vehicle: the vehicle file (schema vehicle/1) as trajopt uses it.
+/* vehicle: the vehicle file (schema vehicle/1), read by trajopt and bemt.
  *
  * The longitudinal model flies the rotors in two groups: the front rotors
  * (hub ahead of the centre of gravity) share one thrust coefficient, the rear
  * rotors another (symmetric flight, PHYSICS.md §2.1). */
-#ifndef TRAJOPT_VEHICLE_H
-#define TRAJOPT_VEHICLE_H
+#ifndef VTOL_VEHICLE_H
+#define VTOL_VEHICLE_H
 
 #include "err.h"
 
