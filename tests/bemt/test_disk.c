@@ -144,7 +144,7 @@ static void test_two_methods(void)
     struct err e;
     disk_loads_alloc(&L, NS, 2);
     double Vs[3] = {0, 2, 10};
-    double fx_psi[NS];
+    double fx_psi[NS] = {0};
     for (int k = 0; k < 3; k++) {
         struct disk_flow f = hover_flow(70);
         f.V_mps = Vs[k];
@@ -227,7 +227,7 @@ static void test_harmonics(void)
     snprintf(what, sizeof what, "edgewise: |F_1| at 0.75 R grows with V: %.2f, %.2f, %.2f N/m", f1[0], f1[1], f1[2]);
     CHECK(f1[0] < f1[1] && f1[1] < f1[2] && f1[0] > 0, what);
     /* the convention: F(psi_j) = F_0 + 2 Re sum_k F_k e^(-i k psi_j) (+ the Nyquist term) */
-    double fx_psi[NS * 36];
+    double fx_psi[NS * 36] = {0};
     L.fx_psi = fx_psi;
     disk_solve(&d, &f, &L, &e);
     L.fx_psi = NULL;
