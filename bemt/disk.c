@@ -114,7 +114,7 @@ static void annulus_element(const struct annulus *an, double v, double psi, doub
         double kp = ct * sig / (4 * F * (fabs(sp * cp) > 1e-9 ? sp * cp : 1e-9));
         double next = fabs(kp + 1) > 1e-6 ? kp / (1 + kp) : 0;
         next = fmax(fmin(next, 0.5), -0.5);
-        if (fabs(next - ap) < 1e-12)
+        if (fabs(next - ap) < 1e-10)
             break;
         ap = next;
     }
@@ -155,29 +155,37 @@ static double annulus_residual(double v, void *p)
            4 * M_PI * an->el->r_m * an->f->rho_kgpm3 * F * v * sqrt(an->Ve * an->Ve + ua * ua);
 }
 
-/* Brackets v from 0 outwards (up for thrust, down for a windmilling
- * annulus) and solves by Brent; returns 0 if no root within 200 m/s. */
-static int annulus_solve(const struct annulus *an, double *v_out)
+/* Brackets v and solves by Brent.  With a guess (the neighbouring
+ * station's v) the bracket starts +-10 % about it and widens; without, it
+ * starts at 0 and steps outwards (up for thrust, down for a windmilling
+ * annulus).  Returns 0 if no root within 200 m/s. */
+static int annulus_solve(const struct annulus *an, double guess, int have_guess, double *v_out)
 {
     gsl_function fn = {annulus_residual, (void *)an};
-    double g0 = annulus_residual(0, (void *)an), dir = g0 >= 0 ? 1 : -1;
-    double lo = 0, hi = 0, glo = g0;
-    for (double step = 0.5; step <= 200; step *= 1.6) {
-        double x = dir * step, g = annulus_residual(x, (void *)an);
-        if (g * glo <= 0) {
-            lo = hi;
-            hi = x;
-            break;
+    double lo = 0, hi = 0, glo, ghi;
+    int found = 0;
+    if (have_guess) {
+        double w = 0.1 * fabs(guess) + 0.05;
+        for (int it = 0; it < 12 && !found; it++, w *= 2) {
+            lo = guess - w, hi = guess + w;
+            glo = annulus_residual(lo, (void *)an);
+            ghi = annulus_residual(hi, (void *)an);
+            found = glo * ghi <= 0;
         }
-        hi = x;
-        glo = g;
-        if (step * 1.6 > 200)
-            return 0;
     }
-    if (lo > hi) {
-        double t = lo;
-        lo = hi, hi = t;
+    if (!found) {
+        double g0 = annulus_residual(0, (void *)an), dir = g0 >= 0 ? 1 : -1, prev = 0, gp = g0;
+        for (double step = 0.5; step <= 200 && !found; step *= 1.6) {
+            double x = dir * step, g = annulus_residual(x, (void *)an);
+            if (g * gp <= 0) {
+                lo = fmin(prev, x), hi = fmax(prev, x);
+                found = 1;
+            }
+            prev = x, gp = g;
+        }
     }
+    if (!found)
+        return 0;
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     gsl_root_fsolver_set(s, &fn, lo, hi);
     double root = 0.5 * (lo + hi);
@@ -186,7 +194,7 @@ static int annulus_solve(const struct annulus *an, double *v_out)
             break;
         root = gsl_root_fsolver_root(s);
         if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-10, 1e-12) == GSL_SUCCESS)
+                                   1e-9, 1e-10) == GSL_SUCCESS)
             break;
     }
     gsl_root_fsolver_free(s);
@@ -212,7 +220,8 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fx_im, 0, nh * sizeof(double));
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
-    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0;
+    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0;
+    int have_prev = 0;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
@@ -224,9 +233,11 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         {
             struct annulus an = {d, f, &el, Vx, f->steady ? 0 : edge, npsi};
             double v;
-            if (!annulus_solve(&an, &v)) {
+            if (!annulus_solve(&an, v_prev, have_prev, &v)) {
                 L->unsolved += npsi;
+                have_prev = 0;
             } else {
+                v_prev = v, have_prev = 1;
                 double F = annulus_F(&an, v);
                 for (int j = 0; j < npsi; j++) {
                     double psi = 2 * M_PI * j / npsi;
