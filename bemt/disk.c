@@ -1,6 +1,7 @@
 #include "disk.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -76,62 +77,41 @@ static void accumulate(struct disk_loads *L, int s, int npsi, double psi,
  * in slow descent (0 > Vx > -2 v_h) has only the spurious root a -> -1,
  * the bracket on v from 0 upwards finds the working state, the air still
  * going down through the disk. */
+#define MAX_PSI 720
+#define SWIRL_SWEEPS 12 /* at most; from the last value a' settles in one or two */
+
 struct annulus {
     const struct disk *d;
     const struct disk_flow *f;
     const struct element *el;
     double Vx, Ve;
     int npsi;
+    /* per azimuth: tangential speed, sin psi, and the swirl a' (warm) */
+    double Vy[MAX_PSI], spsi[MAX_PSI], ap[MAX_PSI];
+    int rev[MAX_PSI];
+    double sig, q0;   /* local solidity B c / (2 pi r); rho c / 2 */
 };
 
-static void annulus_element(const struct annulus *an, double v, double psi, double F,
-                            struct element_result *o, int *reverse)
+static void annulus_init(struct annulus *an, const struct disk *d, const struct disk_flow *f,
+                         const struct element *el, double Vx, double Ve, int npsi)
 {
-    const struct element *el = an->el;
-    const struct disk_flow *f = an->f;
-    double r = el->r_m, Vy = f->omega_radps * r - f->spin * an->Ve * cos(psi);
-    memset(o, 0, sizeof *o);
-    if (Vy <= 0) {
-        *reverse = 1;
-        return;
+    an->d = d, an->f = f, an->el = el, an->Vx = Vx, an->Ve = Ve, an->npsi = npsi;
+    for (int j = 0; j < npsi; j++) {
+        double psi = 2 * M_PI * j / npsi;
+        an->Vy[j] = f->omega_radps * el->r_m - f->spin * Ve * cos(psi);
+        an->spsi[j] = sin(psi);
+        an->ap[j] = 0;
+        an->rev[j] = an->Vy[j] <= 0;
     }
-    *reverse = 0;
-    double ua0 = an->Vx + v;
-    double chi = atan2(an->Ve, fabs(ua0) + 1e-12);
-    double ua = an->Vx + v * (1 + tan(chi / 2) * r / el->r_tip_m * sin(psi));
-    double sig = el->blades * el->chord_m / (2 * M_PI * r), ap = 0;
-    for (int it = 0; it < 8; it++) {
-        double ut = Vy * (1 - ap), phi = atan2(ua, ut);
-        o->phi_rad = phi;
-        o->alpha_rad = el->pitch_rad - phi;
-        o->W_mps = hypot(ua, ut);
-        double W0 = hypot(ua0, Vy);
-        o->re = f->rho_kgpm3 * W0 * el->chord_m / f->mu_Pas;
-        o->mach = W0 / f->c_mps;
-        el->airfoil(el->airfoil_ctx, o->alpha_rad, o->re, o->mach, &o->cl, &o->cd);
-        double sp = sin(phi), cp = cos(phi);
-        double ct = o->cl * sp + o->cd * cp;
-        double kp = ct * sig / (4 * F * (fabs(sp * cp) > 1e-9 ? sp * cp : 1e-9));
-        double next = fabs(kp + 1) > 1e-6 ? kp / (1 + kp) : 0;
-        next = fmax(fmin(next, 0.5), -0.5);
-        if (fabs(next - ap) < 1e-10)
-            break;
-        ap = next;
-    }
-    double q = 0.5 * f->rho_kgpm3 * o->W_mps * o->W_mps * el->chord_m;
-    double sp = sin(o->phi_rad), cp = cos(o->phi_rad);
-    o->fx_Npm = (o->cl * cp - o->cd * sp) * q;
-    o->fphi_Npm = (o->cl * sp + o->cd * cp) * q;
-    o->ap = ap;
-    o->F = F;
-    o->found = 1;
+    an->sig = el->blades * el->chord_m / (2 * M_PI * el->r_m);
+    an->q0 = 0.5 * f->rho_kgpm3 * el->chord_m;
 }
 
 static double annulus_F(const struct annulus *an, double v)
 {
     const struct element *el = an->el;
-    double phi = atan2(an->Vx + v, an->f->omega_radps * el->r_m);
-    double sp = fmax(fabs(sin(phi)), 1e-12), F = 1;
+    double ua = an->Vx + v, ut = an->f->omega_radps * el->r_m;
+    double sp = fmax(fabs(ua) / sqrt(ua * ua + ut * ut), 1e-12), F = 1;
     if (el->tip_loss)
         F *= 2 / M_PI * acos(exp(-el->blades / 2.0 * (el->r_tip_m / el->r_m - 1) / sp));
     if (el->hub_loss)
@@ -139,17 +119,72 @@ static double annulus_F(const struct annulus *an, double v)
     return fmax(F, 1e-12);
 }
 
-/* Azimuth-mean blade thrust per metre minus the momentum thrust per metre. */
+/* The element at azimuth j for the annulus-mean induced velocity v, skew
+ * factor kx and loss F; sweeps updates the swirl a' that many times (it
+ * starts from the last value at this azimuth). */
+static void annulus_element(struct annulus *an, double v, double kx, double F, int j,
+                            int sweeps, struct element_result *o)
+{
+    const struct element *el = an->el;
+    const struct disk_flow *f = an->f;
+    double Vy = an->Vy[j];
+    double ua = an->Vx + v * (1 + kx * el->r_m / el->r_tip_m * an->spsi[j]);
+    double ap = an->ap[j], ut = 0, W = 0, sp = 0, cp = 1;
+    for (int it = 0; it <= sweeps; it++) {
+        ut = Vy * (1 - ap);
+        W = sqrt(ua * ua + ut * ut);
+        sp = ua / W, cp = ut / W;
+        o->phi_rad = atan2(ua, ut);
+        o->alpha_rad = el->pitch_rad - o->phi_rad;
+        o->re = f->rho_kgpm3 * W * el->chord_m / f->mu_Pas;
+        o->mach = W / f->c_mps;
+        el->airfoil(el->airfoil_ctx, o->alpha_rad, o->re, o->mach, &o->cl, &o->cd);
+        if (it == sweeps)
+            break;
+        double ct = o->cl * sp + o->cd * cp;
+        double den = 4 * F * sp * cp;
+        double kp = ct * an->sig / (fabs(den) > 1e-9 ? den : 1e-9);
+        double next = fabs(kp + 1) > 1e-6 ? kp / (1 + kp) : 0;
+        next = fmax(fmin(next, 0.5), -0.5);
+        if (fabs(next - ap) < 1e-11) {
+            ap = next;
+            break; /* converged: W, phi and the polar are those of ap */
+        }
+        /* damped after a few plain steps: near reverse flow the plain
+         * iteration can cycle */
+        ap = it < 4 ? next : 0.5 * (ap + next);
+    }
+    an->ap[j] = ap;
+    double q = an->q0 * W * W;
+    o->W_mps = W;
+    o->fx_Npm = (o->cl * cp - o->cd * sp) * q;
+    o->fphi_Npm = (o->cl * sp + o->cd * cp) * q;
+    o->ap = ap;
+    o->F = F;
+    o->found = 1;
+}
+
+static double skew(const struct annulus *an, double v)
+{
+    /* Coleman: kx = tan(chi / 2), chi = atan(Ve / |Vx + v|) */
+    double ua = fabs(an->Vx + v) + 1e-12, Ve = an->Ve;
+    return Ve / (sqrt(Ve * Ve + ua * ua) + ua); /* tan(chi/2) without trig */
+}
+
+/* Azimuth-mean blade thrust per metre minus the momentum thrust per metre;
+ * each call moves the swirl one step towards its fixed point. */
 static double annulus_residual(double v, void *p)
 {
-    const struct annulus *an = p;
-    double F = annulus_F(an, v), mean = 0;
+    struct annulus *an = p;
+    double F = annulus_F(an, v), kx = skew(an, v), mean = 0;
     for (int j = 0; j < an->npsi; j++) {
+        if (an->rev[j])
+            continue;
         struct element_result o;
-        int rev;
-        annulus_element(an, v, 2 * M_PI * j / an->npsi, F, &o, &rev);
-        mean += o.fx_Npm / an->npsi;
+        annulus_element(an, v, kx, F, j, SWIRL_SWEEPS, &o);
+        mean += o.fx_Npm;
     }
+    mean /= an->npsi;
     double ua = an->Vx + v;
     return an->el->blades * mean -
            4 * M_PI * an->el->r_m * an->f->rho_kgpm3 * F * v * sqrt(an->Ve * an->Ve + ua * ua);
@@ -159,7 +194,7 @@ static double annulus_residual(double v, void *p)
  * station's v) the bracket starts +-10 % about it and widens; without, it
  * starts at 0 and steps outwards (up for thrust, down for a windmilling
  * annulus).  Returns 0 if no root within 200 m/s. */
-static int annulus_solve(const struct annulus *an, double guess, int have_guess, double *v_out)
+static int annulus_solve(struct annulus *an, double guess, int have_guess, double *v_out)
 {
     gsl_function fn = {annulus_residual, (void *)an};
     double lo = 0, hi = 0, glo, ghi;
@@ -220,8 +255,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fx_im, 0, nh * sizeof(double));
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
-    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0;
-    int have_prev = 0;
+    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
@@ -231,24 +265,25 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         double sums[5] = {0};
         int solved = 0;
         {
-            struct annulus an = {d, f, &el, Vx, f->steady ? 0 : edge, npsi};
+            static struct annulus an;
+            annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi);
             double v;
-            if (!annulus_solve(&an, v_prev, have_prev, &v)) {
+            /* each station from v = 0: a neighbour's v as the start made the
+             * root chosen, and so the thrust, jump with the collective where
+             * stalled annuli have several roots */
+            int ok = annulus_solve(&an, 0, 0, &v);
+            if (!ok) {
                 L->unsolved += npsi;
-                have_prev = 0;
             } else {
-                v_prev = v, have_prev = 1;
-                double F = annulus_F(&an, v);
+                double F = annulus_F(&an, v), kx = skew(&an, v);
                 for (int j = 0; j < npsi; j++) {
-                    double psi = 2 * M_PI * j / npsi;
-                    struct element_result o;
-                    int rev;
-                    annulus_element(&an, v, psi, F, &o, &rev);
-                    if (rev) {
+                    if (an.rev[j]) {
                         L->reverse++;
                         continue;
                     }
-                    accumulate(L, s, npsi, psi, &o, sums);
+                    struct element_result o;
+                    annulus_element(&an, v, kx, F, j, SWIRL_SWEEPS, &o);
+                    accumulate(L, s, npsi, 2 * M_PI * j / npsi, &o, sums);
                     if (L->fx_psi)
                         L->fx_psi[(size_t)s * npsi + j] = o.fx_Npm;
                     solved++;

@@ -10,7 +10,7 @@ $(BEMT_SHIM): bemt/shim/nofpe.c | $(DEPSTAMP)
 	$(CC) -shared -fPIC -O2 -o $@ $<
 
 # The case-study blade: generated from its table by bemt-genblade.
-$(BUILD)/bin/bemt-genblade: $(BUILD)/bemt/tools/genblade.o $(BUILD)/bemt/naca.o \
+$(BUILD)/bin/bemt-genblade: $(BUILD)/bemt/tools/genblade.o $(BUILD)/bemt/naca.o $(BUILD)/bemt/loft.o \
 		$(BUILD)/bemt/stl.o $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
@@ -18,4 +18,4 @@ data/blades/quad1.stl: data/blades/quad1.blade $(BUILD)/bin/bemt-genblade
 	$(BUILD)/bin/bemt-genblade data/blades/quad1.blade $@
 
 all: $(BEMT_SHIM)
-# all: data/blades/quad1.stl   (when bemt/tools/genblade.c exists)
+all: data/blades/quad1.stl

@@ -10,18 +10,29 @@ struct stl_mesh {
     int (*t)[3];    /* triangles: vertex indices, winding as in the file */
 };
 
-/* Reads an STL file: binary iff its size is 84 + 50 N (N at byte 80), else
- * ASCII (several solids, exponents, CRLF).  Vertices are multiplied by
- * scale (metres per file unit), welded by exact float bits (-0 = +0);
- * degenerate triangles are dropped.  Errors (unreadable, truncated, a bad
- * token, no triangles) name the file and the line (ASCII) or triangle
- * (binary).  Warns when the extent exceeds 10 m after scaling. */
+/* Reads an STL file: binary if its size is 84 + 50 N (N at byte 80), even
+ * when the header starts with "solid"; else ASCII if it is text (several
+ * solids, exponents, CRLF; normals ignored); else a binary file of the
+ * wrong size: truncated (an error), or of 84 + 50 N' bytes for another N'
+ * (the N' triangles read, with a warning).  Coordinates are rounded to
+ * float, as binary files hold them, multiplied by scale (metres per file
+ * unit) and welded by exact float bits (-0 = +0); degenerate triangles (two
+ * corners welded into one vertex) are dropped.  Errors (unreadable,
+ * truncated, a bad token, no triangles) name the file and the line (ASCII)
+ * or triangle (binary); m is then empty.  Warns (err_warn) when the extent
+ * exceeds 10 m after scaling. */
 int stl_read(const char *path, double scale, struct stl_mesh *m, struct err *e);
 
 /* Writes the mesh (binary, or ASCII if ascii != 0) with 'header' as the
- * binary header / solid name. */
+ * binary header (its first 80 bytes, zero-padded) or the solid's name.
+ * Coordinates are written as float (ASCII with 9 digits, so both forms
+ * read back to the same mesh); facet normals are computed from the
+ * winding. */
 int stl_write(const char *path, const struct stl_mesh *m, int ascii, const char *header,
               struct err *e);
+
+/* The volume the mesh encloses, positive when its winding faces outwards. */
+double stl_signed_volume(const struct stl_mesh *m);
 
 void stl_free(struct stl_mesh *m);
 

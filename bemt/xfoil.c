@@ -1,0 +1,666 @@
+/* xfoil: polars from XFOIL in batch, one process per (airfoil, Re, Mach),
+ * several at once, cached on disk as polar/1 tables (PHYSICS.md §3.4). */
+#include "xfoil.h"
+
+#include "num.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <signal.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+extern char **environ;
+
+#define DEG (M_PI / 180)
+#define MIN_POINTS 5
+#define MAX_COORDS 1480 /* XFOIL's buffer */
+#define SHIM_NAME "xfoil_nofpe.so"
+/* A bad contour can make XFOIL loop printing NaN (TRCHEK2) at ~16 MB/s; a
+ * good run writes ~0.2 MB.  The file-size limit stops the loop with SIGXFSZ
+ * long before the timeout and before it fills the disk. */
+#define LOG_LIMIT_MB 16
+/* Part of the cache key: change it whenever the script or the parsing
+ * changes what a polar holds. */
+#define SCRIPT_VERSION                                                                             \
+    "vtolnoise xfoil script 1: PLOP G F, LOAD, PANE, OPER, VISC, MACH, "                           \
+    "VPAR N, ITER, PACC, ASEQ 0..max, INIT, ASEQ -step..min"
+
+struct settings {
+    char exe[PATH_MAX], shim[PATH_MAX], cache[PATH_MAX];
+    double ncrit, timeout_s, amin, amax, astep;
+    int iter, jobs;
+};
+
+/* ---- paths ---- */
+
+static int mkdir_p(const char *path, struct err *e)
+{
+    char buf[PATH_MAX];
+    if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf)
+        return err_set(e, "xfoil: cache directory name too long: %s", path);
+    for (char *p = buf + 1;; p++) {
+        if (*p != '/' && *p) continue;
+        char c = *p;
+        *p = 0;
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return err_set(e, "xfoil: cannot create the cache directory %s: %s", buf,
+                           strerror(errno));
+        if (!(*p = c)) break;
+    }
+    struct stat sb;
+    if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode))
+        return err_set(e, "xfoil: cache %s is not a directory", path);
+    return 0;
+}
+
+static int default_cache(char *out, size_t size, struct err *e)
+{
+    const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+    int n;
+    if (xdg && *xdg == '/')
+        n = snprintf(out, size, "%s/vtolnoise/polars", xdg);
+    else if (home && *home)
+        n = snprintf(out, size, "%s/.cache/vtolnoise/polars", home);
+    else
+        return err_set(e, "xfoil: no cache directory: set XDG_CACHE_HOME or HOME, or give one");
+    return n < (int)size ? 0 : err_set(e, "xfoil: cache directory name too long");
+}
+
+/* From the running program's folder: ../lib/vtolnoise (build/bin/bemt,
+ * PREFIX/bin/bemt), else ../../lib/vtolnoise (the unit tests in build/tests/bemt). */
+static int default_shim(char *out, struct err *e)
+{
+    char self[PATH_MAX];
+    if (!realpath("/proc/self/exe", self))
+        return err_set(e, "xfoil: cannot find the running program: %s", strerror(errno));
+    *strrchr(self, '/') = 0;
+    static const char *rel[] = {"/../lib/vtolnoise/" SHIM_NAME, "/../../lib/vtolnoise/" SHIM_NAME};
+    char cand[PATH_MAX + 64];
+    for (int k = 0; k < 2; k++) {
+        snprintf(cand, sizeof cand, "%s%s", self, rel[k]);
+        if (realpath(cand, out) && access(out, R_OK) == 0) return 0;
+    }
+    return err_set(e,
+                   "xfoil: the FP-trap shim %s is not in %s/../lib/vtolnoise or "
+                   "%s/../../lib/vtolnoise (build it with make, or give its path)",
+                   SHIM_NAME, self, self);
+}
+
+/* An absolute path of the program, searched on PATH like the shell does:
+ * checked here so that a missing XFOIL is one clear message, not one per job. */
+static int find_exe(const char *name, char *out, struct err *e)
+{
+    if (strchr(name, '/')) {
+        if (access(name, X_OK) != 0 || !realpath(name, out))
+            return err_set(e, "xfoil: cannot run %s: %s", name, strerror(errno));
+        return 0;
+    }
+    const char *path = getenv("PATH");
+    for (const char *p = path ? path : "/usr/bin:/bin"; *p;) {
+        size_t n = strcspn(p, ":");
+        char cand[PATH_MAX + 256];
+        snprintf(cand, sizeof cand, "%.*s/%s", (int)(n ? n : 1), n ? p : ".", name);
+        if (access(cand, X_OK) == 0 && realpath(cand, out)) return 0;
+        p += n + (p[n] == ':');
+    }
+    return err_set(e, "xfoil: cannot run %s: not found on PATH", name);
+}
+
+static int resolve_numbers(const struct xfoil_opts *o, struct settings *st, struct err *e)
+{
+    st->ncrit = o->ncrit > 0 ? o->ncrit : 9;
+    st->iter = o->iter > 0 ? o->iter : 100;
+    st->timeout_s = o->timeout_s > 0 ? o->timeout_s : 60;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    st->jobs = o->jobs > 0 ? o->jobs : cores > 0 ? (int)cores : 1;
+    int dflt = o->alpha_min_deg == 0 && o->alpha_max_deg == 0 && o->alpha_step_deg == 0;
+    st->amin = dflt ? -16 : o->alpha_min_deg;
+    st->amax = dflt ? 16 : o->alpha_max_deg;
+    st->astep = dflt ? 2 : o->alpha_step_deg;
+    if (!(st->amin < 0 && st->amax > 0 && st->astep > 0 && st->astep <= st->amax &&
+          st->astep <= -st->amin))
+        return err_set(e,
+                       "xfoil: alpha sweep %g .. %g step %g: need min < 0 < max and a step "
+                       "no larger than either",
+                       st->amin, st->amax, st->astep);
+    return 0;
+}
+
+/* ---- cache key: 64-bit FNV-1a ---- */
+
+static uint64_t fnv_bytes(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ b[i]) * 0x100000001b3ULL;
+    return h;
+}
+
+/* the exact bits, byte by byte from the low end, whatever the host order */
+static uint64_t fnv_u64(uint64_t h, uint64_t u)
+{
+    for (int k = 0; k < 8; k++)
+        h = (h ^ ((u >> (8 * k)) & 0xff)) * 0x100000001b3ULL;
+    return h;
+}
+
+static uint64_t fnv_double(uint64_t h, double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return fnv_u64(h, u);
+}
+
+static uint64_t job_key(const struct settings *st, const struct xfoil_job *j)
+{
+    uint64_t h = fnv_bytes(0xcbf29ce484222325ULL, SCRIPT_VERSION, sizeof SCRIPT_VERSION);
+    h = fnv_u64(h, (uint64_t)j->n);
+    for (int i = 0; i < j->n; i++)
+        h = fnv_double(fnv_double(h, j->x[i]), j->y[i]);
+    double v[] = {j->re, j->mach, st->ncrit, st->iter, st->amin, st->amax, st->astep};
+    for (size_t k = 0; k < sizeof v / sizeof *v; k++)
+        h = fnv_double(h, v[k]);
+    return h;
+}
+
+static void sanitize(const char *name, char *out, size_t size)
+{
+    size_t n = 0;
+    for (const char *p = name ? name : ""; *p && n + 1 < size; p++)
+        out[n++] = (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') ||
+                           (*p >= '0' && *p <= '9') || *p == '-' || *p == '_' || *p == '.'
+                       ? *p
+                       : '_';
+    out[n] = 0;
+    if (n == 0) snprintf(out, size, "airfoil");
+}
+
+static void cache_path(const struct settings *st, const struct xfoil_job *j, char *out, size_t size)
+{
+    char san[41];
+    sanitize(j->name, san, sizeof san);
+    snprintf(out, size, "%s/%s.re%.6g.%016llx.ecsv", st->cache, san, j->re,
+             (unsigned long long)job_key(st, j));
+}
+
+/* 1 with j->polar filled if the cache holds this job's polar */
+static int cache_read(const char *path, struct xfoil_job *j)
+{
+    if (access(path, R_OK) != 0) return 0;
+    struct polar_set s;
+    struct err e;
+    if (polar_read(path, &s, &e) != 0) {
+        err_warn("%s (ignored: XFOIL runs again)", e.msg);
+        return 0;
+    }
+    if (s.n != 1 || s.p[0].re != j->re || s.p[0].mach != j->mach) {
+        err_warn("%s: not the polar of %s at Re %g (ignored: XFOIL runs again)", path, j->name,
+                 j->re);
+        polar_set_free(&s);
+        return 0;
+    }
+    j->polar = s.p[0];
+    free(s.p);
+    return 1;
+}
+
+/* ---- one XFOIL process ---- */
+
+struct proc {
+    int job; /* its place in the list of jobs to run */
+    pid_t pid;
+    char dir[PATH_MAX];
+    double deadline;
+};
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static int sweep_points(const struct settings *st)
+{
+    return (int)lround(st->amax / st->astep) + 1 +
+           (int)lround((-st->amin - st->astep) / st->astep) + 1;
+}
+
+/* The coordinates with a name line (a labelled file; the prefix keeps a
+ * numeric name such as "4412" from being read as coordinates), and the
+ * verified script of PHYSICS.md 3.4, every empty line a Return. */
+static int write_inputs(const char *dir, const struct settings *st, const struct xfoil_job *j,
+                        struct err *e)
+{
+    char path[PATH_MAX + 8];
+    snprintf(path, sizeof path, "%s/a.dat", dir);
+    FILE *fp = fopen(path, "w");
+    if (!fp) return err_set(e, "%s: %s", path, strerror(errno));
+    char label[64];
+    sanitize(j->name, label, sizeof label);
+    fprintf(fp, "vtolnoise %s\n", label);
+    for (int i = 0; i < j->n; i++)
+        fprintf(fp, "%.12f %.12f\n", j->x[i], j->y[i]);
+    int bad = fclose(fp) != 0;
+    snprintf(path, sizeof path, "%s/s.in", dir);
+    if (!(fp = fopen(path, "w"))) return err_set(e, "%s: %s", path, strerror(errno));
+    fprintf(fp,
+            "PLOP\nG F\n\nLOAD a.dat\nPANE\nOPER\nVISC %.10g\nMACH %.10g\nVPAR\nN %.10g\n\n"
+            "ITER %d\nPACC\np.pol\n\nASEQ 0 %.10g %.10g\nINIT\nASEQ %.10g %.10g %.10g\nPACC\n\n"
+            "QUIT\n",
+            j->re, j->mach, st->ncrit, st->iter, st->amax, st->astep, -st->astep, st->amin,
+            -st->astep);
+    bad |= fclose(fp) != 0;
+    snprintf(path, sizeof path, "%s/p.pol", dir);
+    unlink(path); /* an existing polar file is appended to, or prompts */
+    return bad ? err_set(e, "cannot write XFOIL's input in %s: %s", dir, strerror(errno)) : 0;
+}
+
+static void remove_dir(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (d) {
+        const struct dirent *de;
+        char path[PATH_MAX + 256];
+        while ((de = readdir(d)))
+            if (strcmp(de->d_name, ".") && strcmp(de->d_name, "..")) {
+                snprintf(path, sizeof path, "%s/%s", dir, de->d_name);
+                unlink(path);
+            }
+        closedir(d);
+    }
+    rmdir(dir);
+}
+
+/* Only async-signal-safe calls between fork and exec. */
+static void child(const char *dir, const char *exe, char **envp)
+{
+    setpgid(0, 0);
+    struct rlimit fsize = {LOG_LIMIT_MB << 20, LOG_LIMIT_MB << 20}, core = {0, 0};
+    setrlimit(RLIMIT_FSIZE, &fsize);
+    setrlimit(RLIMIT_CORE, &core);
+    signal(SIGXFSZ, SIG_DFL);
+    int in = -1, out = -1;
+    if (chdir(dir) == 0) {
+        in = open("s.in", O_RDONLY);
+        out = open("log", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    }
+    if (in < 0 || out < 0 || dup2(in, 0) < 0 || dup2(out, 1) < 0 || dup2(out, 2) < 0) _exit(126);
+    close(in);
+    close(out);
+    char *argv[] = {(char *)exe, NULL};
+    execve(exe, argv, envp);
+    static const char msg[] = "vtolnoise: exec of XFOIL failed\n";
+    ssize_t w = write(2, msg, sizeof msg - 1);
+    (void)w;
+    _exit(127);
+}
+
+static int start_job(const struct settings *st, const struct xfoil_job *j, char **envp,
+                     struct proc *pr, struct err *e)
+{
+    const char *tmp = getenv("TMPDIR");
+    snprintf(pr->dir, sizeof pr->dir, "%s/vxf.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(pr->dir))
+        return err_set(e, "cannot create a work directory %s: %s", pr->dir, strerror(errno));
+    int rc = write_inputs(pr->dir, st, j, e);
+    if (rc == 0 && (pr->pid = fork()) < 0) rc = err_set(e, "fork: %s", strerror(errno));
+    if (rc) {
+        remove_dir(pr->dir);
+        return -1;
+    }
+    if (pr->pid == 0) child(pr->dir, st->exe, envp);
+    setpgid(pr->pid, pr->pid); /* both sides, so that a kill finds the group at once */
+    pr->deadline = now_s() + st->timeout_s;
+    return 0;
+}
+
+/* ---- reading XFOIL's polar file ---- */
+
+struct point {
+    double alpha_deg, cl, cd;
+};
+
+static int cmp_point(const void *a, const void *b)
+{
+    const struct point *x = a, *y = b;
+    return (x->alpha_deg > y->alpha_deg) - (x->alpha_deg < y->alpha_deg);
+}
+
+/* Rows after the "------" line: alpha CL CD CDp CM ... */
+static int parse_pol(const char *path, struct point **pts, int *npts, struct err *e)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) return err_set(e, "XFOIL wrote no polar file");
+    char line[512];
+    int table = 0, n = 0, cap = 0, rc = 0;
+    struct point *p = NULL;
+    while (rc == 0 && fgets(line, sizeof line, fp)) {
+        char *s = line + strspn(line, " \t");
+        if (!table) {
+            table = strncmp(s, "------", 6) == 0;
+            continue;
+        }
+        char copy[80];
+        snprintf(copy, sizeof copy, "%.*s", (int)strcspn(s, "\r\n"), s);
+        if (!*copy) continue;
+        double v[3];
+        int k = 0;
+        for (char *save, *tok = strtok_r(s, " \t\r\n", &save); tok && k < 3;
+             tok = strtok_r(NULL, " \t\r\n", &save), k++)
+            if (num_parse_double(tok, strlen(tok), &v[k]) != NUM_OK) break;
+        if (k < 3)
+            rc = err_set(e, "unreadable polar row '%s'", copy);
+        else if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2]))
+            rc = err_set(e, "NaN in XFOIL's polar (alpha %g: CL %g, CD %g; bad geometry?)", v[0],
+                         v[1], v[2]);
+        else {
+            if (n == cap) p = err_xrealloc(p, (size_t)(cap = cap ? 2 * cap : 64) * sizeof *p);
+            p[n++] = (struct point){v[0], v[1], v[2]};
+        }
+    }
+    fclose(fp);
+    if (rc == 0 && !table) rc = err_set(e, "XFOIL's polar file has no table");
+    if (rc) {
+        free(p);
+        return -1;
+    }
+    *pts = p;
+    *npts = n;
+    return 0;
+}
+
+/* Sorted, duplicates dropped, then: enough points, CL rising through the
+ * linear range around 0 (a bad contour converges to nonsense there). */
+static int make_polar(const struct settings *st, struct point *p, int n, struct xfoil_job *j,
+                      struct err *e)
+{
+    qsort(p, (size_t)n, sizeof *p, cmp_point);
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        if (m == 0 || p[i].alpha_deg != p[m - 1].alpha_deg) p[m++] = p[i];
+    int want = sweep_points(st);
+    if (m < MIN_POINTS)
+        return err_set(e, "only %d of %d points converged (at least %d needed)", m, want,
+                       MIN_POINTS);
+    double lin = fmax(5, st->astep) + 1e-9;
+    int in_range = 0;
+    for (int i = 0; i < m; i++) {
+        if (fabs(p[i].alpha_deg) > lin) continue;
+        if (in_range++ && !(p[i].cl > p[i - 1].cl))
+            return err_set(e, "CL falls from %g to %g between %g and %g deg", p[i - 1].cl, p[i].cl,
+                           p[i - 1].alpha_deg, p[i].alpha_deg);
+    }
+    if (in_range < 2)
+        return err_set(e, "%d converged points within +-%g deg (2 needed)", in_range, lin);
+    polar_alloc(&j->polar, m);
+    j->polar.re = j->re;
+    j->polar.mach = j->mach;
+    for (int i = 0; i < m; i++) {
+        j->polar.alpha_rad[i] = p[i].alpha_deg * DEG;
+        j->polar.cl[i] = p[i].cl;
+        j->polar.cd[i] = p[i].cd;
+    }
+    j->failed_points = want - m;
+    return 0;
+}
+
+/* The last non-empty line of XFOIL's log, for messages. */
+static void log_tail(const char *dir, char *out, size_t size)
+{
+    char path[PATH_MAX + 8], line[256];
+    snprintf(path, sizeof path, "%s/log", dir);
+    *out = 0;
+    FILE *fp = fopen(path, "r");
+    if (!fp) return;
+    while (fgets(line, sizeof line, fp)) {
+        char *s = line + strspn(line, " \t");
+        s[strcspn(s, "\r\n")] = 0;
+        if (*s) snprintf(out, size, "%s", s);
+    }
+    fclose(fp);
+}
+
+static int check_status(const struct proc *pr, int status, int timed_out, const struct settings *st,
+                        struct err *e)
+{
+    char tail[200];
+    log_tail(pr->dir, tail, sizeof tail);
+    if (timed_out) return err_set(e, "timed out after %g s (killed; log: %s)", st->timeout_s, tail);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXFSZ)
+        return err_set(e, "XFOIL wrote more than %d MB of log, looping (bad geometry?; log: %s)",
+                       LOG_LIMIT_MB, tail);
+    if (WIFSIGNALED(status))
+        return err_set(e, "killed by signal %d%s", WTERMSIG(status),
+                       WTERMSIG(status) == SIGFPE ? " (SIGFPE: is the FP-trap shim loaded?)" : "");
+    if (WEXITSTATUS(status) == 127 || WEXITSTATUS(status) == 126)
+        return err_set(e, "%s could not be started (%s)", st->exe, tail);
+    if (WEXITSTATUS(status) != 0)
+        return err_set(e, "exit status %d%s (log: %s)", WEXITSTATUS(status),
+                       WEXITSTATUS(status) == 2 ? ", the script ran out: XFOIL asked an "
+                                                  "unexpected question"
+                                                : "",
+                       tail);
+    return 0;
+}
+
+/* After the process ended: its polar, written to the cache. */
+static int finish_job(const struct settings *st, struct xfoil_job *j, const struct proc *pr,
+                      int status, int timed_out, struct err *e)
+{
+    struct point *pts = NULL;
+    int n = 0;
+    char pol[PATH_MAX + 8];
+    snprintf(pol, sizeof pol, "%s/p.pol", pr->dir);
+    int rc = check_status(pr, status, timed_out, st, e);
+    if (rc == 0) rc = parse_pol(pol, &pts, &n, e);
+    if (rc == 0) rc = make_polar(st, pts, n, j, e);
+    free(pts);
+    remove_dir(pr->dir);
+    if (rc == 0) {
+        char path[PATH_MAX + 128];
+        struct polar_set s = {.n = 1, .p = &j->polar};
+        snprintf(s.name, sizeof s.name, "%s", j->name ? j->name : "airfoil");
+        cache_path(st, j, path, sizeof path);
+        struct err we;
+        if (polar_write(path, &s, &we) != 0) /* the polar itself is good */
+            err_warn("%s (not cached)", we.msg);
+    }
+    return rc;
+}
+
+/* ---- the pool ---- */
+
+static char **child_env(const char *shim)
+{
+    int n = 0;
+    while (environ[n])
+        n++;
+    char **env = err_xrealloc(NULL, (size_t)(n + 2) * sizeof *env);
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        if (strncmp(environ[i], "LD_PRELOAD=", 11) != 0) env[m++] = environ[i];
+    size_t len = strlen(shim) + 12;
+    env[m] = err_xrealloc(NULL, len);
+    snprintf(env[m], len, "LD_PRELOAD=%s", shim);
+    env[m + 1] = NULL;
+    return env;
+}
+
+static void free_env(char **env)
+{
+    int m = 0;
+    while (env[m + 1])
+        m++;
+    free(env[m]); /* the LD_PRELOAD entry, the last; the rest are environ's */
+    free(env);
+}
+
+/* A finished or overdue process: 1 if it ended (status set), else 0. */
+static int reap(struct proc *pr, int *status, int *timed_out)
+{
+    pid_t w = waitpid(pr->pid, status, WNOHANG);
+    if (w == pr->pid || (w < 0 && errno == ECHILD)) {
+        *timed_out = 0;
+        return 1;
+    }
+    if (now_s() < pr->deadline) return 0;
+    kill(-pr->pid, SIGKILL);
+    kill(pr->pid, SIGKILL);
+    while (waitpid(pr->pid, status, 0) < 0 && errno == EINTR)
+        ;
+    *timed_out = 1;
+    return 1;
+}
+
+static void job_failed(const struct xfoil_job *j, const char *why, struct err *e)
+{
+    err_set(e, "xfoil: %s at Re %g, Mach %g: %s", j->name ? j->name : "airfoil", j->re, j->mach,
+            why);
+}
+
+/* Runs the jobs todo[0..ntodo) with at most st->jobs processes at once;
+ * failed[t] and fails[t] get the outcome of todo[t]. */
+static int run_pool(const struct settings *st, struct xfoil_job *jobs, const int *todo, int ntodo,
+                    int *runs, int *failed, struct err *fails)
+{
+    char **env = child_env(st->shim);
+    struct proc *pr = err_xrealloc(NULL, (size_t)st->jobs * sizeof *pr);
+    int nrun = 0, next = 0, nfail = 0;
+    while (next < ntodo || nrun > 0) {
+        while (nrun < st->jobs && next < ntodo) {
+            struct xfoil_job *j = &jobs[todo[next]];
+            struct err e;
+            pr[nrun].job = next;
+            if (start_job(st, j, env, &pr[nrun], &e) == 0) {
+                nrun++;
+                ++*runs;
+            } else {
+                job_failed(j, e.msg, &fails[next]);
+                failed[next] = 1, nfail++;
+            }
+            next++;
+        }
+        int ended = 0;
+        for (int k = 0; k < nrun; k++) {
+            int status = 0, timed_out = 0;
+            if (!reap(&pr[k], &status, &timed_out)) continue;
+            int t = pr[k].job;
+            struct xfoil_job *j = &jobs[todo[t]];
+            struct err e;
+            if (finish_job(st, j, &pr[k], status, timed_out, &e)) {
+                job_failed(j, e.msg, &fails[t]);
+                failed[t] = 1, nfail++;
+            }
+            pr[k--] = pr[--nrun];
+            ended = 1;
+        }
+        if (!ended && nrun > 0)
+            nanosleep(&(struct timespec){0, 5000000}, NULL); /* XFOIL takes ~0.5 s a job */
+    }
+    free(pr);
+    free_env(env);
+    return nfail;
+}
+
+static int check_job(const struct xfoil_job *j, struct err *e)
+{
+    char why[120] = "";
+    if (!(j->n >= 5 && j->n <= MAX_COORDS) || !j->x || !j->y)
+        snprintf(why, sizeof why, "%d coordinates (5 .. %d needed)", j->n, MAX_COORDS);
+    else if (!(j->re > 0) || !isfinite(j->re) || !(j->mach >= 0 && j->mach < 1))
+        snprintf(why, sizeof why, "Re must be positive and Mach in [0, 1)");
+    for (int i = 0; !*why && i < j->n; i++)
+        if (!isfinite(j->x[i]) || !isfinite(j->y[i]))
+            snprintf(why, sizeof why, "coordinate %d is not finite", i);
+    if (*why) job_failed(j, why, e);
+    return *why ? -1 : 0;
+}
+
+static int prepare(const struct xfoil_opts *o, struct settings *st, struct err *e)
+{
+    memset(st, 0, sizeof *st);
+    if (resolve_numbers(o, st, e)) return -1;
+    if (o->cache_dir) {
+        if (snprintf(st->cache, sizeof st->cache, "%s", o->cache_dir) >= (int)sizeof st->cache)
+            return err_set(e, "xfoil: cache directory name too long");
+    } else if (default_cache(st->cache, sizeof st->cache, e)) {
+        return -1;
+    }
+    return mkdir_p(st->cache, e);
+}
+
+/* XFOIL and its shim are looked for only when a job is not in the cache. */
+static int prepare_exe(const struct xfoil_opts *o, struct settings *st, struct err *e)
+{
+    if (find_exe(o->exe ? o->exe : "xfoil", st->exe, e)) return -1;
+    if (!o->shim) return default_shim(st->shim, e);
+    if (!realpath(o->shim, st->shim) || access(st->shim, R_OK) != 0)
+        return err_set(e, "xfoil: the FP-trap shim %s: %s", o->shim, strerror(errno));
+    return 0;
+}
+
+int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int *xfoil_runs,
+              struct err *e)
+{
+    static const struct xfoil_opts none;
+    struct settings st;
+    *xfoil_runs = 0;
+    if (prepare(o ? o : &none, &st, e)) return -1;
+    for (int i = 0; i < njobs; i++) {
+        jobs[i].polar = (struct polar){0};
+        jobs[i].cache_hit = jobs[i].failed_points = jobs[i].failed = 0;
+        jobs[i].why[0] = 0;
+        if (check_job(&jobs[i], e)) return -1;
+    }
+    int *todo = err_xrealloc(NULL, (size_t)(njobs > 0 ? njobs : 1) * sizeof *todo), ntodo = 0;
+    for (int i = 0; i < njobs; i++) {
+        char path[PATH_MAX + 128];
+        cache_path(&st, &jobs[i], path, sizeof path);
+        if ((jobs[i].cache_hit = cache_read(path, &jobs[i])))
+            jobs[i].failed_points = sweep_points(&st) - jobs[i].polar.n;
+        else
+            todo[ntodo++] = i;
+    }
+    int rc = 0;
+    if (ntodo > 0 && (rc = prepare_exe(o ? o : &none, &st, e)) == 0) {
+        struct err *fails = err_xrealloc(NULL, (size_t)ntodo * sizeof *fails);
+        int *failed = err_xrealloc(NULL, (size_t)ntodo * sizeof *failed);
+        memset(failed, 0, (size_t)ntodo * sizeof *failed);
+        int nfail = run_pool(&st, jobs, todo, ntodo, xfoil_runs, failed, fails);
+        if (o && o->keep_going) {
+            for (int t = 0; t < ntodo; t++)
+                if (failed[t]) {
+                    jobs[todo[t]].failed = 1;
+                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%s", fails[t].msg);
+                    polar_free(&jobs[todo[t]].polar);
+                }
+            nfail = 0;
+        }
+        for (int t = 0; t < ntodo && nfail > 0; t++) /* the first in the caller's order */
+            if (failed[t]) {
+                rc = nfail > 1 ? err_set(e, "%s (and %d more jobs failed)", fails[t].msg, nfail - 1)
+                               : err_set(e, "%s", fails[t].msg);
+                break;
+            }
+        free(failed);
+        free(fails);
+    }
+    free(todo);
+    if (rc)
+        for (int i = 0; i < njobs; i++)
+            polar_free(&jobs[i].polar);
+    return rc;
+}
