@@ -78,7 +78,10 @@ static void accumulate(struct disk_loads *L, int s, int npsi, double psi,
  * the bracket on v from 0 upwards finds the working state, the air still
  * going down through the disk. */
 #define MAX_PSI 720
-#define SWIRL_SWEEPS 12 /* at most; from the last value a' settles in one or two */
+/* The swirl a' of each element is iterated one step per residual call,
+ * from its last value, so that it converges with v during the solve; the
+ * final loads iterate it to 1e-10 (at most SWIRL_SWEEPS steps). */
+#define SWIRL_SWEEPS 12
 
 struct annulus {
     const struct disk *d;
@@ -171,23 +174,47 @@ static double skew(const struct annulus *an, double v)
     return Ve / (sqrt(Ve * Ve + ua * ua) + ua); /* tan(chi/2) without trig */
 }
 
-/* Azimuth-mean blade thrust per metre minus the momentum thrust per metre;
- * each call moves the swirl one step towards its fixed point. */
-static double annulus_residual(double v, void *p)
+/* Azimuth-mean blade thrust per metre minus the momentum thrust per metre,
+ * with the swirl moved sweeps steps towards its fixed point. */
+static double annulus_g(struct annulus *an, double v, int sweeps)
 {
-    struct annulus *an = p;
     double F = annulus_F(an, v), kx = skew(an, v), mean = 0;
     for (int j = 0; j < an->npsi; j++) {
         if (an->rev[j])
             continue;
         struct element_result o;
-        annulus_element(an, v, kx, F, j, SWIRL_SWEEPS, &o);
+        annulus_element(an, v, kx, F, j, sweeps, &o);
         mean += o.fx_Npm;
     }
     mean /= an->npsi;
     double ua = an->Vx + v;
     return an->el->blades * mean -
            4 * M_PI * an->el->r_m * an->f->rho_kgpm3 * F * v * sqrt(an->Ve * an->Ve + ua * ua);
+}
+
+/* For Brent: one swirl step a call. */
+static double annulus_residual(double v, void *p)
+{
+    return annulus_g(p, v, 1);
+}
+
+/* Two secant steps with the swirl converged: the root of the consistent
+ * residual, from Brent's root of the one-step one. */
+static double annulus_polish(struct annulus *an, double v)
+{
+    for (int k = 0; k < 2; k++) {
+        double dv = 1e-5 * (1 + fabs(v));
+        double g0 = annulus_g(an, v, SWIRL_SWEEPS), g1 = annulus_g(an, v + dv, SWIRL_SWEEPS);
+        if (g1 == g0 || !isfinite(g0) || !isfinite(g1))
+            break;
+        double step = -g0 * dv / (g1 - g0);
+        if (fabs(step) > 0.1 * (1 + fabs(v)))
+            break; /* not a small correction: keep Brent's */
+        v += step;
+        if (fabs(step) < 1e-10 * (1 + fabs(v)))
+            break;
+    }
+    return v;
 }
 
 /* Brackets v and solves by Brent.  With a guess (the neighbouring
@@ -229,7 +256,7 @@ static int annulus_solve(struct annulus *an, double guess, int have_guess, doubl
             break;
         root = gsl_root_fsolver_root(s);
         if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-9, 1e-10) == GSL_SUCCESS)
+                                   1e-7, 1e-9) == GSL_SUCCESS)
             break;
     }
     gsl_root_fsolver_free(s);
@@ -255,7 +282,8 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fx_im, 0, nh * sizeof(double));
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
-    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0;
+    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0;
+    int have_prev = 0;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
@@ -268,13 +296,15 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
             static struct annulus an;
             annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi);
             double v;
-            /* each station from v = 0: a neighbour's v as the start made the
-             * root chosen, and so the thrust, jump with the collective where
-             * stalled annuli have several roots */
-            int ok = annulus_solve(&an, 0, 0, &v);
+            /* the bracket starts about the inner neighbour's v */
+            int ok = annulus_solve(&an, v_prev, have_prev, &v);
+            if (ok)
+                v = annulus_polish(&an, v);
             if (!ok) {
                 L->unsolved += npsi;
+                have_prev = 0;
             } else {
+                v_prev = v, have_prev = 1;
                 double F = annulus_F(&an, v), kx = skew(&an, v);
                 for (int j = 0; j < npsi; j++) {
                     if (an.rev[j]) {

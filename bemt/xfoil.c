@@ -644,7 +644,7 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
             for (int t = 0; t < ntodo; t++)
                 if (failed[t]) {
                     jobs[todo[t]].failed = 1;
-                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%s", fails[t].msg);
+                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%.255s", fails[t].msg);
                     polar_free(&jobs[todo[t]].polar);
                 }
             nfail = 0;
