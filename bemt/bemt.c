@@ -411,6 +411,11 @@ int main(int argc, char **argv)
                      "to zero load",
                      rep.reverse, rep.unsolved);
     }
+    for (int k = 0; k < b.nshape; k++) {
+        airtab_free(&tabs[k]);
+        polar_set_free(&sets[k]);
+    }
+    free(sets);
     disk_loads_free(&L);
     rec_close(r);
     blade_free(&b);

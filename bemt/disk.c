@@ -198,6 +198,29 @@ static double annulus_residual(double v, void *p)
     return annulus_g(p, v, 1);
 }
 
+/* The secant method from the inner neighbour's v, one residual a step, the
+ * swirl converging with v; fails (0) on a step larger than half of 1 + |v|,
+ * a flat or non-finite residual, or no convergence in 16 steps. */
+static int annulus_secant(struct annulus *an, double v0, double *v_out)
+{
+    double x0 = v0, g0 = annulus_g(an, x0, 1);
+    double x1 = 1.02 * v0 + 0.01, g1 = annulus_g(an, x1, 1);
+    for (int k = 0; k < 16; k++) {
+        if (g1 == g0 || !isfinite(g1))
+            return 0;
+        double x2 = x1 - g1 * (x1 - x0) / (g1 - g0);
+        if (!isfinite(x2) || fabs(x2 - x1) > 0.5 * (1 + fabs(x1)))
+            return 0;
+        x0 = x1, g0 = g1;
+        x1 = x2, g1 = annulus_g(an, x1, 1);
+        if (fabs(x1 - x0) < 1e-10 * (1 + fabs(x1))) {
+            *v_out = x1;
+            return 1;
+        }
+    }
+    return 0;
+}
+
 /* Two secant steps with the swirl converged: the root of the consistent
  * residual, from Brent's root of the one-step one. */
 static double annulus_polish(struct annulus *an, double v)
@@ -270,7 +293,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     if (check_flow(d, f, e))
         return -1;
     double edge = f->V_mps * cos(f->alpha_disk_rad); /* edgewise speed */
-    int npsi = (f->steady || fabs(edge) < 1e-9) ? 1 : f->npsi;
+    int npsi = (f->steady || fabs(edge) < 1e-6) ? 1 : f->npsi;
     if (npsi > 1 && 2 * f->K >= npsi)
         return err_set(e, "%d harmonics need more than %d azimuths", f->K, 2 * f->K);
     L->npsi = npsi;
@@ -297,9 +320,14 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
             annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi);
             double v;
             /* the bracket starts about the inner neighbour's v */
-            int ok = annulus_solve(&an, v_prev, have_prev, &v);
-            if (ok)
-                v = annulus_polish(&an, v);
+            int ok = have_prev && annulus_secant(&an, v_prev, &v);
+            if (!ok) {
+                for (int j = 0; j < npsi; j++)
+                    an.ap[j] = 0;
+                ok = annulus_solve(&an, v_prev, have_prev, &v);
+                if (ok)
+                    v = annulus_polish(&an, v);
+            }
             if (!ok) {
                 L->unsolved += npsi;
                 have_prev = 0;
