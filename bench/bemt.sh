@@ -7,16 +7,8 @@
 # is the baseline of the same session.  Then the first run with XFOIL, an
 # empty cache, XFOIL on all cores.  Targets: < 5 ms a waypoint, < 0.2 s for
 # the approach with cached polars.
-set -eu
-BUILD=${BUILD:-build}
-TMP=${BENCH_TMP:-${TMPDIR:-/tmp}}/vtolnoise-bench
-mkdir -p "$TMP"
+. bench/lib.sh
 V=data/vehicles/quad1.vehicle
-median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
-seconds() {
-    s=$(date +%s.%N); "$@" > /dev/null 2>&1; e=$(date +%s.%N)
-    echo "$s $e" | awk '{printf "%.4f\n", $2 - $1}'
-}
 "$BUILD/bin/trajopt" -q "$V" -m data/missions/approach.mission > "$TMP/approach.ecsv"
 "$BUILD/bin/trajopt" -q --at 2.5 "$V" -m data/missions/approach.mission > "$TMP/one.ecsv"
 nwp=$(grep -cv '^#' "$TMP/approach.ecsv" | awk '{print ($1 - 1) / 4}')

@@ -8,12 +8,8 @@
 # is printed with Ipopt's iterations, the time per iteration and both ratios
 # to N = 100 measured in the same session.  The departure at N = 100 is run
 # too.  Target: the approach with N = 100 in under 0.5 s.
-set -eu
-BUILD=${BUILD:-build}
-TMP=${BENCH_TMP:-${TMPDIR:-/tmp}}/vtolnoise-bench
-mkdir -p "$TMP"
+. bench/lib.sh
 V=data/vehicles/quad1.vehicle
-median() { sort -g | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 
 run() { # mission N: prints "median_wall_s iterations"
     : > "$TMP/t.txt"
