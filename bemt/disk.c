@@ -225,7 +225,7 @@ static int annulus_secant(struct annulus *an, double v0, double *v_out)
  * residual, from Brent's root of the one-step one. */
 static double annulus_polish(struct annulus *an, double v)
 {
-    for (int k = 0; k < 1; k++) {
+    for (int k = 0; k < 2; k++) {
         double dv = 1e-5 * (1 + fabs(v));
         double g0 = annulus_g(an, v, SWIRL_SWEEPS), g1 = annulus_g(an, v + dv, SWIRL_SWEEPS);
         if (g1 == g0 || !isfinite(g0) || !isfinite(g1))
