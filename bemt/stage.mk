@@ -19,3 +19,10 @@ data/blades/quad1.stl: data/blades/quad1.blade $(BUILD)/bin/bemt-genblade
 
 all: $(BEMT_SHIM)
 all: data/blades/quad1.stl
+
+# The shim goes where bemt looks for it: ../lib/vtolnoise beside its bin/.
+install: install-bemt
+install-bemt: $(BEMT_SHIM)
+	install -d $(DESTDIR)$(PREFIX)/lib/vtolnoise
+	install -m 644 $(BEMT_SHIM) $(DESTDIR)$(PREFIX)/lib/vtolnoise/
+.PHONY: install-bemt
