@@ -64,24 +64,19 @@ static void accumulate(struct disk_loads *L, int s, int npsi, double psi,
     sums[4] += o->mach;
 }
 
-/* The annulus-mean induced velocity v (along the wake, down
- * through the disk) is the one unknown of a station.  Glauert's momentum
- * with the edgewise speed Ve, dT = 4 pi r rho F v sqrt(Ve^2 + (Vx + v)^2) dr,
- * balances the azimuth-mean blade thrust; around the disk the induced
- * velocity is skewed, v (1 + kx (r/R) sin psi) with Coleman's kx =
- * tan(chi/2), chi the wake skew angle atan(Ve / (Vx + v)); the swirl a'
- * comes from each element's torque as in the hover branch of 3.6.  With
- * Ve = 0 (hover, axial flow) one azimuth stands for all, and this is the
- * axial BEM of element.c with F taken at the annulus' mean inflow angle
- * (tests compare them).  Unlike the residual in phi, whose momentum branch
- * in slow descent (0 > Vx > -2 v_h) has only the spurious root a -> -1,
- * the bracket on v from 0 upwards finds the working state, the air still
- * going down through the disk. */
+/* Each station has two unknowns: the annulus-mean induced velocity v
+ * (along the wake, down through the disk) and the swirl a' (the induced
+ * tangential speed Omega r a').  Glauert's momentum with the edgewise speed
+ * Ve, U = sqrt(Ve^2 + (Vx + v)^2), balances the azimuth-mean blade loads:
+ *     thrust  B <fx>   = 4 pi r   rho F v U,
+ *     torque  B <fphi> = 4 pi r^2 rho F Omega a' U.
+ * Around the disk the induced velocity is skewed, v (1 + kx (r/R) sin psi),
+ * with Coleman's kx = tan(chi/2), chi = atan(Ve / |Vx + v|).  With Ve = 0
+ * (hover, axial flow) one azimuth stands for all and this is Ning's residual
+ * of element.c exactly (swirl included; tests compare them).  In slow
+ * descent, where Ning's phi residual has only the spurious root a -> -1,
+ * the bracket on v from 0 upwards finds the working state. */
 #define MAX_PSI 720
-/* The swirl a' of each element is iterated one step per residual call,
- * from its last value, so that it converges with v during the solve; the
- * final loads iterate it to 1e-10 (at most SWIRL_SWEEPS steps). */
-#define SWIRL_SWEEPS 12
 
 struct annulus {
     const struct disk *d;
@@ -89,10 +84,10 @@ struct annulus {
     const struct element *el;
     double Vx, Ve;
     int npsi;
-    /* per azimuth: tangential speed, sin psi, and the swirl a' (warm) */
-    double Vy[MAX_PSI], spsi[MAX_PSI], ap[MAX_PSI];
-    int rev[MAX_PSI];
-    double sig, q0;   /* local solidity B c / (2 pi r); rho c / 2 */
+    double Vy[MAX_PSI], spsi[MAX_PSI]; /* per azimuth: tangential speed, sin psi */
+    int rev[MAX_PSI];                  /* reverse flow: no load */
+    double q0;                         /* rho c / 2 */
+    double a;                          /* the swirl, while v is solved for alone */
 };
 
 static void annulus_init(struct annulus *an, const struct disk *d, const struct disk_flow *f,
@@ -103,17 +98,16 @@ static void annulus_init(struct annulus *an, const struct disk *d, const struct 
         double psi = 2 * M_PI * j / npsi;
         an->Vy[j] = f->omega_radps * el->r_m - f->spin * Ve * cos(psi);
         an->spsi[j] = sin(psi);
-        an->ap[j] = 0;
         an->rev[j] = an->Vy[j] <= 0;
     }
-    an->sig = el->blades * el->chord_m / (2 * M_PI * el->r_m);
     an->q0 = 0.5 * f->rho_kgpm3 * el->chord_m;
+    an->a = 0;
 }
 
-static double annulus_F(const struct annulus *an, double v)
+static double annulus_F(const struct annulus *an, double v, double a)
 {
     const struct element *el = an->el;
-    double ua = an->Vx + v, ut = an->f->omega_radps * el->r_m;
+    double ua = an->Vx + v, ut = an->f->omega_radps * el->r_m * (1 - a);
     double sp = fmax(fabs(ua) / sqrt(ua * ua + ut * ut), 1e-12), F = 1;
     if (el->tip_loss)
         F *= 2 / M_PI * acos(exp(-el->blades / 2.0 * (el->r_tip_m / el->r_m - 1) / sp));
@@ -122,146 +116,128 @@ static double annulus_F(const struct annulus *an, double v)
     return fmax(F, 1e-12);
 }
 
-/* The element at azimuth j for the annulus-mean induced velocity v, skew
- * factor kx and loss F; sweeps updates the swirl a' that many times (it
- * starts from the last value at this azimuth). */
-static void annulus_element(struct annulus *an, double v, double kx, double F, int j,
-                            int sweeps, struct element_result *o)
+static double skew(const struct annulus *an, double v)
+{
+    /* Coleman: kx = tan(chi / 2), chi = atan(Ve / |Vx + v|), without trig */
+    double ua = fabs(an->Vx + v) + 1e-12, Ve = an->Ve;
+    return Ve / (sqrt(Ve * Ve + ua * ua) + ua);
+}
+
+/* The element at azimuth j. */
+static void annulus_element(const struct annulus *an, double v, double a, double kx, int j,
+                            struct element_result *o)
 {
     const struct element *el = an->el;
     const struct disk_flow *f = an->f;
-    double Vy = an->Vy[j];
     double ua = an->Vx + v * (1 + kx * el->r_m / el->r_tip_m * an->spsi[j]);
-    double ap = an->ap[j], ut = 0, W = 0, sp = 0, cp = 1;
-    for (int it = 0; it <= sweeps; it++) {
-        ut = Vy * (1 - ap);
-        W = sqrt(ua * ua + ut * ut);
-        sp = ua / W, cp = ut / W;
-        o->phi_rad = atan2(ua, ut);
-        o->alpha_rad = el->pitch_rad - o->phi_rad;
-        o->re = f->rho_kgpm3 * W * el->chord_m / f->mu_Pas;
-        o->mach = W / f->c_mps;
-        el->airfoil(el->airfoil_ctx, o->alpha_rad, o->re, o->mach, &o->cl, &o->cd);
-        if (it == sweeps)
-            break;
-        double ct = o->cl * sp + o->cd * cp;
-        double den = 4 * F * sp * cp;
-        double kp = ct * an->sig / (fabs(den) > 1e-9 ? den : 1e-9);
-        double next = fabs(kp + 1) > 1e-6 ? kp / (1 + kp) : 0;
-        next = fmax(fmin(next, 0.5), -0.5);
-        if (fabs(next - ap) < 1e-11) {
-            ap = next;
-            break; /* converged: W, phi and the polar are those of ap */
-        }
-        /* damped after a few plain steps: near reverse flow the plain
-         * iteration can cycle */
-        ap = it < 4 ? next : 0.5 * (ap + next);
-    }
-    an->ap[j] = ap;
+    double ut = an->Vy[j] - f->omega_radps * el->r_m * a;
+    double W = sqrt(ua * ua + ut * ut), sp = ua / W, cp = ut / W;
+    o->phi_rad = atan2(ua, ut);
+    o->alpha_rad = el->pitch_rad - o->phi_rad;
+    o->re = f->rho_kgpm3 * W * el->chord_m / f->mu_Pas;
+    o->mach = W / f->c_mps;
+    el->airfoil(el->airfoil_ctx, o->alpha_rad, o->re, o->mach, &o->cl, &o->cd);
     double q = an->q0 * W * W;
     o->W_mps = W;
     o->fx_Npm = (o->cl * cp - o->cd * sp) * q;
     o->fphi_Npm = (o->cl * sp + o->cd * cp) * q;
-    o->ap = ap;
-    o->F = F;
+    o->a = v;
+    o->ap = a;
     o->found = 1;
 }
 
-static double skew(const struct annulus *an, double v)
+/* The two residuals: blade minus momentum thrust and torque per metre. */
+static void annulus_eval(const struct annulus *an, double v, double a, double *R1, double *R2)
 {
-    /* Coleman: kx = tan(chi / 2), chi = atan(Ve / |Vx + v|) */
-    double ua = fabs(an->Vx + v) + 1e-12, Ve = an->Ve;
-    return Ve / (sqrt(Ve * Ve + ua * ua) + ua); /* tan(chi/2) without trig */
-}
-
-/* Azimuth-mean blade thrust per metre minus the momentum thrust per metre,
- * with the swirl moved sweeps steps towards its fixed point. */
-static double annulus_g(struct annulus *an, double v, int sweeps)
-{
-    double F = annulus_F(an, v), kx = skew(an, v), mean = 0;
+    double F = annulus_F(an, v, a), kx = skew(an, v), fx = 0, fphi = 0;
     for (int j = 0; j < an->npsi; j++) {
         if (an->rev[j])
             continue;
         struct element_result o;
-        annulus_element(an, v, kx, F, j, sweeps, &o);
-        mean += o.fx_Npm;
+        annulus_element(an, v, a, kx, j, &o);
+        fx += o.fx_Npm;
+        fphi += o.fphi_Npm;
     }
-    mean /= an->npsi;
-    double ua = an->Vx + v;
-    return an->el->blades * mean -
-           4 * M_PI * an->el->r_m * an->f->rho_kgpm3 * F * v * sqrt(an->Ve * an->Ve + ua * ua);
+    const struct element *el = an->el;
+    double ua = an->Vx + v, U = sqrt(an->Ve * an->Ve + ua * ua), r = el->r_m;
+    double m = 4 * M_PI * r * an->f->rho_kgpm3 * F * U;
+    *R1 = el->blades * fx / an->npsi - m * v;
+    *R2 = el->blades * fphi / an->npsi - m * r * an->f->omega_radps * a;
 }
 
-/* For Brent: one swirl step a call. */
-static double annulus_residual(double v, void *p)
+/* The swirl that balances the torque at v, a held in the loads: one
+ * fixed-point step a = B <fphi> / (4 pi r^2 rho F Omega U). */
+static double swirl_step(const struct annulus *an, double v, double a)
 {
-    return annulus_g(p, v, 1);
+    double R1, R2;
+    annulus_eval(an, v, a, &R1, &R2);
+    const struct element *el = an->el;
+    double ua = an->Vx + v, U = sqrt(an->Ve * an->Ve + ua * ua), r = el->r_m;
+    double m = 4 * M_PI * r * r * an->f->rho_kgpm3 * annulus_F(an, v, a) * U *
+               an->f->omega_radps;
+    double next = a + R2 / m;
+    return fmax(fmin(next, 0.5), -0.5);
 }
 
-/* The secant method from the inner neighbour's v, one residual a step, the
- * swirl converging with v; fails (0) on a step larger than half of 1 + |v|,
- * a flat or non-finite residual, or no convergence in 16 steps. */
-static int annulus_secant(struct annulus *an, double v0, double *v_out)
+/* Newton on (v, a) with a difference Jacobian, from a guess.  Returns 1 on
+ * convergence (steps below 1e-11 relative), 0 otherwise. */
+static int annulus_newton(const struct annulus *an, double *vp, double *ap, int max)
 {
-    double x0 = v0, g0 = annulus_g(an, x0, 1);
-    double x1 = 1.02 * v0 + 0.01, g1 = annulus_g(an, x1, 1);
-    for (int k = 0; k < 16; k++) {
-        if (g1 == g0 || !isfinite(g1))
+    double v = *vp, a = *ap;
+    for (int it = 0; it < max; it++) {
+        double R1, R2, A1, A2, B1, B2;
+        double dv = 1e-6 * (1 + fabs(v)), da = 1e-7;
+        annulus_eval(an, v, a, &R1, &R2);
+        annulus_eval(an, v + dv, a, &A1, &A2);
+        annulus_eval(an, v, a + da, &B1, &B2);
+        double j11 = (A1 - R1) / dv, j21 = (A2 - R2) / dv, j12 = (B1 - R1) / da,
+               j22 = (B2 - R2) / da;
+        double det = j11 * j22 - j12 * j21;
+        if (!isfinite(det) || det == 0)
             return 0;
-        double x2 = x1 - g1 * (x1 - x0) / (g1 - g0);
-        if (!isfinite(x2) || fabs(x2 - x1) > 0.5 * (1 + fabs(x1)))
+        double sv = -(R1 * j22 - j12 * R2) / det, sa = -(j11 * R2 - j21 * R1) / det;
+        if (!isfinite(sv) || !isfinite(sa) || fabs(sv) > 0.5 * (1 + fabs(v)) || fabs(sa) > 0.2)
             return 0;
-        x0 = x1, g0 = g1;
-        x1 = x2, g1 = annulus_g(an, x1, 1);
-        if (fabs(x1 - x0) < 1e-10 * (1 + fabs(x1))) {
-            *v_out = x1;
+        v += sv, a += sa;
+        if (fabs(sv) < 1e-11 * (1 + fabs(v)) && fabs(sa) < 1e-11) {
+            *vp = v, *ap = a;
             return 1;
         }
     }
     return 0;
 }
 
-/* Two secant steps with the swirl converged: the root of the consistent
- * residual, from Brent's root of the one-step one. */
-static double annulus_polish(struct annulus *an, double v)
+/* v alone with the swirl held at an->a, for Brent. */
+static double annulus_residual(double v, void *p)
 {
-    for (int k = 0; k < 2; k++) {
-        double dv = 1e-5 * (1 + fabs(v));
-        double g0 = annulus_g(an, v, SWIRL_SWEEPS), g1 = annulus_g(an, v + dv, SWIRL_SWEEPS);
-        if (g1 == g0 || !isfinite(g0) || !isfinite(g1))
-            break;
-        double step = -g0 * dv / (g1 - g0);
-        if (fabs(step) > 0.1 * (1 + fabs(v)))
-            break; /* not a small correction: keep Brent's */
-        v += step;
-        if (fabs(step) < 1e-10 * (1 + fabs(v)))
-            break;
-    }
-    return v;
+    const struct annulus *an = p;
+    double R1, R2;
+    annulus_eval(an, v, an->a, &R1, &R2);
+    return R1;
 }
 
-/* Brackets v and solves by Brent.  With a guess (the neighbouring
- * station's v) the bracket starts +-10 % about it and widens; without, it
- * starts at 0 and steps outwards (up for thrust, down for a windmilling
- * annulus).  Returns 0 if no root within 200 m/s. */
-static int annulus_solve(struct annulus *an, double guess, int have_guess, double *v_out)
+/* Brackets v and solves by Brent, the swirl held.  With a guess the
+ * bracket starts +-10 % about it and widens; without, it starts at 0 and
+ * steps outwards (up for thrust, down for a windmilling annulus).  Returns
+ * 0 if no root within 200 m/s. */
+static int annulus_bracket_solve(struct annulus *an, double guess, int have_guess, double *v_out)
 {
-    gsl_function fn = {annulus_residual, (void *)an};
+    gsl_function fn = {annulus_residual, an};
     double lo = 0, hi = 0, glo, ghi;
     int found = 0;
     if (have_guess) {
         double w = 0.1 * fabs(guess) + 0.05;
         for (int it = 0; it < 12 && !found; it++, w *= 2) {
             lo = guess - w, hi = guess + w;
-            glo = annulus_residual(lo, (void *)an);
-            ghi = annulus_residual(hi, (void *)an);
+            glo = annulus_residual(lo, an);
+            ghi = annulus_residual(hi, an);
             found = glo * ghi <= 0;
         }
     }
     if (!found) {
-        double g0 = annulus_residual(0, (void *)an), dir = g0 >= 0 ? 1 : -1, prev = 0, gp = g0;
+        double g0 = annulus_residual(0, an), dir = g0 >= 0 ? 1 : -1, prev = 0, gp = g0;
         for (double step = 0.5; step <= 200 && !found; step *= 1.6) {
-            double x = dir * step, g = annulus_residual(x, (void *)an);
+            double x = dir * step, g = annulus_residual(x, an);
             if (g * gp <= 0) {
                 lo = fmin(prev, x), hi = fmax(prev, x);
                 found = 1;
@@ -279,11 +255,34 @@ static int annulus_solve(struct annulus *an, double guess, int have_guess, doubl
             break;
         root = gsl_root_fsolver_root(s);
         if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-7, 1e-9) == GSL_SUCCESS)
+                                   1e-10, 1e-11) == GSL_SUCCESS)
             break;
     }
     gsl_root_fsolver_free(s);
     *v_out = root;
+    return 1;
+}
+
+/* A station: Newton from the inner neighbour's (v, a); else v by brackets
+ * and Brent with the swirl updated between solves, then Newton to finish. */
+static int annulus_solve(struct annulus *an, int have_guess, double *v, double *a)
+{
+    double v0 = *v, a0 = *a;
+    if (have_guess && annulus_newton(an, v, a, 8))
+        return 1;
+    *v = v0, *a = have_guess ? a0 : 0;
+    for (int outer = 0; outer < 40; outer++) {
+        an->a = *a;
+        if (!annulus_bracket_solve(an, *v, have_guess || outer > 0, v))
+            return 0;
+        double next = swirl_step(an, *v, *a);
+        if (fabs(next - *a) < 1e-6)
+            break;
+        *a = next;
+    }
+    double vn = *v, an_ = *a;
+    if (annulus_newton(an, &vn, &an_, 8))
+        *v = vn, *a = an_;
     return 1;
 }
 
@@ -305,7 +304,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fx_im, 0, nh * sizeof(double));
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
-    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0;
+    double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0, a_prev = 0;
     int have_prev = 0;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
@@ -318,29 +317,21 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         {
             static struct annulus an;
             annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi);
-            double v;
-            /* the bracket starts about the inner neighbour's v */
-            int ok = have_prev && annulus_secant(&an, v_prev, &v);
-            if (!ok) {
-                for (int j = 0; j < npsi; j++)
-                    an.ap[j] = 0;
-                ok = annulus_solve(&an, v_prev, have_prev, &v);
-                if (ok)
-                    v = annulus_polish(&an, v);
-            }
+            double v = v_prev, a = a_prev;
+            int ok = annulus_solve(&an, have_prev, &v, &a);
             if (!ok) {
                 L->unsolved += npsi;
                 have_prev = 0;
             } else {
-                v_prev = v, have_prev = 1;
-                double F = annulus_F(&an, v), kx = skew(&an, v);
+                v_prev = v, a_prev = a, have_prev = 1;
+                double kx = skew(&an, v);
                 for (int j = 0; j < npsi; j++) {
                     if (an.rev[j]) {
                         L->reverse++;
                         continue;
                     }
                     struct element_result o;
-                    annulus_element(&an, v, kx, F, j, SWIRL_SWEEPS, &o);
+                    annulus_element(&an, v, a, kx, j, &o);
                     accumulate(L, s, npsi, 2 * M_PI * j / npsi, &o, sums);
                     if (L->fx_psi)
                         L->fx_psi[(size_t)s * npsi + j] = o.fx_Npm;
