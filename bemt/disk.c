@@ -179,23 +179,22 @@ static double swirl_step(const struct annulus *an, double v, double a)
     return fmax(fmin(next, 0.5), -0.5);
 }
 
-/* Newton on (v, a) with a difference Jacobian, from a guess.  Returns 1 on
- * convergence (steps below 1e-11 relative), 0 otherwise. */
+/* Newton on (v, a) from a guess: a difference Jacobian at the start, then
+ * Broyden's rank-one updates (one residual evaluation a step).  Returns 1
+ * on convergence (steps below 1e-11 relative), 0 otherwise. */
 static int annulus_newton(const struct annulus *an, double *vp, double *ap, int max)
 {
-    double v = *vp, a = *ap;
+    double v = *vp, a = *ap, R1, R2, A1, A2, B1, B2;
+    double dv = 1e-6 * (1 + fabs(v)), da = 1e-7;
+    annulus_eval(an, v, a, &R1, &R2);
+    annulus_eval(an, v + dv, a, &A1, &A2);
+    annulus_eval(an, v, a + da, &B1, &B2);
+    double J[4] = {(A1 - R1) / dv, (B1 - R1) / da, (A2 - R2) / dv, (B2 - R2) / da};
     for (int it = 0; it < max; it++) {
-        double R1, R2, A1, A2, B1, B2;
-        double dv = 1e-6 * (1 + fabs(v)), da = 1e-7;
-        annulus_eval(an, v, a, &R1, &R2);
-        annulus_eval(an, v + dv, a, &A1, &A2);
-        annulus_eval(an, v, a + da, &B1, &B2);
-        double j11 = (A1 - R1) / dv, j21 = (A2 - R2) / dv, j12 = (B1 - R1) / da,
-               j22 = (B2 - R2) / da;
-        double det = j11 * j22 - j12 * j21;
+        double det = J[0] * J[3] - J[1] * J[2];
         if (!isfinite(det) || det == 0)
             return 0;
-        double sv = -(R1 * j22 - j12 * R2) / det, sa = -(j11 * R2 - j21 * R1) / det;
+        double sv = -(R1 * J[3] - J[1] * R2) / det, sa = -(J[0] * R2 - J[2] * R1) / det;
         if (!isfinite(sv) || !isfinite(sa) || fabs(sv) > 0.5 * (1 + fabs(v)) || fabs(sa) > 0.2)
             return 0;
         v += sv, a += sa;
@@ -203,6 +202,17 @@ static int annulus_newton(const struct annulus *an, double *vp, double *ap, int 
             *vp = v, *ap = a;
             return 1;
         }
+        double N1, N2;
+        annulus_eval(an, v, a, &N1, &N2);
+        /* Broyden: J += (dR - J s) s' / (s' s), s = (sv, sa) scaled alike */
+        double y1 = N1 - R1, y2 = N2 - R2;
+        double r1 = y1 - (J[0] * sv + J[1] * sa), r2 = y2 - (J[2] * sv + J[3] * sa);
+        double ss = sv * sv + sa * sa;
+        if (ss > 0) {
+            J[0] += r1 * sv / ss, J[1] += r1 * sa / ss;
+            J[2] += r2 * sv / ss, J[3] += r2 * sa / ss;
+        }
+        R1 = N1, R2 = N2;
     }
     return 0;
 }
