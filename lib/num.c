@@ -234,12 +234,17 @@ int num_format_double(double x, char *buf)
     if (x == 0) /* keep the sign of -0, which reads back as -0 */
         return signbit(x) ? (int)(strcpy(buf, "-0"), 2) : (int)(strcpy(buf, "0"), 1);
     locale_t old = uselocale(get_c_locale());
-    int n = 0;
-    for (int prec = 15; prec <= 17; prec++) {
-        n = snprintf(buf, NUM_BUFSIZE, "%.*g", prec, x);
-        double back;
-        if (prec == 17 || (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x))
-            break;
+    /* the shortest of 15, 16, 17 digits that reads back as x; computed
+     * numbers mostly need 16 or 17, so 16 is tried first */
+    char b15[NUM_BUFSIZE];
+    double back;
+    int n = snprintf(buf, NUM_BUFSIZE, "%.16g", x);
+    if (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x) {
+        int m = snprintf(b15, sizeof b15, "%.15g", x);
+        if (num_parse_double(b15, (size_t)m, &back) == NUM_OK && back == x)
+            n = (int)(memcpy(buf, b15, (size_t)m + 1), m);
+    } else {
+        n = snprintf(buf, NUM_BUFSIZE, "%.17g", x);
     }
     uselocale(old);
     return n;
