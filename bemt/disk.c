@@ -49,11 +49,12 @@ static int check_flow(const struct disk *d, const struct disk_flow *f, struct er
 }
 
 /* Loads of one element at one azimuth: the result and its harmonics. */
-static void accumulate(struct disk_loads *L, int s, int npsi, double psi,
+/* ck, sk: cos(k psi_j) / npsi and sin(k psi_j) / npsi for k = 0..K */
+static void accumulate(struct disk_loads *L, int s, int npsi, const double *ck, const double *sk,
                        const struct element_result *o, double sums[5])
 {
     for (int k = 0; k <= (npsi > 1 ? L->K : 0); k++) {
-        double c = cos(k * psi) / npsi, sn = sin(k * psi) / npsi;
+        double c = ck[k], sn = sk[k];
         size_t i = (size_t)s * (L->K + 1) + k;
         L->fx_re[i] += o->fx_Npm * c;
         L->fx_im[i] += o->fx_Npm * sn;
@@ -90,14 +91,15 @@ struct annulus {
     double a;                          /* the swirl, while v is solved for alone */
 };
 
+/* cpsi, spsi: cos and sin of the npsi azimuths */
 static void annulus_init(struct annulus *an, const struct disk *d, const struct disk_flow *f,
-                         const struct element *el, double Vx, double Ve, int npsi)
+                         const struct element *el, double Vx, double Ve, int npsi,
+                         const double *cpsi, const double *spsi)
 {
     an->d = d, an->f = f, an->el = el, an->Vx = Vx, an->Ve = Ve, an->npsi = npsi;
     for (int j = 0; j < npsi; j++) {
-        double psi = 2 * M_PI * j / npsi;
-        an->Vy[j] = f->omega_radps * el->r_m - f->spin * Ve * cos(psi);
-        an->spsi[j] = sin(psi);
+        an->Vy[j] = f->omega_radps * el->r_m - f->spin * Ve * cpsi[j];
+        an->spsi[j] = spsi[j];
         an->rev[j] = an->Vy[j] <= 0;
     }
     an->q0 = 0.5 * f->rho_kgpm3 * el->chord_m;
@@ -315,6 +317,18 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
     double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0, a_prev = 0;
+    static double cpsi[MAX_PSI], spsi[MAX_PSI];
+    double *ck = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
+    double *sk = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
+    for (int j = 0; j < npsi; j++) {
+        double psi = 2 * M_PI * j / npsi;
+        cpsi[j] = cos(psi);
+        spsi[j] = sin(psi);
+        for (int k = 0; k <= L->K; k++) {
+            ck[j * (L->K + 1) + k] = cos(k * psi) / npsi;
+            sk[j * (L->K + 1) + k] = sin(k * psi) / npsi;
+        }
+    }
     int have_prev = 0;
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
@@ -326,7 +340,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         int solved = 0;
         {
             static struct annulus an;
-            annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi);
+            annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi, cpsi, spsi);
             double v = v_prev, a = a_prev;
             int ok = annulus_solve(&an, have_prev, &v, &a);
             if (!ok) {
@@ -342,7 +356,8 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
                     }
                     struct element_result o;
                     annulus_element(&an, v, a, kx, j, &o);
-                    accumulate(L, s, npsi, 2 * M_PI * j / npsi, &o, sums);
+                    accumulate(L, s, npsi, ck + (size_t)j * (L->K + 1), sk + (size_t)j * (L->K + 1),
+                               &o, sums);
                     if (L->fx_psi)
                         L->fx_psi[(size_t)s * npsi + j] = o.fx_Npm;
                     solved++;
@@ -359,6 +374,8 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         Q += d->blades * L->fphi_re[i0] * st->r_m * st->dr_m;
     }
     gsl_set_error_handler(old);
+    free(ck);
+    free(sk);
     L->thrust_N = T;
     L->torque_Nm = Q;
     L->power_W = Q * f->omega_radps;
