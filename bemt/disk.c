@@ -134,7 +134,7 @@ static void annulus_element(const struct annulus *an, double v, double a, double
     double ua = an->Vx + v * (1 + kx * el->r_m / el->r_tip_m * an->spsi[j]);
     double ut = an->Vy[j] - f->omega_radps * el->r_m * a;
     double W = sqrt(ua * ua + ut * ut), sp = ua / W, cp = ut / W;
-    o->phi_rad = atan2(ua, ut);
+    o->phi_rad = ut > 0 ? atan(ua / ut) : atan2(ua, ut); /* atan: the cheaper */
     o->alpha_rad = el->pitch_rad - o->phi_rad;
     o->re = f->rho_kgpm3 * W * el->chord_m / f->mu_Pas;
     o->mach = W / f->c_mps;

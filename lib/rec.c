@@ -1090,19 +1090,20 @@ static int csv_needs_quotes(const char *s, size_t len)
     return 0;
 }
 
+/* The writer is one thread's: the unlocked stdio calls save a lock a call. */
 static void put_csv(FILE *fp, const char *s, size_t len)
 {
     if (!csv_needs_quotes(s, len)) {
-        fwrite(s, 1, len, fp);
+        fwrite_unlocked(s, 1, len, fp);
         return;
     }
-    fputc('"', fp);
+    fputc_unlocked('"', fp);
     for (size_t i = 0; i < len; i++) {
         if (s[i] == '"')
-            fputc('"', fp);
-        fputc(s[i], fp);
+            fputc_unlocked('"', fp);
+        fputc_unlocked(s[i], fp);
     }
-    fputc('"', fp);
+    fputc_unlocked('"', fp);
 }
 
 int rec_w_begin(struct rec_writer *w, struct err *e)
@@ -1229,11 +1230,11 @@ int rec_w_row(struct rec_writer *w, struct err *e)
             return err_set(e, "%s: column '%s' was not set in this row", w->filename,
                            w->cols[i].name);
         if (i)
-            putc(',', fp);
+            putc_unlocked(',', fp);
         put_csv(fp, w->arena + w->off[i], w->flen[i]);
         w->set[i] = 0;
     }
-    putc('\n', fp);
+    putc_unlocked('\n', fp);
     w->len = 0;
     if (ferror(fp))
         return err_set(e, "%s: write error: %s", w->filename, strerror(errno));
