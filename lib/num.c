@@ -225,6 +225,69 @@ const char *num_status_str(enum num_status st)
     return "?";
 }
 
+/* x's digits rounded from the 17 of d (a digit string, exponent *e10) to p,
+ * in place; returns 0 if the dropped digits are exactly a half (then only
+ * printf knows which way the true value rounds). */
+static int round_digits(char *d, int p, int *e10)
+{
+    int half = d[p] == '5';
+    for (int i = p + 1; i < 17 && half; i++)
+        half = d[i] == '0';
+    if (half)
+        return 0;
+    if (d[p] >= '5') {
+        int i = p - 1;
+        while (i >= 0 && d[i] == '9')
+            d[i--] = '0';
+        if (i < 0) { /* 9.99... -> 10.0 */
+            memmove(d + 1, d, (size_t)p - 1);
+            d[0] = '1';
+            (*e10)++;
+        } else {
+            d[i]++;
+        }
+    }
+    d[p] = 0;
+    return 1;
+}
+
+/* %.pg of the p digits d (no trailing zeros kept) with exponent e10. */
+static int format_g(char *buf, int neg, const char *d, int p, int e10)
+{
+    char *o = buf;
+    if (neg)
+        *o++ = '-';
+    int last = p - 1;
+    while (last > 0 && d[last] == '0')
+        last--;
+    if (e10 < -4 || e10 >= p) {
+        *o++ = d[0];
+        if (last > 0) {
+            *o++ = '.';
+            for (int i = 1; i <= last; i++)
+                *o++ = d[i];
+        }
+        o += sprintf(o, "e%c%02d", e10 < 0 ? '-' : '+', e10 < 0 ? -e10 : e10);
+    } else if (e10 >= 0) {
+        for (int i = 0; i <= e10; i++)
+            *o++ = d[i];
+        if (last > e10) {
+            *o++ = '.';
+            for (int i = e10 + 1; i <= last; i++)
+                *o++ = d[i];
+        }
+    } else {
+        *o++ = '0';
+        *o++ = '.';
+        for (int i = 0; i < -e10 - 1; i++)
+            *o++ = '0';
+        for (int i = 0; i <= last; i++)
+            *o++ = d[i];
+    }
+    *o = 0;
+    return (int)(o - buf);
+}
+
 int num_format_double(double x, char *buf)
 {
     if (isnan(x))
@@ -233,18 +296,32 @@ int num_format_double(double x, char *buf)
         return x > 0 ? (int)(strcpy(buf, "inf"), 3) : (int)(strcpy(buf, "-inf"), 4);
     if (x == 0) /* keep the sign of -0, which reads back as -0 */
         return signbit(x) ? (int)(strcpy(buf, "-0"), 2) : (int)(strcpy(buf, "0"), 1);
+    /* The shortest of %.15g, %.16g, %.17g that reads back as x.  One printf
+     * gives the 17 correctly rounded digits; 15 and 16 are rounded from
+     * them, which is exact unless the dropped digits are exactly a half
+     * (then printf is asked). */
     locale_t old = uselocale(get_c_locale());
-    /* the shortest of 15, 16, 17 digits that reads back as x; computed
-     * numbers mostly need 16 or 17, so 16 is tried first */
-    char b15[NUM_BUFSIZE];
-    double back;
-    int n = snprintf(buf, NUM_BUFSIZE, "%.16g", x);
-    if (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x) {
-        int m = snprintf(b15, sizeof b15, "%.15g", x);
-        if (num_parse_double(b15, (size_t)m, &back) == NUM_OK && back == x)
-            n = (int)(memcpy(buf, b15, (size_t)m + 1), m);
-    } else {
-        n = snprintf(buf, NUM_BUFSIZE, "%.17g", x);
+    char e17[NUM_BUFSIZE];
+    snprintf(e17, sizeof e17, "%.16e", x);
+    int neg = e17[0] == '-';
+    const char *m = e17 + neg;
+    char d17[18];
+    d17[0] = m[0];
+    memcpy(d17 + 1, m + 2, 16);
+    d17[17] = 0;
+    int e10 = atoi(m + 19); /* after "d.dddddddddddddddde" */
+    int n = 0;
+    for (int p = 15; p <= 17; p++) {
+        char d[18];
+        int e = e10;
+        memcpy(d, d17, 18);
+        if (p < 17 && !round_digits(d, p, &e))
+            n = snprintf(buf, NUM_BUFSIZE, "%.*g", p, x);
+        else
+            n = format_g(buf, neg, d, p, e);
+        double back;
+        if (p == 17 || (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x))
+            break;
     }
     uselocale(old);
     return n;

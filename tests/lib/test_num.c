@@ -201,8 +201,58 @@ static void test_list(void)
     CHECK(num_parse_int_list("", v, 32) == -1, "empty list");
 }
 
+
+/* The shortest of %.15g, %.16g, %.17g that reads back, by printf alone: the
+ * reference num_format_double must reproduce byte for byte. */
+static int format_reference(double x, char *buf)
+{
+    int n = 0;
+    for (int p = 15; p <= 17; p++) {
+        n = snprintf(buf, NUM_BUFSIZE, "%.*g", p, x);
+        if (p == 17 || strtod(buf, NULL) == x)
+            break;
+    }
+    return n;
+}
+
+static void test_format_against_printf(void)
+{
+    /* random bit patterns of every magnitude, decimal-looking values,
+     * values at the edges of %g's fixed/exponent switch, halfway cases */
+    unsigned long long st = 88172645463325252ULL;
+    int bad = 0, total = 0;
+    char a[NUM_BUFSIZE], b[NUM_BUFSIZE];
+    for (int i = 0; i < 400000; i++) {
+        st ^= st << 13, st ^= st >> 7, st ^= st << 17;
+        double x;
+        if (i % 4 == 0) {
+            unsigned long long bits = st;
+            memcpy(&x, &bits, sizeof x);
+            if (!isfinite(x) || x == 0)
+                continue;
+        } else if (i % 4 == 1) {
+            x = (double)(st % 100000000) / pow(10, (double)(st % 13)) * (st & 1 ? -1 : 1);
+        } else if (i % 4 == 2) {
+            x = ldexp((double)(st >> 11), (int)(st % 200) - 150);
+        } else {
+            x = pow(10, (double)((int)(st % 40) - 20)) * (1 + (double)(st % 1000) / 1000);
+        }
+        if (x == 0)
+            continue;
+        num_format_double(x, a);
+        format_reference(x, b);
+        total++;
+        if (strcmp(a, b) != 0 && bad++ < 5)
+            printf("# %.17g: %s, printf %s\n", x, a, b);
+    }
+    char what[96];
+    snprintf(what, sizeof what, "num_format_double = the printf reference on %d values", total);
+    CHECK(bad == 0, what);
+}
+
 int main(void)
 {
+    test_format_against_printf();
     test_parse();
     test_int();
     test_format();
