@@ -53,9 +53,10 @@ int disk_loads_alloc(struct disk_loads *L, int n, int K);
 void disk_loads_free(struct disk_loads *L);
 
 /* Solves every station at every azimuth: the annulus-mean induced velocity
- * by Glauert's momentum with the edgewise speed (one unknown per station,
- * bracketed, Brent), skewed around the disk (Coleman), with swirl.  Fails on
- * a bad input (Omega <= 0, nan, K too large for npsi). */
+ * and swirl by Glauert's momentum with the edgewise speed (Newton from the
+ * inner station; else v bracketed and solved by Brent with the swirl
+ * updated), the inflow skewed around the disk (Coleman).  Fails on a bad
+ * input (Omega <= 0, nan, K too large for npsi). */
 int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_loads *L,
                struct err *e);
 

@@ -24,18 +24,19 @@ t_sh "the same input gives the same bytes" \
 t_true "the mismatch with trajopt's thrust is reported" "grep -q 'largest mismatch' $T/loads.err"
 bemt -q --polars "$P" --totals --trim "$V" "$T/wp.ecsv" > "$T/tot.ecsv"
 t_ok "--totals: a valid totals/1 stream" rec check -s totals/1 "$T/tot.ecsv"
-t_true "--trim: BEMT's ct meets trajopt's within 0.5 % (hover and cruise to 1e-6)" \
-    "rec select -c wp,ct,ct_bemt --header=none $T/tot.ecsv | awk -F, '{d = \$3 / \$2 - 1; if (d < 0) d = -d; if ((\$1 == 0 || \$1 == 3) && d > 1e-6) bad = 1; if (d > 5e-3) bad = 1} END {exit bad}'"
+t_true "--trim: BEMT's ct meets trajopt's to 1e-9 at every waypoint" \
+    "rec select -c wp,ct,ct_bemt --header=none $T/tot.ecsv | awk -F, '{d = \$3 / \$2 - 1; if (d < 0) d = -d; if (d > 1e-9) bad = 1} END {exit bad}'"
 # quad1's rotor is lightly loaded (C_T / sigma = 0.03): profile power dominates
 t_true "--totals: a figure of merit in hover only (0.3 to 0.5 for quad1)" \
     "rec select -c wp,fm --header=none $T/tot.ecsv | awk -F, '\$1 == 3 && !(\$2 > 0.3 && \$2 < 0.5) {bad = 1} \$1 != 3 && \$2 != \"nan\" {bad = 1} END {exit bad}'"
 sed "s|^blade_file = .*|blade_file = $ROOT/data/blades/quad1.blade|" "$V" > "$T/table.vehicle"
 bemt -q --polars "$P" --totals "$T/table.vehicle" "$T/wp.ecsv" | rec select -c thrust_N --header=none > "$T/tab.txt"
 bemt -q --polars "$P" --totals "$V" "$T/wp.ecsv" | rec select -c thrust_N --header=none > "$T/stl.txt"
-# hover and cruise agree to 0.1 %; in the nose-up deceleration the stalled
-# inboard annuli of the sliced blade differ more (up to 1.3 %)
-t_true "the blade/1 table and its STL give the same thrust within 2 %" \
-    "test -s $T/tab.txt && paste -d, $T/tab.txt $T/stl.txt | awk -F, '{d = \$1 / \$2 - 1; if (d < 0) d = -d; if (d > 0.02) bad = 1} END {exit bad}'"
+# (0.14 % at most: the cylinder cuts against the table's planar sections)
+t_true "the blade/1 table and its STL give the same thrust within 0.5 %" \
+    "test -s $T/tab.txt && paste -d, $T/tab.txt $T/stl.txt | awk -F, '{d = \$1 / \$2 - 1; if (d < 0) d = -d; if (d > 0.005) bad = 1} END {exit bad}'"
+t_true "mirrored rotors (spin +1 and -1 side by side) carry the same thrust to 1e-8" \
+    "paste -d, - - < $T/stl.txt | awk -F, '{d = \$1 / \$2 - 1; if (d < 0) d = -d; if (d > 1e-8) bad = 1} END {exit bad}'"
 
 # --- bad input ---
 sed 's/front_left/nose_left/' "$T/wp.ecsv" > "$T/badrotor.ecsv"
