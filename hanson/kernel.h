@@ -1,0 +1,50 @@
+/* kernel: Hanson's frequency-domain tonal noise of one rotor at one
+ * observer, thickness and loading at angle of attack, noncompact chordwise
+ * sources, the sum over load harmonics (PHYSICS.md §4.3-4.4, 4.6). */
+#ifndef HANSON_KERNEL_H
+#define HANSON_KERNEL_H
+
+#include <complex.h>
+
+/* Chordwise noncompactness of a parabolic thickness 1 - 4x^2 and of a
+ * uniform loading (x = chordwise position / chord, centred at mid-chord),
+ * closed forms with series below |k| = 0.1. */
+double hanson_psi_V(double k);
+double hanson_psi_L(double k);
+
+/* J_n(x) for any integer n (J_-n = (-1)^n J_n); 0 where it underflows
+ * (high order, small argument), never GSL's abort. */
+double hanson_bessel_j(int n, double x);
+
+struct hanson_station {
+    double z, dz;          /* r/R and dr/R of the strip */
+    double BD;             /* chord / (2 R) */
+    double tb;             /* thickness / chord */
+    /* per blade and metre, harmonics k = 0..K of F(psi) = sum F_k e^(-i k psi) */
+    const double complex *fx, *fphi;
+};
+
+struct hanson_rotor {
+    int B;                 /* blades */
+    double R_m, omega_radps;
+    double c0_mps, rho0_kgpm3;
+    double M;              /* flight Mach number V / c0 */
+    double cos_alpha;      /* Hanson's alpha: x.a, flight direction against the axis */
+    int K;                 /* load harmonics supplied (k = 0..K) */
+    int n;
+    const struct hanson_station *st;
+};
+
+struct hanson_observer {
+    double r_e_m;          /* retarded distance from the hub */
+    double cos_theta;      /* retarded ray against the flight direction */
+    double cos_theta_a;    /* retarded ray against the thrust axis (theta') */
+    double phi_a_rad;      /* signed azimuth about the axis from psi = 0 towards the rotation */
+};
+
+/* The complex amplitudes of harmonic m of the loading (CL) and thickness
+ * (CV) pressure; p_rms = sqrt(2) |CL + CV|. */
+void hanson_harmonic(const struct hanson_rotor *r, const struct hanson_observer *o, int m,
+                     double complex *CL, double complex *CV);
+
+#endif
