@@ -63,8 +63,10 @@ void hanson_harmonic(const struct hanson_rotor *r, const struct hanson_observer 
             double zeta = atan(r->M * r->cos_alpha / (z * MT));
             double kx = 2 * st->BD *
                         (n * cos(zeta) / z + mB * MT * o->cos_theta_a * sin(zeta) / Dop);
-            double complex fx = k >= 0 ? st->fx[ka] : conj(st->fx[ka]);
-            double complex fp = k >= 0 ? st->fphi[ka] : conj(st->fphi[ka]);
+            /* F_-k = conj(F_k); spin -1 takes the conjugate of both */
+            int cj = (k < 0) != (r->conj_loads != 0);
+            double complex fx = cj ? conj(st->fx[ka]) : st->fx[ka];
+            double complex fp = cj ? conj(st->fphi[ka]) : st->fphi[ka];
             double arg = mB * z * MT * sin_a / Dop;
             double J = hanson_bessel_j(n, arg);
             acc += ((mB * z * MT * o->cos_theta_a / Dop) * fx * hanson_psi_L(kx) -

@@ -31,6 +31,8 @@ struct hanson_rotor {
     double M;              /* flight Mach number V / c0 */
     double cos_alpha;      /* Hanson's alpha: x.a, flight direction against the axis */
     int K;                 /* load harmonics supplied (k = 0..K) */
+    int conj_loads;        /* 1 for spin -1: loads/1 harmonics use the right-handed psi,
+                              Hanson's azimuth turns with the blade (PHYSICS.md 4.1) */
     int n;
     const struct hanson_station *st;
 };

@@ -29,7 +29,7 @@ static void test_psi_and_bessel(void)
 /* The Gutin/Deming rotor: B = 2, R = 0.5 m, 4000 rpm, c0 = 340 m/s, r = 10 m. */
 static struct hanson_rotor rotor(const struct hanson_station *st, int n)
 {
-    return (struct hanson_rotor){2, 0.5, 4000 * 2 * M_PI / 60, 340, 1.225, 0, 1, 0, n, st};
+    return (struct hanson_rotor){2, 0.5, 4000 * 2 * M_PI / 60, 340, 1.225, 0, 1, 0, 0, n, st};
 }
 
 static struct hanson_observer at(double theta_deg, double phi)
