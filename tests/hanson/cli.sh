@@ -1,0 +1,32 @@
+# CLI cases of hanson: the sphere from bemt's loads, options, bad input.
+V=data/vehicles/quad1.vehicle
+trajopt -q --at 2.5,15.46 "$V" -m data/missions/approach.mission \
+    | bemt -q --polars tests/data/naca4412.csv "$V" > "$T/loads.ecsv"
+
+hanson -q -H 1,2 --grid 30 "$T/loads.ecsv" > "$T/s.ecsv"
+t_ok "a valid sphere/1 stream" rec check -s sphere/1 "$T/s.ecsv"
+t_true "2 waypoints x 2 harmonics x 7 x 12 directions, source all" \
+    "test \$(rec select -c source --header=none $T/s.ecsv | grep -c '^all\$') = 336"
+t_true "radius 24 R = 46.08 m" "rec select -c radius_m --header=none $T/s.ecsv | sort -u | grep -qx 46.08"
+t_true "f_Hz = m B Omega / (2 pi): 33.42 and 66.85 Hz" \
+    "rec select -c m,f_Hz --header=none $T/s.ecsv | sort -u | awk -F, '{printf \"%d %.2f \", \$1, \$2}' | grep -q '1 33.42 2 66.85'"
+hanson -q -H 1 --grid 30 --per-rotor "$T/loads.ecsv" > "$T/r.ecsv"
+t_true "--per-rotor: four sources with their complex amplitudes" \
+    "rec select -c source,p_re_Pa --header=none $T/r.ecsv | cut -d, -f1 | sort -u | wc -l | grep -qx 4"
+t_true "--per-rotor: the rotors' energies add up to all's" \
+    "rec select -c wp,lat_deg,lon_deg,p_rms_Pa -w m=1 --header=none $T/r.ecsv | awk -F, '{k = \$1 \",\" \$2 \",\" \$3; s[k] += \$4 * \$4} END {for (k in s) printf \"%s,%.17g\\n\", k, sqrt(s[k])}' | sort > $T/sum.txt && rec select -c wp,lat_deg,lon_deg,p_rms_Pa -w m=1 --header=none $T/s.ecsv | sort > $T/all.txt && paste -d, $T/sum.txt $T/all.txt | awk -F, '{d = \$4 / \$8 - 1; if (d < 0) d = -d; if (d > 1e-9) bad = 1} END {exit bad}'"
+t_true "hover (wp 1): the BPF level is the same at every longitude of a latitude within 3 dB" \
+    "rec select -c lat_deg,spl_dB -w wp=1 -w m=1 -w lat_deg=-30 --header=none $T/s.ecsv | awk -F, 'NR == 1 {lo = hi = \$2} {if (\$2 < lo) lo = \$2; if (\$2 > hi) hi = \$2} END {exit !(hi - lo < 3)}'"
+
+# --- bad input ---
+rec select -c wp,t_s,rotor "$T/loads.ecsv" > "$T/cols.ecsv" 2>/dev/null
+t_fail "a stream without the load columns" 1 "cols.ecsv:[0-9]+: (wrong schema|missing required column)" hanson "$T/cols.ecsv"
+awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} $25 == 5 && $31 == 0 {$28 = -0.1} {print}' "$T/loads.ecsv" > "$T/chord.ecsv"
+t_fail "a negative chord" 1 "chord.ecsv:[0-9]+: rotor 'front_left', station 5: r must increase inside \(0, R\), chord and dr be positive" hanson -H 1 --grid 45 "$T/chord.ecsv"
+awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} !($25 == 3 && $31 == 0) {print}' "$T/loads.ecsv" > "$T/nok0.ecsv"
+t_fail "a harmonic without its k = 0 row" 1 "nok0.ecsv:[0-9]+: rotor 'front_left', station (3|4): " hanson -H 1 --grid 45 "$T/nok0.ecsv"
+awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$12 = 100; print}' "$T/loads.ecsv" > "$T/mach.ecsv"
+t_fail "Mach >= 1 at the tip" 1 "tip Mach number .* >= 1" hanson -H 1 --grid 45 "$T/mach.ecsv"
+awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} $25 == 7 && $31 == 0 {$26 = 0.1} {print}' "$T/loads.ecsv" > "$T/order.ecsv"
+t_fail "stations out of radial order" 1 "order.ecsv:[0-9]+: rotor 'front_left', station 7: r must increase" hanson -H 1 --grid 45 "$T/order.ecsv"
+t_fail "-H 0" 2 "harmonic 0 is not in" hanson -H 0 "$T/loads.ecsv"
