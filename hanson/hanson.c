@@ -144,11 +144,33 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
         b->K = (int)k;
 }
 
+/* One sphere/1 row; P (the complex amplitude) only for a single rotor. */
+static void put_row(struct rec_writer *w, const int *oc, const struct waypoint *wp, double Rs,
+                    const char *source, int m, double f, double lat_deg, double lon_deg,
+                    double prms, const double complex *P)
+{
+    struct err e;
+    double v[19] = {0, wp->t, wp->x, wp->y, wp->z, wp->heading, wp->pitch, wp->gamma, wp->V,
+                    Rs, 0, 0, f, lat_deg, lon_deg, prms, 20 * log10(fmax(prms, 1e-30) / 20e-6),
+                    P ? creal(*P) : 0, P ? cimag(*P) : 0};
+    for (int c = 0; c < (P ? 19 : 17); c++) {
+        if (c == 0)
+            rec_w_int(w, oc[c], wp->wp);
+        else if (c == 10)
+            rec_w_str(w, oc[c], source);
+        else if (c == 11)
+            rec_w_int(w, oc[c], m);
+        else
+            rec_w_num(w, oc[c], v[c]);
+    }
+    if (rec_w_row(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
 static void write_waypoint(struct rec_writer *w, const int *oc, const struct waypoint *wp,
                            const struct options *op)
 {
     static struct hanson_station st[MAX_ROTORS][MAX_STATIONS];
-    struct err e;
     double Rmax = 0;
     for (int i = 0; i < wp->nrot; i++) {
         const struct rotor_block *b = &wp->rot[i];
@@ -190,46 +212,16 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
                     double complex P = sqrt(2) * (CL + CV);
                     double prms = cabs(P);
                     sum2 += prms * prms;
-                    if (!op->per_rotor)
-                        continue;
-                    double f = m * b->B * b->omega / (2 * M_PI);
-                    double v[19] = {0, wp->t, wp->x, wp->y, wp->z, wp->heading, wp->pitch,
-                                    wp->gamma, wp->V, Rs, 0, m, f, lat_deg, lon_deg, prms,
-                                    20 * log10(fmax(prms, 1e-30) / 20e-6), creal(P), cimag(P)};
-                    for (int c = 0; c < 19; c++) {
-                        if (c == 0)
-                            rec_w_int(w, oc[c], wp->wp);
-                        else if (c == 10)
-                            rec_w_str(w, oc[c], b->name);
-                        else if (c == 11)
-                            rec_w_int(w, oc[c], m);
-                        else
-                            rec_w_num(w, oc[c], v[c]);
-                    }
-                    if (rec_w_row(w, &e))
-                        err_die(EXIT_DATA, "%s", e.msg);
+                    if (op->per_rotor)
+                        put_row(w, oc, wp, Rs, b->name, m, m * b->B * b->omega / (2 * M_PI),
+                                lat_deg, lon_deg, prms, &P);
                 }
                 if (op->per_rotor)
                     continue;
                 /* all: incoherent; the harmonic's frequency of the first rotor
                  * (all rotors share Omega and B in the seed's vehicle) */
-                double prms = sqrt(sum2);
-                double f = m * wp->rot[0].B * wp->rot[0].omega / (2 * M_PI);
-                double v[17] = {0, wp->t, wp->x, wp->y, wp->z, wp->heading, wp->pitch, wp->gamma,
-                                wp->V, Rs, 0, m, f, lat_deg, lon_deg, prms,
-                                20 * log10(fmax(prms, 1e-30) / 20e-6)};
-                for (int c = 0; c < 17; c++) {
-                    if (c == 0)
-                        rec_w_int(w, oc[c], wp->wp);
-                    else if (c == 10)
-                        rec_w_str(w, oc[c], "all");
-                    else if (c == 11)
-                        rec_w_int(w, oc[c], m);
-                    else
-                        rec_w_num(w, oc[c], v[c]);
-                }
-                if (rec_w_row(w, &e))
-                    err_die(EXIT_DATA, "%s", e.msg);
+                put_row(w, oc, wp, Rs, "all", m, m * wp->rot[0].B * wp->rot[0].omega / (2 * M_PI),
+                        lat_deg, lon_deg, sqrt(sum2), NULL);
             }
     }
 }
