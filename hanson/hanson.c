@@ -188,42 +188,58 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
     }
     double Rs = op->radius > 0 ? op->radius : 24 * Rmax;
     struct flight_state fs = {wp->pitch * M_PI / 180, wp->gamma * M_PI / 180, wp->V, wp->c};
-    int nlat = (int)floor(180 / op->grid_deg + 1e-9) + 1, nlon = (int)floor(360 / op->grid_deg - 1e-9) + 1;
+    int nlat = (int)floor(180 / op->grid_deg + 1e-9) + 1;
+    int nlon = (int)floor(360 / op->grid_deg - 1e-9) + 1, ndir = nlat * nlon, nr = wp->nrot;
+    /* the amplitudes of every direction and rotor, in parallel over the
+     * directions, then written in order */
+    double complex *P = err_xrealloc(NULL, sizeof(double complex) * ndir * nr);
     for (int mi = 0; mi < op->nm; mi++) {
-        int m = (int)op->m[mi];
-        for (int a = 0; a < nlat; a++)
-            for (int o = 0; o < nlon; o++) {
-                double lat_deg = -90 + a * op->grid_deg, lon_deg = o * op->grid_deg;
-                double lat = lat_deg * M_PI / 180, lon = lon_deg * M_PI / 180;
-                vec3 mic = v3_scale(frame_sphere_dir(lat, lon), Rs);
-                double sum2 = 0;
-                for (int i = 0; i < wp->nrot; i++) {
-                    const struct rotor_block *b = &wp->rot[i];
-                    vec3 hub = hub_in_heading(fs.pitch_rad, b->hx, b->hy, b->hz);
-                    struct hanson_observer ob;
-                    double ca;
-                    if (observe(&fs, hub, b->spin, mic, &ob, &ca))
-                        err_die(EXIT_DATA, "%s: waypoint %lld: an observer on the hub, or M >= 1",
-                                fname, wp->wp);
-                    struct hanson_rotor hr = {b->B, b->R, b->omega, wp->c, wp->rho, wp->V / wp->c,
-                                              ca, b->K, b->spin < 0, b->n, st[i]};
-                    double complex CL, CV;
-                    hanson_harmonic(&hr, &ob, m, &CL, &CV);
-                    double complex P = sqrt(2) * (CL + CV);
-                    double prms = cabs(P);
-                    sum2 += prms * prms;
-                    if (op->per_rotor)
-                        put_row(w, oc, wp, Rs, b->name, m, m * b->B * b->omega / (2 * M_PI),
-                                lat_deg, lon_deg, prms, &P);
-                }
-                if (op->per_rotor)
+        int m = (int)op->m[mi], bad = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(| : bad)
+        for (int q = 0; q < ndir; q++) {
+            double lat = (-90 + q / nlon * op->grid_deg) * M_PI / 180;
+            double lon = q % nlon * op->grid_deg * M_PI / 180;
+            vec3 mic = v3_scale(frame_sphere_dir(lat, lon), Rs);
+            for (int i = 0; i < nr; i++) {
+                const struct rotor_block *b = &wp->rot[i];
+                vec3 hub = hub_in_heading(fs.pitch_rad, b->hx, b->hy, b->hz);
+                struct hanson_observer ob;
+                double ca;
+                if (observe(&fs, hub, b->spin, mic, &ob, &ca)) {
+                    bad = 1;
                     continue;
-                /* all: incoherent; the harmonic's frequency of the first rotor
-                 * (all rotors share Omega and B in the seed's vehicle) */
-                put_row(w, oc, wp, Rs, "all", m, m * wp->rot[0].B * wp->rot[0].omega / (2 * M_PI),
-                        lat_deg, lon_deg, sqrt(sum2), NULL);
+                }
+                struct hanson_rotor hr = {b->B, b->R, b->omega, wp->c, wp->rho, wp->V / wp->c,
+                                          ca, b->K, b->spin < 0, b->n, st[i]};
+                double complex CL, CV;
+                hanson_harmonic(&hr, &ob, m, &CL, &CV);
+                P[(size_t)q * nr + i] = sqrt(2) * (CL + CV);
             }
+        }
+        if (bad)
+            err_die(EXIT_DATA, "%s: waypoint %lld: an observer on a hub (give a larger --radius)",
+                    fname, wp->wp);
+        for (int q = 0; q < ndir; q++) {
+            double lat_deg = -90 + q / nlon * op->grid_deg, lon_deg = q % nlon * op->grid_deg;
+            double sum2 = 0;
+            for (int i = 0; i < nr; i++) {
+                const struct rotor_block *b = &wp->rot[i];
+                double complex Pi = P[(size_t)q * nr + i];
+                double prms = cabs(Pi);
+                sum2 += prms * prms;
+                if (op->per_rotor)
+                    put_row(w, oc, wp, Rs, b->name, m, m * b->B * b->omega / (2 * M_PI),
+                            lat_deg, lon_deg, prms, &Pi);
+            }
+            /* all: incoherent; the harmonic's frequency of the first rotor
+             * (all rotors share Omega and B in the seed's vehicle) */
+            if (!op->per_rotor)
+                put_row(w, oc, wp, Rs, "all", m,
+                        m * wp->rot[0].B * wp->rot[0].omega / (2 * M_PI), lat_deg, lon_deg,
+                        sqrt(sum2), NULL);
+        }
     }
+    free(P);
 }
 
 int main(int argc, char **argv)
@@ -232,6 +248,7 @@ int main(int argc, char **argv)
     static struct options op;
     op.grid_deg = 5;
     opt_init(&st, &prog, argc, argv);
+    hanson_init();
     const char *arg;
     int c;
     while ((c = opt_next(&st, &arg)) != -1) {

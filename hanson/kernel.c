@@ -23,6 +23,11 @@ double hanson_psi_L(double k)
     return 2 / k * sin(k / 2);
 }
 
+void hanson_init(void)
+{
+    gsl_set_error_handler_off();
+}
+
 double hanson_bessel_j(int n, double x)
 {
     int sign = 1;
@@ -35,9 +40,7 @@ double hanson_bessel_j(int n, double x)
         sign *= n % 2 ? -1 : 1;
     }
     gsl_sf_result res;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
     int st = gsl_sf_bessel_Jn_e(n, x, &res);
-    gsl_set_error_handler(old);
     if (st == GSL_EUNDRFLW)
         return 0;
     return st == GSL_SUCCESS ? sign * res.val : NAN;
@@ -47,13 +50,8 @@ double hanson_bessel_j(int n, double x)
  * orders are all >= 0 (GSL's array), else one call each. */
 static void bessel_orders(int n0, int count, double x, double *J)
 {
-    if (n0 >= 0 && x > 0) {
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
-        int st = gsl_sf_bessel_Jn_array(n0, n0 + count - 1, x, J);
-        gsl_set_error_handler(old);
-        if (st == GSL_SUCCESS)
-            return;
-    }
+    if (n0 >= 0 && x > 0 && gsl_sf_bessel_Jn_array(n0, n0 + count - 1, x, J) == GSL_SUCCESS)
+        return;
     for (int i = 0; i < count; i++)
         J[i] = hanson_bessel_j(n0 + i, x);
 }

@@ -13,7 +13,9 @@ double hanson_psi_V(double k);
 double hanson_psi_L(double k);
 
 /* J_n(x) for any integer n (J_-n = (-1)^n J_n); 0 where it underflows
- * (high order, small argument), never GSL's abort. */
+ * (high order, small argument).  GSL's error handler must be off (it aborts
+ * on an underflow): hanson_init() turns it off, once, before any thread. */
+void hanson_init(void);
 double hanson_bessel_j(int n, double x);
 
 struct hanson_station {

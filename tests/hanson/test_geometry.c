@@ -100,6 +100,7 @@ static void test_mirror(void)
 
 int main(void)
 {
+    hanson_init();
     test_hover_and_frames();
     test_moving();
     test_mirror();

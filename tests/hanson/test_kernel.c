@@ -129,6 +129,7 @@ static void test_identities(void)
 
 int main(void)
 {
+    hanson_init();
     test_psi_and_bessel();
     test_gutin();
     test_deming();
