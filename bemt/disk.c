@@ -1,12 +1,13 @@
 #include "disk.h"
 
+#include "roots.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 int disk_loads_alloc(struct disk_loads *L, int n, int K)
 {
@@ -234,7 +235,6 @@ static double annulus_residual(double v, void *p)
  * 0 if no root within 200 m/s. */
 static int annulus_bracket_solve(struct annulus *an, double guess, int have_guess, double *v_out)
 {
-    gsl_function fn = {annulus_residual, an};
     double lo = 0, hi = 0, glo, ghi;
     int found = 0;
     if (have_guess) {
@@ -259,19 +259,7 @@ static int annulus_bracket_solve(struct annulus *an, double guess, int have_gues
     }
     if (!found)
         return 0;
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(s, &fn, lo, hi);
-    double root = 0.5 * (lo + hi);
-    for (int it = 0; it < 200; it++) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        root = gsl_root_fsolver_root(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-10, 1e-11) == GSL_SUCCESS)
-            break;
-    }
-    gsl_root_fsolver_free(s);
-    *v_out = root;
+    *v_out = root_brent(annulus_residual, an, lo, hi, 1e-10, 1e-11, 200);
     return 1;
 }
 
@@ -423,19 +411,7 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
                        f->collective_rad * 180 / M_PI, thrust_N, thrust_N + flo,
                        thrust_N + fhi);
     gsl_error_handler_t *old = gsl_set_error_handler_off();
-    gsl_function fn = {trim_fn, &c};
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(s, &fn, lo, hi);
-    double root = 0.5 * (lo + hi);
-    for (int it = 0; it < 100; it++) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        root = gsl_root_fsolver_root(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   1e-10, 0) == GSL_SUCCESS)
-            break;
-    }
-    gsl_root_fsolver_free(s);
+    double root = root_brent(trim_fn, &c, lo, hi, 1e-10, 0, 100);
     gsl_set_error_handler(old);
     f->collective_rad += root;
     return disk_solve(d, f, L, e);

@@ -1,10 +1,11 @@
 #include "element.h"
 
+#include "roots.h"
+
 #include <math.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 static double sign(double v) { return v < 0 ? -1 : 1; }
 
@@ -90,26 +91,6 @@ static double rfun(double phi, void *p)
     return element_residual(c->el, c->fl, phi, &o);
 }
 
-/* Brent on [lo, hi] (a sign change); returns the root. */
-static double brent(const struct element *el, const struct flow *fl, double lo, double hi)
-{
-    struct rctx c = {el, fl};
-    gsl_function f = {rfun, &c};
-    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    gsl_root_fsolver_set(s, &f, lo, hi);
-    double root = 0.5 * (lo + hi);
-    for (int it = 0; it < 200; it++) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
-        root = gsl_root_fsolver_root(s);
-        double a = gsl_root_fsolver_x_lower(s), b = gsl_root_fsolver_x_upper(s);
-        if (gsl_root_test_interval(a, b, 1e-10, 0) == GSL_SUCCESS)
-            break;
-    }
-    gsl_root_fsolver_free(s);
-    return root;
-}
-
 /* The first sign change of R on [lo, hi] sampled at n + 1 points. */
 static int bracket(const struct element *el, const struct flow *fl, double lo, double hi, int n,
                    double *a, double *b)
@@ -151,7 +132,8 @@ void element_solve(const struct element *el, const struct flow *fl, struct eleme
                 bracket(el, fl, h, M_PI, 10, &lo, &hi) || bracket(el, fl, -M_PI, -h, 10, &lo, &hi);
     }
     if (found) {
-        double phi = brent(el, fl, lo, hi);
+        struct rctx c = {el, fl};
+        double phi = root_brent(rfun, &c, lo, hi, 1e-10, 0, 200);
         element_residual(el, fl, phi, out);
         out->found = 1;
     } else {
