@@ -69,6 +69,24 @@ static void re_range(const struct blade *b, int shape, double omega, double rho,
     *hi = fmax(*hi, *lo);
 }
 
+/* dst gets its own copy of src's polars (the name stays dst's). */
+static void copy_set(struct polar_set *dst, const struct polar_set *src)
+{
+    dst->n = src->n;
+    dst->p = calloc(src->n ? src->n : 1, sizeof *dst->p);
+    if (!dst->p)
+        err_die(EXIT_DATA, "out of memory");
+    for (int q = 0; q < src->n; q++) {
+        const struct polar *from = &src->p[q];
+        struct polar *to = &dst->p[q];
+        polar_alloc(to, from->n);
+        to->re = from->re, to->mach = from->mach;
+        memcpy(to->alpha_rad, from->alpha_rad, sizeof(double) * from->n);
+        memcpy(to->cl, from->cl, sizeof(double) * from->n);
+        memcpy(to->cd, from->cd, sizeof(double) * from->n);
+    }
+}
+
 /* The polars of every shape: from --polars, else XFOIL (cached). */
 static struct polar_set *make_polars(const struct blade *b, const struct options *op,
                                      double R, double omega, double rho, double mu, double c_mps,
@@ -80,14 +98,12 @@ static struct polar_set *make_polars(const struct blade *b, const struct options
         err_die(EXIT_DATA, "out of memory");
     struct stat sb;
     if (op->polars && stat(op->polars, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
-        struct polar_set one;
-        if (polar_read(op->polars, &one, &e))
+        /* one table for every section: read once */
+        if (polar_read(op->polars, &sets[0], &e))
             err_die(EXIT_DATA, "%s", e.msg);
-        for (int k = 0; k < b->nshape; k++) {
-            if (k == 0)
-                sets[0] = one;
-            else if (polar_read(op->polars, &sets[k], &e))
-                err_die(EXIT_DATA, "%s", e.msg);
+        for (int k = 1; k < b->nshape; k++) {
+            snprintf(sets[k].name, sizeof sets[k].name, "%s", sets[0].name);
+            copy_set(&sets[k], &sets[0]);
         }
     } else if (op->polars) {
         for (int k = 0; k < b->nshape; k++) {
@@ -166,16 +182,8 @@ static struct polar_set *make_polars(const struct blade *b, const struct options
                         jobs[first[k]].why);
             err_warn("%s: no XFOIL polar; using those of %s", b->shape[k].name,
                      b->shape[pick].name);
-            sets[k].n = sets[pick].n;
-            sets[k].p = calloc(sets[k].n, sizeof *sets[k].p);
-            for (int q = 0; q < sets[k].n; q++) {
-                polar_alloc(&sets[k].p[q], sets[pick].p[q].n);
-                struct polar *to = &sets[k].p[q], *from = &sets[pick].p[q];
-                to->re = from->re, to->mach = from->mach;
-                memcpy(to->alpha_rad, from->alpha_rad, sizeof(double) * from->n);
-                memcpy(to->cl, from->cl, sizeof(double) * from->n);
-                memcpy(to->cd, from->cd, sizeof(double) * from->n);
-            }
+            free(sets[k].p);
+            copy_set(&sets[k], &sets[pick]);
         }
         free(jobs);
         free(first);
