@@ -102,7 +102,7 @@ static struct polar_set *make_polars(const struct blade *b, const struct options
         if (polar_read(op->polars, &sets[0], &e))
             err_die(EXIT_DATA, "%s", e.msg);
         for (int k = 1; k < b->nshape; k++) {
-            snprintf(sets[k].name, sizeof sets[k].name, "%s", sets[0].name);
+            memcpy(sets[k].name, sets[0].name, sizeof sets[k].name);
             copy_set(&sets[k], &sets[0]);
         }
     } else if (op->polars) {
