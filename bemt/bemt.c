@@ -5,6 +5,8 @@
 #include "blade.h"
 #include "disk.h"
 #include "err.h"
+#include "kv.h"
+#include "map.h"
 #include "opt.h"
 #include "polar.h"
 #include "rec.h"
@@ -17,13 +19,23 @@
 #include <string.h>
 #include <sys/stat.h>
 
-enum { OPT_STEADY = 256, OPT_TOTALS, OPT_TRIM, OPT_AZ, OPT_POLARS, OPT_CACHE, OPT_XFOIL };
+enum { OPT_STEADY = 256, OPT_TOTALS, OPT_TRIM, OPT_NO_TRIM, OPT_AZ, OPT_POLARS, OPT_CACHE,
+       OPT_XFOIL, OPT_MAP, OPT_MAP_U, OPT_MAP_W, OPT_MAP_CT };
 
 static const struct opt_spec specs[] = {
-    {"harmonics", 'K', "K", "load harmonics k = 1..K in inclined flow (default 2)"},
+    {"harmonics", 'K', "K", "load harmonics k = 1..K in inclined flow (default: all that the "
+                            "azimuths resolve, azimuths/2 - 1)"},
     {"steady", OPT_STEADY, NULL, "the seed's uniform inflow: edgewise flow ignored, k = 0 only"},
     {"totals", OPT_TOTALS, NULL, "one row per waypoint and rotor with the totals (totals/1)"},
-    {"trim", OPT_TRIM, NULL, "adjust the collective until BEMT's thrust is the requested ct"},
+    {"trim", OPT_TRIM, NULL, "trim the collective to the requested ct (the default)"},
+    {"no-trim", OPT_NO_TRIM, NULL, "keep the incoming collective: thrust as it comes"},
+    {"map", OPT_MAP, NULL, "the rotor map (rotormap/1) for trajopt: VEHICLE MISSION, no waypoints"},
+    {"map-u", OPT_MAP_U, "LO:HI:N", "--map: edgewise speeds u in m/s (default every 3 m/s to "
+                                    "1.1 u_max)"},
+    {"map-w", OPT_MAP_W, "LO:HI:N", "--map: speeds w along body z in m/s (default every 2 m/s "
+                                    "to +-(1.1 u_max sin pitch_max + 2))"},
+    {"map-ct", OPT_MAP_CT, "LO:HI:N", "--map: thrust coefficients (default every 0.001 to "
+                                      "ct_max)"},
     {"stations", 'n', "N", "blade stations, equal strips from hub to tip (default 40)"},
     {"azimuths", OPT_AZ, "N", "azimuths around the disk in inclined flow (default 36)"},
     {"polars", OPT_POLARS, "PATH", "a polar/1 table for every section, or a folder of <airfoil>.csv: no XFOIL"},
@@ -34,13 +46,15 @@ static const struct opt_spec specs[] = {
 };
 
 static const struct opt_prog prog = {
-    "bemt", "[options] VEHICLE [WAYPOINTS]",
+    "bemt", "[options] VEHICLE [WAYPOINTS]\n       bemt --map [options] VEHICLE MISSION",
     "Blade loads of every rotor at every waypoint by BEMT; waypoints/1 in, loads/1 out.", specs, 1,
 };
 
 struct options {
-    int K, steady, totals, trim, nst, npsi, jobs;
+    int K, steady, totals, trim, nst, npsi, jobs, map;
     const char *polars, *cache, *xfoil;
+    struct map_grid grid;
+    int grid_set[3]; /* u, w, ct given on the command line */
 };
 
 static double viscosity_at(double c_mps)
@@ -235,7 +249,7 @@ struct report {
     int rows, reverse, unsolved;
 };
 
-static void write_row(struct rec_writer *w, struct rec_reader *r, const int *oc,
+static void write_row(struct rec_writer *w, const struct rec_row *row, const int *oc,
                       const struct blade *b, const struct disk_loads *L, const struct options *op,
                       double collective, double omega, double rho, double R, double V,
                       struct err *e)
@@ -248,7 +262,7 @@ static void write_row(struct rec_writer *w, struct rec_reader *r, const int *oc,
                         : NAN;
         double v[NTOTAL] = {L->thrust_N, ctb, L->torque_Nm, L->power_W, cp, fm,
                             (collective + b->twist75_rad) * 180 / M_PI};
-        rec_w_copy_input(w, r);
+        rec_w_copy_row(w, row);
         for (int k = 0; k < NTOTAL; k++)
             rec_w_num(w, oc[k], v[k]);
         if (rec_w_row(w, e))
@@ -260,7 +274,7 @@ static void write_row(struct rec_writer *w, struct rec_reader *r, const int *oc,
         const struct blade_station *st = &b->st[s];
         for (int k = 0; k <= K; k++) {
             size_t i = (size_t)s * (L->K + 1) + k;
-            rec_w_copy_input(w, r);
+            rec_w_copy_row(w, row);
             rec_w_int(w, oc[0], s);
             rec_w_num(w, oc[1], st->r_m);
             rec_w_num(w, oc[2], st->dr_m);
@@ -281,44 +295,111 @@ static void write_row(struct rec_writer *w, struct rec_reader *r, const int *oc,
     }
 }
 
-int main(int argc, char **argv)
-{
-    struct opt_state st;
-    struct options op = {.K = 2, .nst = 40, .npsi = 36};
-    opt_init(&st, &prog, argc, argv);
-    const char *arg;
-    int c;
-    while ((c = opt_next(&st, &arg)) != -1) {
-        switch (c) {
-        case 'K': op.K = (int)opt_int(&st, "--harmonics", arg, 0, 32); break;
-        case OPT_STEADY: op.steady = 1; break;
-        case OPT_TOTALS: op.totals = 1; break;
-        case OPT_TRIM: op.trim = 1; break;
-        case 'n': op.nst = (int)opt_int(&st, "--stations", arg, 2, BLADE_MAX_STATIONS); break;
-        case OPT_AZ: op.npsi = (int)opt_int(&st, "--azimuths", arg, 4, 720); break;
-        case OPT_POLARS: op.polars = arg; break;
-        case OPT_CACHE: op.cache = arg; break;
-        case 'j': op.jobs = (int)opt_int(&st, "--jobs", arg, 1, 256); break;
-        case OPT_XFOIL: op.xfoil = arg; break;
-        }
-    }
-    if (argc - optind < 1 || argc - optind > 2)
-        opt_usage_error(&st, "need a vehicle file and at most one waypoints stream");
-    if (2 * op.K >= op.npsi)
-        opt_usage_error(&st, "%d harmonics need more than %d azimuths", op.K, 2 * op.K);
-    if (op.steady)
-        op.K = 0;
-    struct err e;
-    static struct vehicle v;
-    if (vehicle_load(argv[optind], &v, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (!v.blade_file[0])
-        err_die(EXIT_DATA, "%s: no blade_file: bemt needs the blade's geometry", argv[optind]);
-    static struct blade b;
-    if (blade_load(v.blade_file, v.blade_scale, v.R_m, v.hub_radius_m, op.nst, &b, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+/* The polars, airfoil tables and stations of the blade in the given air. */
+struct rotor_setup {
+    struct polar_set *sets;
+    struct airtab tabs[BLADE_MAX_SHAPES];
+    struct station stations[BLADE_MAX_STATIONS];
+};
 
-    const char *in = optind + 1 < argc ? argv[optind + 1] : "-";
+static void rotor_setup(struct rotor_setup *rs, const struct blade *b, const struct options *op,
+                        const struct vehicle *v, double omega, double rho, double mu, double cs,
+                        int verbose)
+{
+    struct err e;
+    rs->sets = make_polars(b, op, v->R_m, omega, rho, mu, cs, verbose);
+    for (int k = 0; k < b->nshape; k++)
+        if (airtab_make(&rs->sets[k], 0, &rs->tabs[k], &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+    for (int s = 0; s < b->n; s++)
+        rs->stations[s] = (struct station){b->st[s].r_m, b->st[s].dr_m, b->st[s].chord_m,
+                                           b->st[s].twist_rad, b->st[s].tc, airtab_eval,
+                                           &rs->tabs[b->st[s].shape]};
+}
+
+static void rotor_setup_free(struct rotor_setup *rs, const struct blade *b)
+{
+    for (int k = 0; rs->sets && k < b->nshape; k++) {
+        airtab_free(&rs->tabs[k]);
+        polar_set_free(&rs->sets[k]);
+    }
+    free(rs->sets);
+}
+
+/* ---- waypoints in, loads or totals out ---- */
+
+/* One rotor row of the waypoints, solved apart from the reader. */
+struct job {
+    struct rec_row *row;
+    long line;
+    long long wp;
+    const char *rotor; /* the vehicle's name of it */
+    struct disk_flow f;
+    double coll0, T_req, V, rho, omega;
+    struct disk_loads L;
+    double mismatch; /* thrust against T_req, before any trim */
+    int failed;
+    char why[320];
+};
+
+#define BATCH 64
+
+/* Solves (and trims) one job; a failure is kept in the job, for main to
+ * report in the order of the rows. */
+static void solve_job(struct job *j, const struct disk *d, const struct options *op,
+                      struct disk_loads *scratch)
+{
+    struct err e;
+    if (op->trim) {
+        /* the trim needs the steady part only: K = 0 */
+        struct disk_flow f0 = j->f;
+        f0.K = 0;
+        if (disk_trim(d, &f0, j->T_req, scratch, &e)) {
+            snprintf(j->why, sizeof j->why,
+                     "ct %.6g (%.6g N) cannot be trimmed at V %.4g m/s, alpha_disk %.4g deg: %.150s "
+                     "(beyond the rotor's capability, or stalled)",
+                     j->T_req / (j->rho * M_PI * j->omega * j->omega * pow(d->R_m, 4)), j->T_req,
+                     j->V, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
+            j->failed = 1;
+            return;
+        }
+        j->f.collective_rad = f0.collective_rad;
+    }
+    if (disk_solve(d, &j->f, &j->L, &e)) {
+        snprintf(j->why, sizeof j->why, "%.300s", e.msg);
+        j->failed = 1;
+        return;
+    }
+    j->mismatch = j->T_req > 0 ? j->L.thrust_N / j->T_req - 1 : 0;
+    if (op->trim && fabs(j->L.thrust_N - j->T_req) > 1e-6 * fmax(j->T_req, 1)) {
+        snprintf(j->why, sizeof j->why, "the trim ends at %.6g N, not the %.6g N asked",
+                 j->L.thrust_N, j->T_req);
+        j->failed = 1;
+    }
+}
+
+static void solve_batch(struct job *jobs, int n, const struct disk *d, const struct options *op)
+{
+#pragma omp parallel
+    {
+        struct disk_loads scratch;
+        int ok = disk_loads_alloc(&scratch, d->n, 0) == 0;
+#pragma omp for schedule(dynamic)
+        for (int i = 0; i < n; i++) {
+            if (ok)
+                solve_job(&jobs[i], d, op, &scratch);
+            else
+                jobs[i].failed = 1, snprintf(jobs[i].why, sizeof jobs[i].why, "out of memory");
+        }
+        disk_loads_free(&scratch);
+    }
+}
+
+static void run_waypoints(const struct options *op, const struct opt_state *st,
+                          const struct vehicle *v, const struct blade *b, const char *vfile,
+                          const char *in)
+{
+    struct err e;
     struct rec_reader *r = rec_open_path(in, "waypoints/1", 0, &e);
     if (!r)
         err_die(EXIT_DATA, "%s", e.msg);
@@ -327,105 +408,305 @@ int main(int argc, char **argv)
         if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type, REC_REQUIRED, &h[k], &e))
             err_die(EXIT_DATA, "%s", e.msg);
     struct rec_writer *w =
-        rec_writer_new(stdout, "standard output", op.totals ? "totals/1" : "loads/1",
-                       st.header_mode);
+        rec_writer_new(stdout, "standard output", op->totals ? "totals/1" : "loads/1",
+                       st->header_mode);
     rec_w_input_cols(w, r);
     int oc[NLOAD];
-    const char **cols = op.totals ? total_cols : load_cols;
-    int ncols = op.totals ? NTOTAL : NLOAD;
+    const char **cols = op->totals ? total_cols : load_cols;
+    int ncols = op->totals ? NTOTAL : NLOAD;
     for (int k = 0; k < ncols; k++)
         if ((oc[k] = rec_w_schema_col(w, cols[k], &e)) < 0)
             err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(w, r, st.command);
+    rec_w_history(w, r, st->command);
 
-    struct polar_set *sets = NULL;
-    static struct airtab tabs[BLADE_MAX_SHAPES];
-    struct station stations[BLADE_MAX_STATIONS];
-    struct disk_loads L;
-    if (disk_loads_alloc(&L, b.n, op.K))
-        err_die(EXIT_DATA, "out of memory");
+    static struct rotor_setup rs;
+    static struct job jobs[BATCH];
+    for (int i = 0; i < BATCH; i++)
+        if (disk_loads_alloc(&jobs[i].L, b->n, op->K))
+            err_die(EXIT_DATA, "out of memory");
+    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, rs.stations, 1, 1};
     struct report rep = {0};
-    int status;
-    while ((status = rec_next(r, &e)) > 0) {
-        long line = rec_line(r);
-        const char *name = rec_str(r, h[C_ROTOR]);
-        int ri = find_rotor(&v, name);
-        if (ri < 0)
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name,
-                    argv[optind]);
-        double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]), rho = rec_num(r, h[C_RHO]);
-        double cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
-        if (fabs(R - v.R_m) > 1e-9 * v.R_m || rec_int(r, h[C_BLADES]) != v.blades)
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
-                               "the vehicle file",
-                    rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v.R_m, v.blades);
-        if (!(omega > 0) || !(rho > 0) || !(cs > 0) || !isfinite(V) ||
-            !isfinite(rec_num(r, h[C_ALPHA])) || !isfinite(rec_num(r, h[C_COLL])) ||
-            !(rec_num(r, h[C_CT]) >= 0))
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s': omega, rho and c must be positive, ct >= 0, "
-                               "and V, alpha_disk and collective numbers",
-                    rec_filename(r), line, name);
-        double mu = viscosity_at(cs);
-        if (!sets) {
-            /* the polars, once: the Reynolds numbers from the first waypoint's air and Omega */
-            sets = make_polars(&b, &op, v.R_m, omega, rho, mu, cs, st.verbosity);
-            for (int k = 0; k < b.nshape; k++)
-                if (airtab_make(&sets[k], 0, &tabs[k], &e))
+    int status = 1, have_setup = 0;
+    while (status > 0) {
+        /* read a batch, checking every row */
+        int n = 0;
+        while (n < BATCH && (status = rec_next(r, &e)) > 0) {
+            long line = rec_line(r);
+            const char *name = rec_str(r, h[C_ROTOR]);
+            int ri = find_rotor(v, name);
+            if (ri < 0)
+                err_die(EXIT_DATA, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name,
+                        vfile);
+            double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]);
+            double rho = rec_num(r, h[C_RHO]), cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
+            if (fabs(R - v->R_m) > 1e-9 * v->R_m || rec_int(r, h[C_BLADES]) != v->blades)
+                err_die(EXIT_DATA,
+                        "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
+                        "the vehicle file",
+                        rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
+            if (!(omega > 0) || !(rho > 0) || !(cs > 0) || !isfinite(V) ||
+                !isfinite(rec_num(r, h[C_ALPHA])) || !isfinite(rec_num(r, h[C_COLL])) ||
+                !(rec_num(r, h[C_CT]) >= 0))
+                err_die(EXIT_DATA,
+                        "%s:%ld: rotor '%s': omega, rho and c must be positive, ct >= 0, "
+                        "and V, alpha_disk and collective numbers",
+                        rec_filename(r), line, name);
+            double mu = viscosity_at(cs);
+            if (!have_setup) {
+                /* the polars, once: the Reynolds numbers from the first waypoint's air and
+                 * Omega */
+                rotor_setup(&rs, b, op, v, omega, rho, mu, cs, st->verbosity);
+                have_setup = 1;
+                if (rec_w_begin(w, &e))
                     err_die(EXIT_DATA, "%s", e.msg);
-            for (int s = 0; s < b.n; s++)
-                stations[s] = (struct station){b.st[s].r_m, b.st[s].dr_m, b.st[s].chord_m,
-                                               b.st[s].twist_rad, b.st[s].tc, airtab_eval,
-                                               &tabs[b.st[s].shape]};
-            if (rec_w_begin(w, &e))
-                err_die(EXIT_DATA, "%s", e.msg);
+            }
+            struct job *j = &jobs[n++];
+            if (!(j->row = rec_row_save(r, j->row)))
+                err_die(EXIT_DATA, "out of memory");
+            j->line = line;
+            j->wp = rec_int(r, h[C_WP]);
+            j->rotor = v->rotor[ri].name;
+            j->coll0 = rec_num(r, h[C_COLL]) * M_PI / 180 - b->twist75_rad;
+            j->f = (struct disk_flow){omega, rho, mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
+                                      (int)rec_int(r, h[C_SPIN]), j->coll0, op->npsi, op->steady,
+                                      op->K};
+            j->T_req = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
+            j->V = V, j->rho = rho, j->omega = omega;
+            j->failed = 0;
         }
-        struct disk d = {v.blades, v.R_m, v.hub_radius_m, b.n, stations, 1, 1};
-        double coll0 = rec_num(r, h[C_COLL]) * M_PI / 180 - b.twist75_rad;
-        struct disk_flow f = {omega, rho, mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
-                              (int)rec_int(r, h[C_SPIN]), coll0, op.npsi, op.steady, op.K};
-        double T_req = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v.R_m, 4);
-        if (disk_solve(&d, &f, &L, &e))
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s': %s", rec_filename(r), line, name, e.msg);
-        double mismatch = T_req > 0 ? L.thrust_N / T_req - 1 : 0;
-        if (fabs(mismatch) > fabs(rep.worst_mismatch))
-            rep.worst_mismatch = mismatch, rep.worst_line = line;
-        if (op.trim && disk_trim(&d, &f, T_req, &L, &e))
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s': --trim: %s", rec_filename(r), line, name, e.msg);
-        rep.worst_dtheta = fmax(rep.worst_dtheta, fabs(f.collective_rad - coll0));
-        rep.reverse += L.reverse, rep.unsolved += L.unsolved, rep.rows++;
-        if (st.verbosity > 0)
-            err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW%s",
-                     rec_int(r, h[C_WP]), name, L.thrust_N, T_req, 100 * mismatch,
-                     L.power_W / 1e3, op.trim ? " (trimmed)" : "");
-        write_row(w, r, oc, &b, &L, &op, f.collective_rad, omega, rho, v.R_m, V, &e);
+        if (status < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+        solve_batch(jobs, n, &d, op);
+        for (int i = 0; i < n; i++)
+            if (jobs[i].failed)
+                err_die(EXIT_DATA, "%s:%ld: wp %lld, rotor '%s': %s", rec_filename(r),
+                        jobs[i].line, jobs[i].wp, jobs[i].rotor, jobs[i].why);
+        for (int i = 0; i < n; i++) {
+            struct job *j = &jobs[i];
+            if (fabs(j->mismatch) > fabs(rep.worst_mismatch))
+                rep.worst_mismatch = j->mismatch, rep.worst_line = j->line;
+            double dth = j->f.collective_rad - j->coll0;
+            rep.worst_dtheta = fabs(dth) > fabs(rep.worst_dtheta) ? dth : rep.worst_dtheta;
+            rep.reverse += j->L.reverse, rep.unsolved += j->L.unsolved, rep.rows++;
+            if (st->verbosity > 0 && op->trim)
+                err_info("wp %lld %s: thrust %.1f N as asked; collective %.3f deg (trajopt's "
+                         "%.3f deg), power %.2f kW",
+                         j->wp, j->rotor, j->L.thrust_N,
+                         (j->f.collective_rad + b->twist75_rad) * 180 / M_PI,
+                         (j->coll0 + b->twist75_rad) * 180 / M_PI, j->L.power_W / 1e3);
+            else if (st->verbosity > 0)
+                err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
+                         j->wp, j->rotor, j->L.thrust_N, j->T_req, 100 * j->mismatch,
+                         j->L.power_W / 1e3);
+            write_row(w, j->row, oc, b, &j->L, op, j->f.collective_rad, j->omega, j->rho, v->R_m,
+                      j->V, &e);
+        }
     }
-    if (status < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (!sets)
+    if (!have_setup)
         err_die(EXIT_DATA, "%s: no waypoints", rec_filename(r));
     if (rec_w_end(w, &e))
         err_die(EXIT_DATA, "%s", e.msg);
-    if (st.verbosity >= 0) {
-        fprintf(stderr, "bemt: %d rotor rows; BEMT thrust against trajopt's ct: largest "
-                        "mismatch %+.2f %% (line %ld) before%s",
-                rep.rows, 100 * rep.worst_mismatch, rep.worst_line,
-                op.trim ? "" : " (--trim matches them)");
-        if (op.trim)
-            fprintf(stderr, " trimming; collective moved by up to %.3f deg",
-                    rep.worst_dtheta * 180 / M_PI);
-        fprintf(stderr, "\n");
+    if (st->verbosity >= 0) {
+        if (op->trim)
+            fprintf(stderr,
+                    "bemt: %d rotor rows trimmed to trajopt's ct; the collective moved by up to "
+                    "%+.3f deg from trajopt's estimate\n",
+                    rep.rows, rep.worst_dtheta * 180 / M_PI);
+        else
+            fprintf(stderr,
+                    "bemt: %d rotor rows at trajopt's collective (--no-trim); BEMT's thrust "
+                    "against trajopt's ct: largest mismatch %+.2f %% (line %ld)\n",
+                    rep.rows, 100 * rep.worst_mismatch, rep.worst_line);
         if (rep.reverse || rep.unsolved)
             err_warn("%d element evaluations in reverse flow and %d without a BEMT root were set "
                      "to zero load",
                      rep.reverse, rep.unsolved);
     }
-    for (int k = 0; k < b.nshape; k++) {
-        airtab_free(&tabs[k]);
-        polar_set_free(&sets[k]);
+    for (int i = 0; i < BATCH; i++) {
+        disk_loads_free(&jobs[i].L);
+        rec_row_free(jobs[i].row);
     }
-    free(sets);
-    disk_loads_free(&L);
+    rotor_setup_free(&rs, b);
     rec_close(r);
+}
+
+/* ---- the rotor map ---- */
+
+static const char *map_cols[] = {"u_mps",     "w_mps",       "ct",        "V_mps",
+                                 "alpha_disk_deg", "rho_kgpm3", "c_mps",  "blades",
+                                 "R_m",       "omega_radps", "thrust_N",  "power_W",
+                                 "torque_Nm", "cp",          "collective_deg"};
+#define NMAP (int)(sizeof map_cols / sizeof *map_cols)
+
+/* The mission's air (ISA at its altitude with its offset, as trajopt flies
+ * it) and its bounds, which set the default grid. */
+static void mission_air(const char *path, const struct vehicle *v, struct options *op,
+                        struct atmos_state *air)
+{
+    struct err e;
+    struct kv *kv = kv_load(path, "mission/1", &e);
+    if (!kv)
+        err_die(EXIT_DATA, "%s", e.msg);
+    double h = kv_num(kv, "altitude_m", 0, 0);
+    double dT = kv_lines(kv, "temperature_offset_K") ? kv_num(kv, "temperature_offset_K", 0, 0) : 0;
+    double umax = kv_lines(kv, "u_max_mps") ? kv_num(kv, "u_max_mps", 0, 0) : 40;
+    double pmax = kv_lines(kv, "pitch_max_deg") ? kv_num(kv, "pitch_max_deg", 0, 0) : 15;
+    if (atmos_isa(h, dT, air, &e)) {
+        kv_error(kv, "altitude_m", &e, "%s", e.msg);
+        err_die(EXIT_DATA, "%s", e.msg);
+    }
+    if (!(umax > 0) || !(pmax > 0) || !(pmax < 90))
+        err_die(EXIT_DATA, "%s: u_max_mps and pitch_max_deg must be positive (and the pitch "
+                           "below 90 deg) for the map's default grid",
+                path);
+    /* Default grid: u every 3 m/s to 10 % past the speed bound; w every 2
+     * m/s to the body-z speed of the pitch limit at that speed (level flight
+     * at |alpha_disk| <= pitch_max) and 2 m/s past it; ct every 0.001 from 0
+     * to ct_max or just past it.  The spacing keeps the interpolation within
+     * 1 % of direct BEMT along the manoeuvres (tests/bemt/map.sh). */
+    if (!op->grid_set[0]) {
+        double hi = 3 * ceil(1.1 * umax / 3);
+        op->grid.u = (struct map_axis){0, hi, (int)lround(hi / 3) + 1};
+    }
+    if (!op->grid_set[1]) {
+        double hi = 2 * ceil((1.1 * umax * sin(pmax * M_PI / 180) + 2) / 2);
+        op->grid.w = (struct map_axis){-hi, hi, (int)lround(hi) + 1};
+    }
+    if (!op->grid_set[2]) {
+        double hi = 1e-3 * ceil(v->ct_max / 1e-3 - 1e-9);
+        op->grid.ct = (struct map_axis){0, hi, (int)lround(hi / 1e-3) + 1};
+    }
+    kv_free(kv);
+}
+
+static void run_map(struct options *op, const struct opt_state *st, const struct vehicle *v,
+                    const struct blade *b, const char *mission)
+{
+    struct err e;
+    struct atmos_state air;
+    mission_air(mission, v, op, &air);
+    const struct map_grid *g = &op->grid;
+    if (g->u.lo < 0)
+        err_die(EXIT_DATA, "--map-u: the edgewise speed u is >= 0 (the map is even in u)");
+    double mu = viscosity_at(air.c_mps), omega = v->omega_radps;
+    static struct rotor_setup rs;
+    rotor_setup(&rs, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps, st->verbosity);
+    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, rs.stations, 1, 1};
+    struct disk_flow f = {omega, air.rho_kgpm3, mu, air.c_mps, 0, 0, 1, 0, op->npsi, op->steady, 0};
+    double kT = air.rho_kgpm3 * M_PI * omega * omega * pow(v->R_m, 4);
+    size_t np = (size_t)g->u.n * g->w.n * g->ct.n;
+    struct map_point *pts = malloc(sizeof *pts * np);
+    if (!pts)
+        err_die(EXIT_DATA, "out of memory");
+    if (st->verbosity > 0)
+        err_info("map: %d x %d x %d points: u %g..%g m/s, w %g..%g m/s, ct %g..%g; rho %.6g "
+                 "kg/m3, c %.6g m/s, Omega %g rad/s",
+                 g->u.n, g->w.n, g->ct.n, g->u.lo, g->u.hi, g->w.lo, g->w.hi, g->ct.lo, g->ct.hi,
+                 air.rho_kgpm3, air.c_mps, omega);
+    if (map_compute(&d, &f, kT, g, pts, &e))
+        err_die(EXIT_DATA, "--map: %s", e.msg);
+
+    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
+                                          st->header_mode);
+    int oc[NMAP];
+    for (int k = 0; k < NMAP; k++)
+        if ((oc[k] = rec_w_schema_col(w, map_cols[k], &e)) < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+    rec_w_history(w, NULL, st->command);
+    if (rec_w_begin(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    double kP = kT * omega * v->R_m;
+    for (int iu = 0; iu < g->u.n; iu++)
+        for (int iw = 0; iw < g->w.n; iw++)
+            for (int ic = 0; ic < g->ct.n; ic++) {
+                const struct map_point *p = &pts[((size_t)iu * g->w.n + iw) * g->ct.n + ic];
+                double u = map_value(&g->u, iu), wv = map_value(&g->w, iw);
+                double V = hypot(u, wv);
+                double val[NMAP] = {u,
+                                    wv,
+                                    map_value(&g->ct, ic),
+                                    V,
+                                    V > 0 ? atan2(wv, u) * 180 / M_PI : 0,
+                                    air.rho_kgpm3,
+                                    air.c_mps,
+                                    0,
+                                    v->R_m,
+                                    omega,
+                                    p->thrust_N,
+                                    p->power_W,
+                                    p->torque_Nm,
+                                    p->power_W / kP,
+                                    (p->collective_rad + b->twist75_rad) * 180 / M_PI};
+                for (int k = 0; k < NMAP; k++)
+                    if (k == 7)
+                        rec_w_int(w, oc[k], v->blades);
+                    else
+                        rec_w_num(w, oc[k], val[k]);
+                if (rec_w_row(w, &e))
+                    err_die(EXIT_DATA, "%s", e.msg);
+            }
+    if (rec_w_end(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    free(pts);
+    rotor_setup_free(&rs, b);
+}
+
+int main(int argc, char **argv)
+{
+    struct opt_state st;
+    struct options op = {.K = -1, .nst = 40, .npsi = 36, .trim = 1};
+    opt_init(&st, &prog, argc, argv);
+    const char *arg;
+    int c, gi;
+    struct err e;
+    while ((c = opt_next(&st, &arg)) != -1) {
+        switch (c) {
+        case 'K': op.K = (int)opt_int(&st, "--harmonics", arg, 0, 32); break;
+        case OPT_STEADY: op.steady = 1; break;
+        case OPT_TOTALS: op.totals = 1; break;
+        case OPT_TRIM: op.trim = 1; break;
+        case OPT_NO_TRIM: op.trim = 0; break;
+        case OPT_MAP: op.map = 1; break;
+        case OPT_MAP_U:
+        case OPT_MAP_W:
+        case OPT_MAP_CT:
+            gi = c - OPT_MAP_U;
+            if (map_axis_parse(arg, gi == 0 ? &op.grid.u : gi == 1 ? &op.grid.w : &op.grid.ct, &e))
+                opt_usage_error(&st, "--%s: %s", specs[6 + gi].lng, e.msg);
+            op.grid_set[gi] = 1;
+            break;
+        case 'n': op.nst = (int)opt_int(&st, "--stations", arg, 2, BLADE_MAX_STATIONS); break;
+        case OPT_AZ: op.npsi = (int)opt_int(&st, "--azimuths", arg, 4, 720); break;
+        case OPT_POLARS: op.polars = arg; break;
+        case OPT_CACHE: op.cache = arg; break;
+        case 'j': op.jobs = (int)opt_int(&st, "--jobs", arg, 1, 256); break;
+        case OPT_XFOIL: op.xfoil = arg; break;
+        }
+    }
+    if (op.map && argc - optind != 2)
+        opt_usage_error(&st, "--map needs a vehicle file and a mission file");
+    if (argc - optind < 1 || argc - optind > 2)
+        opt_usage_error(&st, "need a vehicle file and at most one waypoints stream");
+    if (op.map && op.totals)
+        opt_usage_error(&st, "--map writes rotormap/1: no --totals");
+    if (op.K >= 0 && 2 * op.K >= op.npsi)
+        opt_usage_error(&st, "%d harmonics need more than %d azimuths", op.K, 2 * op.K);
+    if (op.K < 0) /* every harmonic the azimuths resolve */
+        op.K = op.npsi / 2 - 1 > 32 ? 32 : op.npsi / 2 - 1;
+    if (op.steady)
+        op.K = 0;
+    static struct vehicle v;
+    if (vehicle_load(argv[optind], &v, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    if (!v.blade_file[0])
+        err_die(EXIT_DATA, "%s: no blade_file: bemt needs the blade's geometry", argv[optind]);
+    static struct blade b;
+    if (blade_load(v.blade_file, v.blade_scale, v.R_m, v.hub_radius_m, op.nst, &b, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    if (op.map)
+        run_map(&op, &st, &v, &b, argv[optind + 1]);
+    else
+        run_waypoints(&op, &st, &v, &b, argv[optind], optind + 1 < argc ? argv[optind + 1] : "-");
     blade_free(&b);
     opt_finish();
     opt_free(&st);

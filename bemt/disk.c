@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 int disk_loads_alloc(struct disk_loads *L, int n, int K)
 {
@@ -305,7 +304,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     memset(L->fphi_re, 0, nh * sizeof(double));
     memset(L->fphi_im, 0, nh * sizeof(double));
     double Vx = -f->V_mps * sin(f->alpha_disk_rad), T = 0, Q = 0, v_prev = 0, a_prev = 0;
-    static double cpsi[MAX_PSI], spsi[MAX_PSI];
+    double cpsi[MAX_PSI], spsi[MAX_PSI];
     double *ck = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
     double *sk = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
     for (int j = 0; j < npsi; j++) {
@@ -318,7 +317,6 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         }
     }
     int have_prev = 0;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
         struct element el = {st->r_m, st->chord_m, st->twist_rad + f->collective_rad,
@@ -327,7 +325,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         double sums[5] = {0};
         int solved = 0;
         {
-            static struct annulus an;
+            struct annulus an;
             annulus_init(&an, d, f, &el, Vx, f->steady ? 0 : edge, npsi, cpsi, spsi);
             double v = v_prev, a = a_prev;
             int ok = annulus_solve(&an, have_prev, &v, &a);
@@ -361,7 +359,6 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
         T += d->blades * L->fx_re[i0] * st->dr_m;
         Q += d->blades * L->fphi_re[i0] * st->r_m * st->dr_m;
     }
-    gsl_set_error_handler(old);
     free(ck);
     free(sk);
     L->thrust_N = T;
@@ -397,22 +394,71 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
     if (check_flow(d, f, e))
         return -1;
     struct trim_ctx c = {d, *f, L, thrust_N, 0};
-    const double span = 25 * M_PI / 180;
-    /* widen [-s, s] about the start until the thrust error changes sign */
-    double lo = 0, hi = 0, flo = trim_fn(0, &c), fhi = flo;
-    for (double s = M_PI / 180; s <= span * (1 + 1e-9) && flo * fhi > 0 && !c.failed;
-         s = fmin(1.5 * s, s < span ? span : 2 * span)) {
-        lo = -s, hi = s;
-        flo = trim_fn(lo, &c);
-        fhi = trim_fn(hi, &c);
+    const double span = 25 * M_PI / 180, deg = M_PI / 180;
+    const double tol = 5e-10 * fabs(thrust_N) + 1e-9;
+    /* Secant steps on the thrust error from the start, safeguarded: a step
+     * is at most 4 times the one before (the first at most 4 deg), within +-25
+     * deg, and once the error has changed sign the root is kept bracketed
+     * (bisection when a secant step would leave the bracket, or when three
+     * steps have not halved it).  The thrust is close to linear in the collective, so
+     * this takes 3 to 5 solves where a bracket search and Brent took 10 to
+     * 20. */
+    /* The first step from blade element theory in hover with the inflow's
+     * feedback taken as halving it: dT/dtheta = rho A (Omega R)^2 sigma a / 12
+     * with a = 2 pi; sigma from the stations' chords. */
+    double chord_dr = 0;
+    for (int s = 0; s < d->n; s++)
+        chord_dr += d->st[s].chord_m * d->st[s].dr_m;
+    double sigma = d->blades * chord_dr / (M_PI * d->R_m * (d->R_m - d->r_hub_m));
+    double vt = f->omega_radps * d->R_m;
+    double slope = f->rho_kgpm3 * M_PI * d->R_m * d->R_m * vt * vt * sigma * 2 * M_PI / 12;
+    if (!(slope > 0))
+        slope = fabs(thrust_N) / deg + 1;
+    double x = 0, fx = trim_fn(0, &c), xp = NAN, fp = NAN;
+    double lo = NAN, hi = NAN, width = INFINITY, tmin = fx, tmax = fx;
+    int slow = 0;
+    for (int it = 0; it < 80 && !c.failed; it++) {
+        if (fabs(fx) <= tol) {
+            f->collective_rad += x;
+            return 0; /* L holds the loads at x */
+        }
+        if (fx < 0 && (isnan(lo) || x > lo))
+            lo = x;
+        if (fx > 0 && (isnan(hi) || x < hi))
+            hi = x;
+        double xn;
+        if (!isnan(xp) && fx != fp)
+            xn = x - fx * (x - xp) / (fx - fp);
+        else
+            xn = x - fx / slope;
+        if (!isnan(lo) && !isnan(hi)) {
+            double wnow = fabs(hi - lo);
+            if (wnow <= 0.5 * width)
+                width = wnow, slow = 0;
+            else if (++slow >= 3)
+                width = wnow, slow = 0, xn = NAN;
+            if (!(xn > fmin(lo, hi) && xn < fmax(lo, hi)))
+                xn = 0.5 * (lo + hi);
+            if (wnow < 1e-14)
+                break;
+        } else {
+            double step = isnan(xp) ? 4 * deg : 4 * fmax(fabs(x - xp), deg / 4);
+            if (!isfinite(xn) || fabs(xn - x) > step)
+                xn = x + (fx < 0 ? step : -step);
+            xn = fmax(-span, fmin(span, xn));
+            if (xn == x)
+                break; /* at the end of the range, still short */
+        }
+        xp = x, fp = fx;
+        x = xn;
+        fx = trim_fn(x, &c);
+        tmin = fmin(tmin, fx), tmax = fmax(tmax, fx);
     }
-    if (c.failed || !(flo * fhi <= 0))
+    if (c.failed || !isfinite(fx) || isnan(lo) || isnan(hi))
         return err_set(e, "no collective within 25 deg of %.3g deg gives %.6g N (%.6g to %.6g N)",
-                       f->collective_rad * 180 / M_PI, thrust_N, thrust_N + flo,
-                       thrust_N + fhi);
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
-    double root = root_brent(trim_fn, &c, lo, hi, 1e-10, 0, 100);
-    gsl_set_error_handler(old);
-    f->collective_rad += root;
+                       f->collective_rad * 180 / M_PI, thrust_N, thrust_N + tmin,
+                       thrust_N + tmax);
+    /* bracketed but not to tolerance (a kink in the thrust): the best end */
+    f->collective_rad += x;
     return disk_solve(d, f, L, e);
 }

@@ -61,8 +61,12 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
                struct err *e);
 
 /* Finds the collective (f->collective_rad is the start and the result)
- * that makes the azimuth-mean thrust equal thrust_N, by Brent within
- * +-25 deg of the start; fails if no collective there gives it. */
+ * that makes the azimuth-mean thrust equal thrust_N to 5e-10 of it (+1e-9
+ * N), by safeguarded secant steps within +-25 deg of the start (typically 4
+ * to 6 solves); L then holds the loads there.  Fails if no collective in
+ * that range gives the thrust (beyond the rotor's capability, or stalled),
+ * with the range of thrusts it found.  Thread-safe: no state outside its
+ * arguments. */
 int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct disk_loads *L,
               struct err *e);
 

@@ -5,7 +5,6 @@
 #include <math.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 static double sign(double v) { return v < 0 ? -1 : 1; }
 
@@ -113,7 +112,6 @@ static int bracket(const struct element *el, const struct flow *fl, double lo, d
 void element_solve(const struct element *el, const struct flow *fl, struct element_result *out)
 {
     const double eps = 1e-6, h = M_PI / 2;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
     double lo = 0, hi = 0;
     int found = 0;
     if (fl->Vx_mps >= 0) {
@@ -140,5 +138,4 @@ void element_solve(const struct element *el, const struct flow *fl, struct eleme
         memset(out, 0, sizeof *out);
         out->found = 0;
     }
-    gsl_set_error_handler(old);
 }

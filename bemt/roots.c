@@ -3,9 +3,19 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
+#include <pthread.h>
+
+static pthread_once_t quiet_once = PTHREAD_ONCE_INIT;
+
+static void gsl_quiet(void)
+{
+    gsl_set_error_handler_off();
+}
+
 double root_brent(double (*f)(double, void *), void *ctx, double lo, double hi, double epsabs,
                   double epsrel, int max_iter)
 {
+    pthread_once(&quiet_once, gsl_quiet);
     gsl_function fn = {f, ctx};
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     gsl_root_fsolver_set(s, &fn, lo, hi);

@@ -4,7 +4,10 @@
 
 /* The root of f in [lo, hi] (f(lo) and f(hi) of opposite signs or zero),
  * to |hi - lo| < epsabs + epsrel |root|, in at most max_iter steps; the last
- * estimate if an iteration fails.  GSL's error handler is the caller's. */
+ * estimate if an iteration fails.  The first call turns GSL's error
+ * handler off for the whole process (once, so that threads never race on
+ * it): a failed GSL step is a value here, never an abort.  Safe to call from
+ * several threads at once. */
 double root_brent(double (*f)(double, void *), void *ctx, double lo, double hi, double epsabs,
                   double epsrel, int max_iter);
 

@@ -944,6 +944,62 @@ const char *rec_text(const struct rec_reader *r, int i, size_t *len)
     return r->arena + r->off[i];
 }
 
+struct rec_row {
+    int ncols;
+    long line;
+    char *text;
+    size_t cap;
+    size_t *off, *flen;
+};
+
+struct rec_row *rec_row_save(const struct rec_reader *r, struct rec_row *row)
+{
+    if (!row) {
+        row = calloc(1, sizeof *row);
+        if (!row)
+            return NULL;
+    }
+    if (row->ncols != r->ncols) {
+        size_t *off = realloc(row->off, sizeof *off * (r->ncols ? r->ncols : 1));
+        size_t *flen = off ? realloc(row->flen, sizeof *flen * (r->ncols ? r->ncols : 1)) : NULL;
+        if (off)
+            row->off = off;
+        if (!flen) {
+            rec_row_free(row);
+            return NULL;
+        }
+        row->flen = flen;
+        row->ncols = r->ncols;
+    }
+    if (r->arena_len > row->cap) {
+        char *t = realloc(row->text, r->arena_len);
+        if (!t) {
+            rec_row_free(row);
+            return NULL;
+        }
+        row->text = t, row->cap = r->arena_len;
+    }
+    if (r->arena_len)
+        memcpy(row->text, r->arena, r->arena_len);
+    memcpy(row->off, r->off, sizeof *row->off * r->ncols);
+    memcpy(row->flen, r->flen, sizeof *row->flen * r->ncols);
+    row->line = r->row_line;
+    return row;
+}
+
+long rec_row_line(const struct rec_row *row)
+{
+    return row->line;
+}
+
+void rec_row_free(struct rec_row *row)
+{
+    if (!row)
+        return;
+    free(row->text), free(row->off), free(row->flen);
+    free(row);
+}
+
 /* ---- writing ---- */
 
 struct wcol {
@@ -1220,6 +1276,14 @@ void rec_w_copy_input(struct rec_writer *w, const struct rec_reader *r)
         if (w->cols[i].input_col >= 0)
             rec_w_text(w, i, r->arena + r->off[w->cols[i].input_col],
                        r->flen[w->cols[i].input_col]);
+}
+
+void rec_w_copy_row(struct rec_writer *w, const struct rec_row *row)
+{
+    for (int i = 0; i < w->ncols; i++)
+        if (w->cols[i].input_col >= 0 && w->cols[i].input_col < row->ncols)
+            rec_w_text(w, i, row->text + row->off[w->cols[i].input_col],
+                       row->flen[w->cols[i].input_col]);
 }
 
 int rec_w_row(struct rec_writer *w, struct err *e)

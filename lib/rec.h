@@ -85,6 +85,15 @@ const char *rec_str(const struct rec_reader *r, int handle);
 /* The text of column i of the current row (NUL-terminated; len may be NULL). */
 const char *rec_text(const struct rec_reader *r, int i, size_t *len);
 
+/* A copy of the current row's fields, so that a program can read ahead
+ * (a batch of rows solved in parallel) and still copy each row's input
+ * columns to its output (rec_w_copy_row).  Reuses row if not NULL; returns
+ * NULL when out of memory (row is then freed). */
+struct rec_row;
+struct rec_row *rec_row_save(const struct rec_reader *r, struct rec_row *row);
+long rec_row_line(const struct rec_row *row); /* the line the row was read from */
+void rec_row_free(struct rec_row *row);
+
 /* Writing */
 struct rec_writer;
 
@@ -109,6 +118,8 @@ void rec_w_int(struct rec_writer *w, int col, long long v);
 void rec_w_str(struct rec_writer *w, int col, const char *s);
 void rec_w_text(struct rec_writer *w, int col, const char *s, size_t len);
 void rec_w_copy_input(struct rec_writer *w, const struct rec_reader *r);
+/* rec_w_copy_input from a saved row of the same reader. */
+void rec_w_copy_row(struct rec_writer *w, const struct rec_row *row);
 /* Writes the row (every column must have been set) and clears it. */
 int rec_w_row(struct rec_writer *w, struct err *e);
 /* Flushes, reports write errors and frees the writer (it does not close fp). */
