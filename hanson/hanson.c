@@ -6,7 +6,9 @@
 #include "geometry.h"
 #include "kernel.h"
 #include "num.h"
+#include "observers.h"
 #include "opt.h"
+#include "progress.h"
 #include "rec.h"
 #include "shape.h"
 
@@ -165,14 +167,6 @@ static const char *out_cols[] = {"wp",
                                  "spl_loading_dB"};
 enum { OC_PRE = 17, OC_PIM, OC_SPLV, OC_SPLL, NOUT };
 
-/* Where the microphones are: the sphere's grid, or --observers points;
- * positions in the heading frame from the centre of gravity. */
-struct observers {
-    int n;
-    vec3 *mic;
-    double *lat_deg, *lon_deg, *radius_m;
-};
-
 struct options {
     long long m[MAX_M];
     int nm, per_rotor, parts;
@@ -293,68 +287,10 @@ static void put_row(struct rec_writer *w, const int *oc, const struct waypoint *
     if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
 }
 
-/* The sphere's lat/lon grid at radius Rs. */
-static void sphere_grid(double Rs, double step_deg, struct observers *ob)
-{
-    int nlat = (int)floor(180 / step_deg + 1e-9) + 1;
-    int nlon = (int)floor(360 / step_deg - 1e-9) + 1;
-    ob->n = nlat * nlon;
-    ob->mic = err_xrealloc(NULL, sizeof *ob->mic * ob->n);
-    ob->lat_deg = err_xrealloc(NULL, sizeof(double) * ob->n);
-    ob->lon_deg = err_xrealloc(NULL, sizeof(double) * ob->n);
-    ob->radius_m = err_xrealloc(NULL, sizeof(double) * ob->n);
-    for (int q = 0; q < ob->n; q++) {
-        ob->lat_deg[q] = -90 + q / nlon * step_deg, ob->lon_deg[q] = q % nlon * step_deg;
-        ob->radius_m[q] = Rs;
-        ob->mic[q] = v3_scale(
-            frame_sphere_dir(ob->lat_deg[q] * M_PI / 180, ob->lon_deg[q] * M_PI / 180), Rs);
-    }
-}
-
-static void observers_free(struct observers *ob)
-{
-    free(ob->mic), free(ob->lat_deg), free(ob->lon_deg), free(ob->radius_m);
-    memset(ob, 0, sizeof *ob);
-}
-
-/* --observers FILE: a table of x_m, y_m, z_m (any schema, or plain CSV). */
-static void read_observers(const char *path, struct observers *ob)
-{
-    struct err e;
-    struct rec_reader *r = rec_open_path(path, NULL, 0, &e);
-    if (!r) err_die(EXIT_DATA, "%s", e.msg);
-    int h[3];
-    const char *names[3] = {"x_m", "y_m", "z_m"};
-    for (int k = 0; k < 3; k++)
-        if (rec_bind(r, names[k], "m", REC_FLOAT64, REC_REQUIRED, &h[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    int st, cap = 0;
-    while ((st = rec_next(r, &e)) > 0) {
-        if (ob->n == cap) {
-            cap = cap ? 2 * cap : 64;
-            ob->mic = err_xrealloc(ob->mic, sizeof *ob->mic * cap);
-            ob->lat_deg = err_xrealloc(ob->lat_deg, sizeof(double) * cap);
-            ob->lon_deg = err_xrealloc(ob->lon_deg, sizeof(double) * cap);
-            ob->radius_m = err_xrealloc(ob->radius_m, sizeof(double) * cap);
-        }
-        vec3 p = v3(rec_num(r, h[0]), rec_num(r, h[1]), rec_num(r, h[2]));
-        double d = v3_norm(p);
-        if (!(d > 0) || !isfinite(d))
-            err_die(EXIT_DATA, "%s:%ld: an observer at the centre of gravity (or not finite)",
-                    rec_filename(r), rec_line(r));
-        double lon = atan2(p.y, p.x) * 180 / M_PI;
-        ob->mic[ob->n] = p, ob->radius_m[ob->n] = d;
-        ob->lat_deg[ob->n] = asin(fmax(-1, fmin(1, p.z / d))) * 180 / M_PI;
-        ob->lon_deg[ob->n] = lon < 0 ? lon + 360 : lon;
-        ob->n++;
-    }
-    if (st < 0) err_die(EXIT_DATA, "%s", e.msg);
-    if (!ob->n) err_die(EXIT_DATA, "%s: no observers", rec_filename(r));
-    rec_close(r);
-}
-
-static void write_waypoint(struct rec_writer *w, const int *oc, const struct waypoint *wp,
-                           const struct options *op)
+/* Writes the sphere (or observers) of one waypoint; returns the number of
+ * directions.  pg draws the bar over the directions (-v on a terminal). */
+static int write_waypoint(struct rec_writer *w, const int *oc, const struct waypoint *wp,
+                          const struct options *op, struct progress *pg)
 {
     static struct hanson_station st[MAX_ROTORS][MAX_STATIONS];
     double Rmax = 0;
@@ -382,7 +318,7 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
     struct observers grid = {0};
     const struct observers *ob = &op->fixed;
     if (!ob->n) {
-        sphere_grid(op->radius > 0 ? op->radius : 24 * Rmax, op->grid_deg, &grid);
+        observers_sphere(op->radius > 0 ? op->radius : 24 * Rmax, op->grid_deg, &grid);
         ob = &grid;
     }
     struct flight_state fs = {wp->pitch * M_PI / 180, wp->gamma * M_PI / 180, wp->V, wp->c};
@@ -422,6 +358,9 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
     for (int i = 0; i < nr; i++)
         hubs[i] = hub_in_heading(fs.pitch_rad, wp->rot[i].hx, wp->rot[i].hy, wp->rot[i].hz);
     int bad = 0;
+    long ndone = 0;
+    char label[64];
+    snprintf(label, sizeof label, "waypoint %lld", wp->wp);
 #pragma omp parallel for schedule(dynamic, 16) reduction(| : bad)
     for (int q = 0; q < ndir; q++) {
         for (int i = 0; i < nr; i++) {
@@ -452,7 +391,15 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
                 PV[c] = sqrt(2) * CV[mi], PL[c] = sqrt(2) * CL[mi];
             }
         }
+        if (pg->bar) {
+            long d;
+#pragma omp atomic capture
+            d = ++ndone;
+#pragma omp critical(hanson_progress)
+            progress_bar(pg, label, d, ndir, "directions");
+        }
     }
+    progress_bar(pg, label, ndir, ndir, "directions");
     if (bad)
         err_die(EXIT_DATA,
                 "%s: waypoint %lld: an observer on a hub (give a larger --radius, "
@@ -485,6 +432,26 @@ static void write_waypoint(struct rec_writer *w, const int *oc, const struct way
     observers_free(&grid);
     for (int j = 0; j < 2; j++)
         if (shapes[j]) shape_free(&shape_tab[j]);
+    return ndir;
+}
+
+/* -v: one line per waypoint (on a terminal too, after its bar): its work, the
+ * waypoints so far and, when the input is a file, the time left from the
+ * share of its lines read.  line is the first line not yet used (the next
+ * waypoint's first row, or past the end). */
+static void report_waypoint(const struct waypoint *wp, int ndir, double wp_t0, int nwp, long line,
+                            long line0, long lines, const struct progress *pg)
+{
+    if (!err_is_verbose()) return;
+    double now = progress_clock(), f = -1;
+    if (lines > line0) f = fmin(1, (double)(line - line0) / (double)(lines - line0));
+    char left[64], share[32] = "";
+    progress_left(now - pg->t0_s, f, left, sizeof left);
+    if (f >= 0) snprintf(share, sizeof share, ", %.0f %% of the input", 100 * f);
+    err_info("waypoint %lld (t = %g s): %d rotors, %d directions, %.2f s; %d waypoint%s done%s, "
+             "%.1f s in all, %s%s",
+             wp->wp, wp->t, wp->nrot, ndir, now - wp_t0, nwp, nwp == 1 ? "" : "s", share,
+             now - pg->t0_s, left, f < 0 ? " (the input is not a file)" : "");
 }
 
 int main(int argc, char **argv)
@@ -538,8 +505,9 @@ int main(int argc, char **argv)
             op.m[i] = i + 1;
     }
     if (argc - optind > 1) opt_usage_error(&st, "at most one loads stream");
-    if (observers_path) read_observers(observers_path, &op.fixed);
     struct err e;
+    if (observers_path && observers_read(observers_path, &op.fixed, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
     const char *in = optind < argc ? argv[optind] : "-";
     struct rec_reader *r = rec_open_path(in, "loads/1", 0, &e);
     if (!r) err_die(EXIT_DATA, "%s", e.msg);
@@ -559,11 +527,18 @@ int main(int argc, char **argv)
     rec_w_history(w, r, st.command);
     if (rec_w_begin(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     static struct waypoint wp;
-    int have = 0, status;
+    int have = 0, status, nwp = 0;
+    struct progress pg;
+    progress_init(&pg);
+    long lines = err_is_verbose() ? progress_input_lines(in) : -1, line0 = 0;
+    double wp_t0 = pg.t0_s;
     while ((status = rec_next(r, &e)) > 0) {
         long long id = rec_int(r, h[C_WP]);
+        if (!line0) line0 = rec_line(r);
         if (have && id != wp.wp) {
-            write_waypoint(w, oc, &wp, &op);
+            int ndir = write_waypoint(w, oc, &wp, &op, &pg);
+            report_waypoint(&wp, ndir, wp_t0, ++nwp, rec_line(r), line0, lines, &pg);
+            wp_t0 = progress_clock();
             have = 0;
         }
         if (!have) {
@@ -584,7 +559,8 @@ int main(int argc, char **argv)
     }
     if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
     if (!have) err_die(EXIT_DATA, "%s: no loads", fname);
-    write_waypoint(w, oc, &wp, &op);
+    int ndir = write_waypoint(w, oc, &wp, &op, &pg);
+    report_waypoint(&wp, ndir, wp_t0, ++nwp, lines, line0, lines, &pg);
     if (rec_w_end(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     rec_close(r);
     observers_free(&op.fixed);
