@@ -124,7 +124,8 @@ bench: all $(BUILD)/bench/gen_loads $(BUILD)/bench/read_bench
 demo: all
 	@BUILD=$(BUILD) sh tools/demo.sh
 
-# the approach sweep (tools/sweep.mk): PITCH="5 10 15" SPEED="20 30 40"
+# a sweep over pitch limits x cruise speeds (tools/sweep.mk): PITCH="5 10 15"
+# SPEED="20 30 40", VEHICLE= MISSION= SCENE= AREAS=30,40,50,60 OUTDIR=out/sweep
 sweep: all
 	@$(MAKE) --no-print-directory -f tools/sweep.mk -j$$(nproc) BUILD=$(BUILD)
 

@@ -1,42 +1,109 @@
-# sweep.mk: the approach sweep (`make sweep`): pitch limits x cruise speeds,
-# each run independent, so `make -j` runs them in parallel; a run is
-# tools/sweep_run.sh, the same script GNU Parallel (tools/sweep_parallel.sh)
-# or a Slurm job array (tools/sweep.slurm) runs on a cluster.
+# sweep.mk: a sweep of one vehicle's mission over pitch limits x cruise
+# speeds (`make sweep`), each run independent, so `make -j` runs them in
+# parallel; a run is tools/sweep_run.sh, which GNU Parallel
+# (tools/sweep_parallel.sh) and a Slurm job array (tools/sweep.slurm) run
+# through this file too.
 #
-#   make sweep                          3 x 3 runs into out/sweep, all cores
+#   make sweep                          3 x 3 runs of the case study, all cores
 #   make sweep PITCH="5 15" SPEED=30    other values
-#   make -f tools/sweep.mk -j8 OUTDIR=/scratch/sweep ...
+#   make sweep VEHICLE=my/hexa.vehicle MISSION=my/steep.mission \
+#       SCENE=my/city.scene AREAS=45,55,65
+#   make -f /path/to/vtolnoise/tools/sweep.mk -j8 OUTDIR=/scratch/sweep ...
+#                                       from any folder
 #
-# Result: OUTDIR/sweep.csv (one row a run) and, when rec has its plot
-# command, OUTDIR/sweep.png: the areas above 30, 40, 50 and 60 dBA of the
-# whole-flight LAmax against the cruise speed, a line for each pitch limit.
+# Variables (on the command line or in the environment):
+#   VEHICLE  vehicle file      (default: the case study's data/vehicles/quad1.vehicle)
+#   MISSION  mission file      (data/missions/approach.mission); the sweep
+#            sets its pitch_max_deg and cruise_speed_mps
+#   SCENE    scene file        (data/scenes/vertiport.scene)
+#   AREAS    LAmax thresholds in dBA, one area column each (30,40,50,60)
+#   PITCH    pitch limits, degrees (5 10 15)
+#   SPEED    cruise speeds, m/s    (20 30 40)
+#   OUTDIR   where sweeps go   (out/sweep)
+#   NAME     the sweep's folder in OUTDIR (<vehicle>-<mission>-<scene>, the
+#            three files' names without their suffix: quad1-approach-vertiport)
+#   ROTORMAP a rotormap/1 file for trajopt --rotor-map (none)
+#   BUILD    the build folder, relative to the tree or absolute (build)
+#   POLARS, SWEEP_SPACING, SWEEP_DTHETA, SWEEP_H, SWEEP_GRID, SWEEP_DT, SWEEP_CHECK_TOL:
+#            see tools/sweep_run.sh
+# Files are relative to the folder make runs in (or absolute); files that
+# they name themselves (the vehicle's blade_file, the scene's ground_dem and
+# mesh) are relative to them, wherever make runs.
+#
+# Result, in OUTDIR/NAME: sweep.csv (one row a run: t_f, the area above each
+# of AREAS, the maxima of LAmax and SEL), sweep.png when rec has its plot
+# command, and each run's p<PITCH>_v<SPEED>.row and folder p<PITCH>_v<SPEED>/.
+# Sweeps of other vehicles, missions or scenes go to other folders and never
+# share a file; two files of one name (a/quad1.vehicle, b/quad1.vehicle)
+# would, so give them another NAME or OUTDIR.  A run is done again when its
+# vehicle, mission, scene or settings (sweep.conf: AREAS, SWEEP_*, POLARS,
+# ROTORMAP and the files' paths) change; after editing a file they name (a
+# blade, a polar), use make -B.
+ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))..)
+VEHICLE ?= $(ROOT)/data/vehicles/quad1.vehicle
+MISSION ?= $(ROOT)/data/missions/approach.mission
+SCENE ?= $(ROOT)/data/scenes/vertiport.scene
+AREAS ?= 30,40,50,60
 PITCH ?= 5 10 15
 SPEED ?= 20 30 40
 OUTDIR ?= out/sweep
+stem = $(basename $(notdir $(1)))
+NAME ?= $(call stem,$(VEHICLE))-$(call stem,$(MISSION))-$(call stem,$(SCENE))
 BUILD ?= build
-export BUILD POLARS SWEEP_SPACING SWEEP_DTHETA SWEEP_H SWEEP_DT SWEEP_CHECK_TOL
+ROTORMAP ?=
+export VEHICLE MISSION SCENE AREAS ROTORMAP BUILD POLARS
+export SWEEP_SPACING SWEEP_DTHETA SWEEP_H SWEEP_GRID SWEEP_DT SWEEP_CHECK_TOL
 
-RUNS := $(foreach p,$(PITCH),$(foreach v,$(SPEED),$(OUTDIR)/p$(p)_v$(v).row))
+DIR := $(OUTDIR)/$(NAME)
+RUN := sh $(ROOT)/tools/sweep_run.sh
+RUNS := $(foreach p,$(PITCH),$(foreach v,$(SPEED),$(DIR)/p$(p)_v$(v).row))
+comma := ,
+space := $(subst ,, )
+AREA_LIST := $(subst $(comma), ,$(AREAS))
+BIN := $(if $(filter /%,$(BUILD)),$(BUILD),$(ROOT)/$(BUILD))/bin
 
-all: $(OUTDIR)/sweep.csv $(OUTDIR)/sweep.png
+all: $(DIR)/sweep.csv $(DIR)/sweep.png
+
+# The settings a run depends on besides its files, in DIR/sweep.conf: written
+# as make reads this file, and only when they changed, so that a changed
+# setting runs the sweep again (and make -n, or make after GNU Parallel or
+# Slurm, finds the runs done when they are).
+CONF = areas=$(AREAS) rotormap=$(abspath $(ROTORMAP)) polars=$(abspath $(POLARS)) \
+    spacing=$(SWEEP_SPACING) dtheta=$(SWEEP_DTHETA) harmonics=$(SWEEP_H) grid=$(SWEEP_GRID) dt=$(SWEEP_DT) \
+    check_tol=$(SWEEP_CHECK_TOL) vehicle=$(abspath $(VEHICLE)) mission=$(abspath $(MISSION)) \
+    scene=$(abspath $(SCENE))
+CONF_ERROR := $(shell f='$(DIR)/sweep.conf'; mkdir -p '$(DIR)' && \
+    printf '%s\n' $(CONF) > "$$f.$$$$" && { cmp -s "$$f.$$$$" "$$f" && rm -f "$$f.$$$$" || \
+    mv "$$f.$$$$" "$$f"; } || echo "cannot write $$f")
+ifneq ($(CONF_ERROR),)
+$(error $(CONF_ERROR))
+endif
 
 # p<PITCH>_v<SPEED>.row: one run
-$(OUTDIR)/%.row: tools/sweep_run.sh data/missions/approach.mission data/scenes/vertiport.scene
-	@mkdir -p $(OUTDIR)
-	sh tools/sweep_run.sh $(patsubst p%,%,$(word 1,$(subst _, ,$*))) \
-	    $(patsubst v%,%,$(word 2,$(subst _, ,$*))) $(OUTDIR) > $@.tmp && mv $@.tmp $@
+$(DIR)/%.row: $(ROOT)/tools/sweep_run.sh $(VEHICLE) $(MISSION) $(SCENE) $(ROTORMAP) $(DIR)/sweep.conf
+	$(RUN) $(patsubst p%,%,$(word 1,$(subst _, ,$*))) \
+	    $(patsubst v%,%,$(word 2,$(subst _, ,$*))) $(DIR) > $@.tmp && mv $@.tmp $@ || \
+	    { rm -f $@.tmp; exit 1; }
 
-$(OUTDIR)/sweep.csv: $(RUNS)
-	{ echo "pitch_max_deg,cruise_speed_mps,t_f_s,area_30dBA_m2,area_40dBA_m2,area_50dBA_m2,area_60dBA_m2,lamax_max_dBA,sel_max_dBA"; \
-	  cat $(RUNS); } > $@.tmp && mv $@.tmp $@
+# the table: every row must have the header's columns (the AREAS it was run with)
+$(DIR)/sweep.csv: $(RUNS)
+	@{ $(RUN) --header && cat $(RUNS); } | awk -F, -v f=$@ 'NR == 1 {n = NF} NF != n {printf "%s:%d: %d columns where the header has %d (a run of other AREAS?)\n", f, NR, NF, n > "/dev/stderr"; exit 1} {print}' > $@.tmp && mv $@.tmp $@
 	@cat $@
 
-$(OUTDIR)/sweep.png: $(OUTDIR)/sweep.csv
-	@if $(BUILD)/bin/rec --help 2>&1 | grep -q plot; then \
-	    $(BUILD)/bin/rec plot -x cruise_speed_mps -y area_30dBA_m2,area_40dBA_m2 -y lamax_max_dBA \
-	        --by pitch_max_deg --ylabel "area above 30, 40 dBA (m2)" --ylabel "max LAmax (dBA)" \
-	        --xlabel "cruise speed (m/s)" --size 900x600 --markers \
-	        --title "approach sweep: whole-flight LAmax by pitch limit" -o $@ $< && echo "sweep: $@"; \
+# the first two areas and the LAmax maximum against the cruise speed
+PLOT_AREAS := $(subst $(space),$(comma),$(foreach a,$(wordlist 1,2,$(AREA_LIST)),area_$(a)dBA_m2))
+PLOT_LABEL := area above $(subst $(space),$(comma)$(space),$(wordlist 1,2,$(AREA_LIST))) dBA (m2)
+$(DIR)/sweep.png: $(DIR)/sweep.csv
+	@if $(BIN)/rec --help 2>&1 | grep -q plot; then \
+	    $(BIN)/rec plot -x cruise_speed_mps -y $(PLOT_AREAS) -y lamax_max_dBA \
+	        --by pitch_max_deg --ylabel "$(PLOT_LABEL)" \
+	        --ylabel "max LAmax (dBA)" --xlabel "cruise speed (m/s)" --size 900x600 --markers \
+	        --title "$(NAME) sweep: whole-flight LAmax by pitch limit" -o $@ $< && echo "sweep: $@"; \
 	else echo "sweep: rec has no plot command; no $@"; fi
 
-.PHONY: all
+# for GNU Parallel and Slurm: the runs' targets, one a line, in make's order
+runs:
+	@printf '%s\n' $(RUNS)
+
+.PHONY: all runs
+.DELETE_ON_ERROR:
