@@ -9,6 +9,7 @@
 #include "profile.h"
 #include "rec.h"
 #include "scene.h"
+#include "spacing.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -26,7 +27,7 @@ static const struct opt_spec specs[] = {
     {"temperature", OPT_TEMP, "C", "uniform air at this temperature in Celsius (default: ISA at the source)"},
     {"humidity", OPT_HUMIDITY, "PCT", "relative humidity of uniform air (default 70)"},
     {"receivers", OPT_RECEIVERS, "FILE", "receivers from a table of x_m, y_m, z_m instead of the scene's grids"},
-    {"dtheta", OPT_DTHETA, "DEG", "launch spacing of the beams (default 2)"},
+    {"dtheta", OPT_DTHETA, "DEG", "launch spacing of the beams (default: chosen per waypoint, 2 in straight-ray air)"},
     {"reflections", OPT_REFL, "N", "reflections a beam may make (default 3)"},
     {"incoherent", OPT_INCOH, NULL, "add the beams' energies instead of their phasors"},
     {"step", OPT_STEP, "M", "ray step in metres (default 40 in uniform air, 20 in a profile)"},
@@ -232,6 +233,7 @@ struct run {
     const struct receiver *rx;
     int nrx;
     vec3 *rp;
+    double rxbox[6];            /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
     struct rec_writer *w;
     int oc[11];
 };
@@ -278,7 +280,35 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     if (!(w->V >= 0 && w->V < m0.c))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: V_mps must be in [0, c)", fname, w->line,
                 w->wp);
-    struct field_opts fo = {op->dtheta_deg * M_PI / 180, fmin(1.0, Rs),
+    double dtheta_deg = op->dtheta_deg;
+    if (!(dtheta_deg > 0)) {
+        double f_max = 0;
+        for (int k = 0; k < w->nch; k++)
+            f_max = fmax(f_max, f[k]);
+        struct spacing_estimate est;
+        spacing_auto(atm, src.pos, f_max, run->rxbox, &est);
+        dtheta_deg = est.dtheta_deg;
+        if (est.grad == 0 && profile_is_homogeneous(atm))
+            err_info("waypoint %lld: launch spacing %g deg (straight rays: uniform air)", w->wp,
+                     dtheta_deg);
+        else if (est.grad == 0)
+            err_info("waypoint %lld: launch spacing %g deg (straight rays: no sound-speed or "
+                     "wind gradient between z = %g and %g m)",
+                     w->wp, dtheta_deg, est.z0, est.z1);
+        else
+            err_info("waypoint %lld: launch spacing %.4g deg (refraction: gradient |dc/dz| + "
+                     "|dv/dz| up to %.4g 1/s at z = %.1f m, farthest receiver %.0f m, %g Hz: "
+                     "phase spread k kappa L^2 dtheta^2 = %.3f, target %g%s)",
+                     w->wp, dtheta_deg, est.grad, est.z_grad, est.range_m, est.f_Hz, est.phi,
+                     SPACING_PHI, est.capped ? "; capped at the smallest spacing" : "");
+        if (est.capped)
+            err_warn("%s:%ld: waypoint %lld: the launch spacing that converges (phase spread "
+                     "%.3f at %g deg) is below %g deg: the field may be low; give --dtheta",
+                     fname, w->line, w->wp, est.phi, dtheta_deg, SPACING_MIN_DEG);
+    } else {
+        err_info("waypoint %lld: launch spacing %g deg (--dtheta)", w->wp, dtheta_deg);
+    }
+    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, Rs),
                             op->step_m,
                             op->reflections, op->incoherent,
                             20e-6 * pow(10, op->floor_dB / 20), show_progress, &pg};
@@ -355,7 +385,7 @@ static void clear_waypoint(struct waypoint *w)
 
 static void parse_options(int argc, char **argv, struct opt_state *st, struct options *op)
 {
-    op->rh_pct = 70, op->dtheta_deg = 2, op->reflections = 3, op->floor_dB = -20;
+    op->rh_pct = 70, op->dtheta_deg = 0, op->reflections = 3, op->floor_dB = -20;
     opt_init(st, &prog, argc, argv);
     const char *arg;
     int c;
@@ -393,7 +423,7 @@ int main(int argc, char **argv)
     struct profile *atm = NULL;
     if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e)))
         err_die(EXIT_DATA, "%s", e.msg);
-    struct run run = {&op, op.scene ? sc : NULL, atm, NULL, 0, NULL, NULL, {0}};
+    struct run run = {&op, op.scene ? sc : NULL, atm, NULL, 0, NULL, {0}, NULL, {0}};
     struct receiver *own = NULL;
     if (op.receivers) {
         run.nrx = scene_read_receivers(sc, op.receivers, &own, &e);
@@ -406,8 +436,16 @@ int main(int argc, char **argv)
     if (!run.nrx)
         opt_usage_error(&st, "no receivers: give a scene with receiver grids or --receivers FILE");
     run.rp = malloc((size_t)run.nrx * sizeof *run.rp);
-    for (int i = 0; i < run.nrx; i++)
+    for (int k = 0; k < 6; k++)
+        run.rxbox[k] = k % 2 ? -INFINITY : INFINITY;
+    for (int i = 0; i < run.nrx; i++) {
         run.rp[i] = run.rx[i].p;
+        const double c[3] = {run.rp[i].x, run.rp[i].y, run.rp[i].z};
+        for (int k = 0; k < 3; k++) {
+            run.rxbox[2 * k] = fmin(run.rxbox[2 * k], c[k]);
+            run.rxbox[2 * k + 1] = fmax(run.rxbox[2 * k + 1], c[k]);
+        }
+    }
     const char *in = optind < argc ? argv[optind] : "-";
     struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
     if (!r)

@@ -9,7 +9,11 @@
 #   - one core at 2 deg (the parallel speed-up);
 #   - a case-study-like town: a 130 m tower carrying the vertiport at
 #     (0, 0, 130) among six high-rise blocks, ground and roof receivers at
-#     5 m over 1200 m x 600 m (about 29 000), rigid, 3 reflections, 2 deg.
+#     5 m over 1200 m x 600 m (about 29 000), rigid, 3 reflections, 2 deg;
+#   - the case study's scene (data/scenes/vertiport.scene, 29 161 receivers)
+#     with the default launch spacing in quiescent air at 22 C (2 deg: the
+#     automatic spacing of beamtrace/spacing.h costs nothing there) and in
+#     the refracting profile tests/data/atmosphere.csv (finer beams).
 # Beams per second and receiver updates per second come from -v.
 . bench/lib.sh
 V=data/vehicles/quad1.vehicle
@@ -66,4 +70,6 @@ line "flat ground, 40401 rx, 2 deg, 1 harmonic" "$B/beamtrace" -s "$TMP/bt_flat5
 line "one core: flat, 10201 rx, 2 deg, 1 harmonic" taskset -c 0 "$B/beamtrace" -s "$TMP/bt_flat10.scene" --dtheta 2 "$TMP/bt_s1.ecsv"
 line "town (case-study-like), 3 reflections, 2 deg" "$B/beamtrace" -s "$TMP/bt_town.scene" --dtheta 2 "$TMP/bt_s1.ecsv"
 line "town, 3 reflections, 1 deg" "$B/beamtrace" -s "$TMP/bt_town.scene" --dtheta 1 "$TMP/bt_s1.ecsv"
+line "vertiport scene, default spacing, 22 C" "$B/beamtrace" -s data/scenes/vertiport.scene --temperature 22 "$TMP/bt_s1.ecsv"
+line "vertiport scene, default spacing, profile" "$B/beamtrace" -s data/scenes/vertiport.scene -a tests/data/atmosphere.csv "$TMP/bt_s1.ecsv"
 echo "  (one waypoint: each time is a waypoint x harmonic; the 2-harmonic run less the 1-harmonic one is the cost of a further harmonic)"
