@@ -116,6 +116,11 @@ int vehicle_load(const char *path, struct vehicle *v, struct err *e)
         kv_error(kv, "blade_file", e, "the path is too long");
         goto out;
     }
+    if (kv_lines(kv, "rotor_map") &&
+        !kv_path(kv, "rotor_map", 0, 0, v->rotor_map, sizeof v->rotor_map)) {
+        kv_error(kv, "rotor_map", e, "the path is too long");
+        goto out;
+    }
     st = load_rotors(kv, v, e);
 out:
     kv_free(kv);

@@ -1,6 +1,7 @@
 #include "flight.h"
 
 #include "atmos.h"
+#include "mapfile.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -74,8 +75,21 @@ static int group_n(const struct flight *fl, int g)
     return g == 0 ? fl->m.n_front : fl->m.n_rear;
 }
 
+/* The map's power of one of group g's rotors at the state x (z's first NX
+ * entries), with its gradient and Hessian in (u, w, C_T) where not NULL. */
+static double map_power(const struct flight *fl, const double *z, int g, double grad[RMAP_DIM],
+                        double H[RMAP_DIM][RMAP_DIM])
+{
+    double x[RMAP_DIM] = {z[X_U], z[X_W], z[group_ct[g]]}, P;
+    rotormap_eval(fl->map, MAP_POWER, x, &P, grad, H);
+    return P;
+}
+
 double flight_power(const struct flight *fl, const double *z)
 {
+    if (fl->map)
+        return group_n(fl, 0) * map_power(fl, z, 0, NULL, NULL) +
+               group_n(fl, 1) * map_power(fl, z, 1, NULL, NULL);
     double vt = fl->vt_mps, mu = z[X_U] / vt, P = 0;
     double prof = fl->rp.solidity * fl->rp.cd0 / 8 * (1 + 4.65 * mu * mu);
     for (int g = 0; g < 2; g++) {
@@ -83,6 +97,44 @@ double flight_power(const struct flight *fl, const double *z)
         P += group_n(fl, g) * fl->kP_W * (ct * (fl->rp.k_induced * wi - z[X_W]) / vt + prof);
     }
     return P;
+}
+
+void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w,
+                  double w_in, double *power_W, double *collective_rad)
+{
+    if (fl->map) {
+        double x[RMAP_DIM] = {u, w, ct}, deg;
+        rotormap_eval(fl->map, MAP_POWER, x, power_W, NULL, NULL);
+        rotormap_eval(fl->map, MAP_COLLECTIVE, x, &deg, NULL, NULL);
+        *collective_rad = deg * M_PI / 180;
+        return;
+    }
+    struct rotor_params rp = fl->rp;
+    rp.rho_kgpm3 = rho;
+    *power_W = rotor_power_W(&rp, rotor_power_coefficient(&rp, ct, u, w, w_in));
+    *collective_rad = rotor_collective_rad(&rp, ct, u, w, w_in);
+}
+
+double flight_map_excursion(const struct flight *fl, const struct colloc *c, double *t_s,
+                            double x[RMAP_DIM])
+{
+    double worst = 0;
+    for (int p = 0; fl->map && p <= 2 * c->N; p++) {
+        const double *z = c->z + p * c->nz;
+        for (int g = 0; g < 2; g++) {
+            double y[RMAP_DIM] = {z[X_U], z[X_W], z[group_ct[g]]};
+            int axis;
+            double d = rotormap_outside(fl->map, y, &axis);
+            if (d > worst) {
+                worst = d;
+                int k = p / 2;
+                double tau = p % 2 ? 0.5 * (c->tau[k] + c->tau[k + 1]) : c->tau[k];
+                *t_s = tau * c->tf;
+                memcpy(x, y, sizeof y);
+            }
+        }
+    }
+    return worst;
 }
 
 static void fl_g(void *ctx, const double *x, const double *u, double *g)
@@ -115,6 +167,14 @@ static void fl_gjac(void *ctx, const double *x, const double *u, double *J)
         Jg[X_U] = gl.dmu / vt;
         Jg[X_W] = gl.dlw / vt;
         Jg[group_ct[k]] = -1;
+        if (fl->map) {
+            double gr[RMAP_DIM];
+            map_power(fl, x, k, gr, NULL);
+            Jp[X_U] += group_n(fl, k) * gr[0];
+            Jp[X_W] += group_n(fl, k) * gr[1];
+            Jp[group_ct[k]] = group_n(fl, k) * gr[2];
+            continue;
+        }
         double nk = group_n(fl, k) * fl->kP_W;
         Jp[group_ct[k]] = nk * (kap * wi - x[X_W]) / vt;
         Jp[group_wi[k]] = nk * ct * kap / vt;
@@ -146,6 +206,15 @@ static void fl_ghess(void *ctx, const double *x, const double *u, const double *
         ADD(X_U, X_U, l * gl.mumu);
         ADD(X_U, X_W, l * gl.mulw);
         ADD(X_W, X_W, l * gl.lwlw);
+        if (fl->map) {
+            double Hp[RMAP_DIM][RMAP_DIM];
+            const int ix[RMAP_DIM] = {X_U, X_W, ct};
+            map_power(fl, x, k, NULL, Hp);
+            for (int a = 0; a < RMAP_DIM; a++)
+                for (int b = 0; b <= a; b++)
+                    ADD(ix[a], ix[b], lam[G_POWER] * group_n(fl, k) * Hp[a][b]);
+            continue;
+        }
         double lp = lam[G_POWER] * group_n(fl, k) * fl->kP_W;
         ADD(ct, wi, lp * kap / vt);
         ADD(ct, X_W, -lp / vt);
@@ -205,10 +274,11 @@ static int trim_power(const struct flight *fl, const double x[NX], double wi[2],
 }
 
 int flight_setup(struct flight *fl, const struct vehicle *v, const struct mission *mis,
-                 struct err *e)
+                 const struct rotormap *map, struct err *e)
 {
     memset(fl, 0, sizeof *fl);
     fl->mis = *mis;
+    fl->map = map;
     struct atmos_state a;
     if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &a, e))
         return -1;
@@ -327,26 +397,25 @@ int flight_setup(struct flight *fl, const struct vehicle *v, const struct missio
 }
 
 /* Structural nonzeros of the model, the path constraints and the costs. */
-static unsigned char jac_pat[NX * FZ], gjac_pat[FG * FZ], hess_pat[FZ * FZ];
-
 static void set_row(unsigned char *pat, int row, const int *cols, int n)
 {
     for (int k = 0; k < n; k++)
         pat[row * FZ + cols[k]] = 1;
 }
 
-static void set_sym(int a, int b)
+static void set_sym(unsigned char *hess_pat, int a, int b)
 {
     hess_pat[a * FZ + b] = hess_pat[b * FZ + a] = 1;
 }
 
-static void build_patterns(void)
+static void build_patterns(struct flight *fl)
 {
+    unsigned char *jac_pat = fl->jac_pat, *gjac_pat = fl->gjac_pat, *hess_pat = fl->hess_pat;
     const int WF = NX + F_WIF, WR = NX + F_WIR, DF = NX + F_DCTF, DR = NX + F_DCTR;
     const int fu[] = {X_U, X_W, X_Q, X_TH}, fw[] = {X_U, X_W, X_Q, X_TH, X_CTF, X_CTR},
               fq[] = {X_CTF, X_CTR}, fx[] = {X_U, X_W, X_TH}, fth[] = {X_Q}, fcf[] = {DF},
               fcr[] = {DR};
-    memset(jac_pat, 0, sizeof jac_pat);
+    memset(jac_pat, 0, sizeof fl->jac_pat);
     set_row(jac_pat, X_U, fu, 4);
     set_row(jac_pat, X_W, fw, 6);
     set_row(jac_pat, X_Q, fq, 2);
@@ -357,31 +426,40 @@ static void build_patterns(void)
     set_row(jac_pat, X_CTR, fcr, 1);
     const int gf[] = {X_U, X_W, X_CTF, WF}, gr[] = {X_U, X_W, X_CTR, WR},
               gp[] = {X_U, X_W, X_CTF, X_CTR, WF, WR};
-    memset(gjac_pat, 0, sizeof gjac_pat);
+    memset(gjac_pat, 0, sizeof fl->gjac_pat);
     set_row(gjac_pat, G_GLAUERT_F, gf, 4);
     set_row(gjac_pat, G_GLAUERT_R, gr, 4);
-    set_row(gjac_pat, G_POWER, gp, 6);
-    memset(hess_pat, 0, sizeof hess_pat);
+    set_row(gjac_pat, G_POWER, gp, fl->map ? 4 : 6); /* the map's power has no w_in */
+    unsigned char *h = hess_pat;
+    memset(h, 0, sizeof fl->hess_pat);
     /* drag V u, V w; the q w, q u terms; gravity and kinematics in theta */
-    set_sym(X_U, X_U), set_sym(X_U, X_W), set_sym(X_W, X_W);
-    set_sym(X_Q, X_W), set_sym(X_Q, X_U);
-    set_sym(X_TH, X_TH), set_sym(X_U, X_TH), set_sym(X_W, X_TH);
-    /* Glauert in (w_in, u, w); power C_T w_in, C_T w; the input damping */
-    set_sym(WF, WF), set_sym(WF, X_U), set_sym(WF, X_W);
-    set_sym(WR, WR), set_sym(WR, X_U), set_sym(WR, X_W);
-    set_sym(X_CTF, WF), set_sym(X_CTF, X_W), set_sym(X_CTR, WR), set_sym(X_CTR, X_W);
-    set_sym(DF, DF), set_sym(DR, DR);
+    set_sym(h, X_U, X_U), set_sym(h, X_U, X_W), set_sym(h, X_W, X_W);
+    set_sym(h, X_Q, X_W), set_sym(h, X_Q, X_U);
+    set_sym(h, X_TH, X_TH), set_sym(h, X_U, X_TH), set_sym(h, X_W, X_TH);
+    /* Glauert in (w_in, u, w); the input damping */
+    set_sym(h, WF, WF), set_sym(h, WF, X_U), set_sym(h, WF, X_W);
+    set_sym(h, WR, WR), set_sym(h, WR, X_U), set_sym(h, WR, X_W);
+    set_sym(h, DF, DF), set_sym(h, DR, DR);
+    if (fl->map) {
+        /* the map's power: dense in (u, w, C_T) of each group */
+        set_sym(h, X_CTF, X_CTF), set_sym(h, X_CTF, X_U), set_sym(h, X_CTF, X_W);
+        set_sym(h, X_CTR, X_CTR), set_sym(h, X_CTR, X_U), set_sym(h, X_CTR, X_W);
+    } else {
+        /* the momentum power: C_T w_in, C_T w */
+        set_sym(h, X_CTF, WF), set_sym(h, X_CTF, X_W), set_sym(h, X_CTR, WR),
+            set_sym(h, X_CTR, X_W);
+    }
 }
 
 void flight_ocp(struct flight *fl, struct ocp *o)
 {
-    build_patterns();
+    build_patterns(fl);
     const struct mission *mis = &fl->mis;
     *o = (struct ocp){.nx = NX, .nu = FU, .ng = FG, .ctx = fl, .f = fl_f, .jac = fl_jac,
                       .hess = fl_hess, .g = fl_g, .gjac = fl_gjac, .ghess = fl_ghess,
                       .g_lo = fl->g_lo, .g_hi = fl->g_hi, .g_scale = fl->g_scale,
-                      .jac_pattern = jac_pat, .gjac_pattern = gjac_pat,
-                      .hess_pattern = hess_pat,
+                      .jac_pattern = fl->jac_pat, .gjac_pattern = fl->gjac_pat,
+                      .hess_pattern = fl->hess_pat,
                       .cost = fl_cost, .c_time = mis->cost == COST_ENERGY ? 0 : 1,
                       .x_lo = fl->x_lo, .x_hi = fl->x_hi, .u_lo = fl->u_lo, .u_hi = fl->u_hi,
                       .x0_lo = fl->x0_lo, .x0_hi = fl->x0_hi, .xf_lo = fl->xf_lo,

@@ -6,7 +6,13 @@
  * tied to the thrust coefficients by Glauert's equation as an equality path
  * constraint (PHYSICS.md §2.6).  The power is then explicit and the
  * power-available path constraint and the energy cost have exact second
- * derivatives. */
+ * derivatives.
+ *
+ * With a rotor map (rotormap.h) the rotors' power and collective come from
+ * the map's C2 interpolant of (u, w, C_T) instead of the momentum model:
+ * the power-available constraint, the energy cost, the trim checks and the
+ * written power and collective.  Glauert's w_in stays a control (it is
+ * still written) but the power no longer depends on it. */
 #ifndef TRAJOPT_FLIGHT_H
 #define TRAJOPT_FLIGHT_H
 
@@ -14,6 +20,7 @@
 #include "mission.h"
 #include "model.h"
 #include "rotor.h"
+#include "rotormap.h"
 #include "vehicle.h"
 
 enum { F_DCTF, F_DCTR, F_WIF, F_WIR, FU };          /* controls */
@@ -37,14 +44,20 @@ struct flight {
     double x_scale[NX], u_scale[FU];
     int steady[NX];
     double hover_power_W, cruise_power_W;
+    const struct rotormap *map; /* NULL: the momentum model's power */
+    /* structural nonzeros of the model, the path constraints and the costs */
+    unsigned char jac_pat[NX * FZ], gjac_pat[FG * FZ], hess_pat[FZ * FZ];
 };
 
 /* Sets up the problem for a vehicle and mission: atmosphere at the altitude,
  * the trims at both ends (hover and cruise), bounds, scales and cost.  Fails
  * with a clear message if a trim is infeasible: thrust beyond C_T,max, or
- * power beyond the power available (the mission's cruise speed too high). */
+ * power beyond the power available (the mission's cruise speed too high).
+ * map: the rotor map of one rotor (fields MAP_POWER in W, MAP_COLLECTIVE in
+ * deg, at the mission's air: mapfile.h), kept by pointer; NULL: the
+ * momentum model. */
 int flight_setup(struct flight *fl, const struct vehicle *v, const struct mission *mis,
-                 struct err *e);
+                 const struct rotormap *map, struct err *e);
 
 /* The colloc problem of fl (callbacks with ctx = fl). */
 void flight_ocp(struct flight *fl, struct ocp *o);
@@ -54,6 +67,18 @@ void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c
 
 /* Total shaft power [W] at a point z = (x, u) of the problem. */
 double flight_power(const struct flight *fl, const double *z);
+
+/* One rotor's shaft power [W] and collective pitch at 0.75 R [rad] at
+ * thrust coefficient ct, body velocities u, w and induced velocity w_in
+ * [m/s]: from the map if there is one, else from the momentum model in air
+ * of density rho [kg/m^3]. */
+void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w,
+                  double w_in, double *power_W, double *collective_rad);
+
+/* The point of the solution in c furthest outside the map's grid, in grid
+ * steps (0: inside, or no map); *t_s its time, x its (u, w, C_T). */
+double flight_map_excursion(const struct flight *fl, const struct colloc *c, double *t_s,
+                            double x[RMAP_DIM]);
 
 /* Sets up o from fl, solves on N intervals from flight_guess, checks the
  * solution by forward integration and doubles the mesh (at most maxref

@@ -130,3 +130,10 @@ int model_trim(const struct model *p, double V, double altitude_m, double x[NX],
     x[X_CTR] = t_rear / (p->n_rear * p->kT_N);
     return 0;
 }
+
+double model_path_angle(double xdot, double hdot)
+{
+    double V = hypot(xdot, hdot), r = V / MODEL_GAMMA_HOLD_MPS;
+    double b = r < 1 ? (1 - r * r) * (1 - r * r) : 0;
+    return atan2(hdot, xdot + MODEL_GAMMA_HOLD_MPS * b);
+}

@@ -40,4 +40,19 @@ void model_hessian(const struct model *p, const double x[NX], const double u[NU]
 int model_trim(const struct model *p, double V_mps, double altitude_m, double x[NX],
                struct err *e);
 
+/* Below this speed the flight-path angle blends into level forward flight. */
+#define MODEL_GAMMA_HOLD_MPS 0.1
+
+/* The flight-path angle gamma [rad] from the earth-frame rates xdot = V cos
+ * gamma and hdot = V sin gamma [m/s], continuous through hover: at hover
+ * the direction of a vanishing velocity is round-off (the states settle on
+ * u = w = 0 from either side, and atan2 flips between 0 and 180 deg), so
+ * below V_h = MODEL_GAMMA_HOLD_MPS the direction is blended smoothly into
+ * level forward flight, the path the (level) missions hold:
+ *     gamma = atan2(hdot, xdot + V_h b(V)),  b = (1 - (V/V_h)^2)^2 for V < V_h, else 0,
+ * so gamma = atan2(hdot, xdot) exactly at V >= V_h, gamma = 0 at V = 0, and
+ * gamma is C1 in (xdot, hdot) along forward flight (xdot > -V_h b).
+ * alpha_disk = theta - gamma is then theta at hover (PHYSICS.md 2.1). */
+double model_path_angle(double xdot_mps, double hdot_mps);
+
 #endif

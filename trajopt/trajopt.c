@@ -5,6 +5,7 @@
 #include "colloc.h"
 #include "err.h"
 #include "flight.h"
+#include "mapfile.h"
 #include "mission.h"
 #include "num.h"
 #include "opt.h"
@@ -16,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF };
+enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF, OPT_MAP };
 
 static const struct opt_spec specs[] = {
     {"mission", 'm', "FILE", "the mission file (mission/1); required"},
@@ -27,6 +28,7 @@ static const struct opt_spec specs[] = {
     {"intervals", 'N', "N", "collocation intervals (default: the mission's nodes, 100)"},
     {"check-tol", OPT_TOL, "X", "largest forward-integration error allowed, in state scales (default 5e-3)"},
     {"refine", OPT_MAXREF, "K", "mesh doublings allowed when the check fails (default 2)"},
+    {"rotor-map", OPT_MAP, "FILE", "rotor power and collective from this rotormap/1 stream (default: the vehicle's rotor_map, else the momentum model)"},
     {0, 0, 0, 0},
 };
 
@@ -38,7 +40,7 @@ static const struct opt_prog prog = {
 #define MAX_AT 10000
 
 struct options {
-    const char *mission;
+    const char *mission, *map;
     double dt;
     double at[MAX_AT];
     int nat, nodes, states, N, maxref;
@@ -117,15 +119,14 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
         if (atmos_isa(z[X_H], dT, &a, e))
             return -1;
         double V = hypot(z[X_U], z[X_W]);
-        double gamma = V > 1e-6 ? atan2(f[X_H], f[X_XE]) : 0;
+        double gamma = model_path_angle(f[X_XE], f[X_H]); /* continuous through hover */
         double th = z[X_TH];
-        struct rotor_params rp = fl->rp;
-        rp.rho_kgpm3 = a.rho_kgpm3;
         for (int r = 0; r < v->nrotors; r++) {
             const struct vehicle_rotor *ro = &v->rotor[r];
             double ct = ro->front ? z[X_CTF] : z[X_CTR];
             double wi = ro->front ? z[NX + F_WIF] : z[NX + F_WIR];
-            double cp = rotor_power_coefficient(&rp, ct, z[X_U], z[X_W], wi);
+            double power_W, coll;
+            flight_rotor(fl, a.rho_kgpm3, ct, z[X_U], z[X_W], wi, &power_W, &coll);
             double num[NC] = {0};
             num[1] = ts[i];
             num[2] = z[X_XE];
@@ -145,8 +146,8 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
             num[19] = v->omega_radps;
             num[20] = ct;
             num[21] = wi;
-            num[22] = deg(rotor_collective_rad(&rp, ct, z[X_U], z[X_W], wi));
-            num[23] = rotor_power_W(&rp, cp);
+            num[22] = deg(coll);
+            num[23] = power_W;
             for (int k = 0; k < NC; k++) {
                 switch (k) {
                 case 0: rec_w_int(w, col[k], i); break;
@@ -197,6 +198,7 @@ int main(int argc, char **argv)
         case 'N': op.N = (int)opt_int(&st, "--intervals", arg, 2, 20000); break;
         case OPT_TOL: op.tol = opt_double(&st, "--check-tol", arg, 1e-12, 1); break;
         case OPT_MAXREF: op.maxref = (int)opt_int(&st, "--refine", arg, 0, 6); break;
+        case OPT_MAP: op.map = arg; break;
         }
     }
     if (argc - optind == 0)
@@ -212,14 +214,36 @@ int main(int argc, char **argv)
     struct mission mis;
     if (vehicle_load(argv[optind], &v, &e) || mission_load(op.mission, &mis, &e))
         err_die(EXIT_DATA, "%s", e.msg);
+    /* the rotor map: the option, else the vehicle's key; checked against
+     * the vehicle and the air at the mission's altitude */
+    const char *map_path = op.map ? op.map : *v.rotor_map ? v.rotor_map : NULL;
+    static struct rotormap map;
+    if (map_path) {
+        struct atmos_state air;
+        if (atmos_isa(mis.altitude_m, mis.temperature_offset_K, &air, &e))
+            err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
+        struct mapfile_expect x = {.blades = v.blades, .R_m = v.R_m,
+                                   .omega_radps = v.omega_radps, .rho_kgpm3 = air.rho_kgpm3,
+                                   .altitude_m = mis.altitude_m,
+                                   .temperature_offset_K = mis.temperature_offset_K};
+        if (mapfile_load(map_path, &x, &map, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+    }
     static struct flight fl;
-    if (flight_setup(&fl, &v, &mis, &e))
+    if (flight_setup(&fl, &v, &mis, map_path ? &map : NULL, &e))
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
     struct ocp o;
     struct colloc col;
     if (flight_solve(&fl, &o, &col, op.N > 0 ? op.N : mis.nodes, op.tol, op.maxref,
                      st.verbosity, &e))
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
+    double t_out, x_out[RMAP_DIM];
+    if (map_path && flight_map_excursion(&fl, &col, &t_out, x_out) > 1e-9)
+        err_warn("%s: the solution leaves the map's grid (u %g .. %g m/s, w %g .. %g m/s, "
+                 "ct %g .. %g) at t = %.4g s: (u, w, ct) = (%.4g, %.4g, %.4g); the map's end "
+                 "cubics are extrapolated there",
+                 map_path, map.box_lo[0], map.box_hi[0], map.box_lo[1], map.box_hi[1],
+                 map.box_lo[2], map.box_hi[2], t_out, x_out[0], x_out[1], x_out[2]);
 
     /* sample times */
     int n = 0;
@@ -272,6 +296,7 @@ int main(int argc, char **argv)
     free(ts);
     free(node);
     colloc_free(&col);
+    rotormap_free(&map);
     opt_finish();
     opt_free(&st);
     return 0;

@@ -62,3 +62,74 @@ t_fail "two operands" 2 "one vehicle file, not 2 operands" trajopt "$V" "$A"
 t_fail "--at with a word" 2 "--at: 'x' is not a time" trajopt --at 2,x "$V" -m "$A"
 t_fail "--dt with --nodes" 2 "--dt, --at and --nodes exclude each other" trajopt --dt 1 --nodes "$V" -m "$A"
 t_fail "-N 1" 2 "intervals" trajopt -N 1 "$V" -m "$A"
+
+# --- the flight-path angle through hover ---
+for m in approach departure; do
+    trajopt -q --dt 0.01 "$V" -m "data/missions/$m.mission" |
+        rec select -c t_s,V_mps,gamma_deg,alpha_disk_deg -w rotor=front_left --header=none > "$T/g_$m.csv"
+    t_true "$m every 0.01 s: gamma and alpha_disk never jump by more than 1 deg, |gamma| < 5 deg" \
+        "awk -F, 'NR > 1 { d = \$3 - g; e = \$4 - a; if (d > 1 || d < -1 || e > 1 || e < -1) bad = 1 }
+                  { if (\$3 > 5 || \$3 < -5) bad = 1; g = \$3; a = \$4 } END { exit bad }' $T/g_$m.csv"
+    t_true "$m: below 0.1 m/s |alpha_disk| <= the 15 deg pitch limit" \
+        "awk -F, '\$2 < 0.1 && (\$4 > 15 + 1e-9 || \$4 < -15 - 1e-9) { bad = 1 } END { exit bad }' $T/g_$m.csv"
+done
+t_sh "the approach's hover end (t = 15.4 s, V = 6e-6 m/s): gamma 0, alpha_disk = pitch, not 179.8 and -179.8 deg" \
+    "trajopt -q --at 15.4 $V -m $A | rec select -c gamma_deg,alpha_disk_deg,pitch_deg -w rotor=front_left --header=none | awk -F, '{ exit !(\$1 > -0.01 && \$1 < 0.01 && \$2 - \$3 < 0.01 && \$3 - \$2 < 0.01) }'"
+
+# --- a rotor map (rotormap/1): the momentum model sampled on a grid ---
+rho=$(trajopt -q --at 0 "$V" -m "$A" | rec select -c rho_kgpm3 --header=none | head -1)
+awk -f tests/trajopt/momentum_map.awk -v rho="$rho" > "$T/map.ecsv"
+M=$T/map.ecsv
+t_ok "the synthetic map is a valid rotormap/1 stream" rec check -s rotormap/1 "$M"
+trajopt -q --rotor-map "$M" "$V" -m "$A" > "$T/am.ecsv" 2> "$T/am.err"
+t_ok "--rotor-map: a valid waypoints/1 stream" rec check -s waypoints/1 "$T/am.ecsv"
+t_true "--rotor-map: the same 32 waypoints and t_f (15.46 s) as without" \
+    "test \$(rec select -c t_s --header=none $T/am.ecsv | wc -l) = 128 && rec select -c t_s --header=none $T/am.ecsv | tail -1 | grep -q '^15\.46'"
+rec select -c power_W,collective_deg --header=none "$T/a.ecsv" > "$T/p0.csv"
+rec select -c power_W,collective_deg --header=none "$T/am.ecsv" > "$T/p1.csv"
+t_true "--rotor-map: every row's power within 50 W (0.3 % of hover), collective within 0.01 deg of the momentum model" \
+    "paste -d, $T/p0.csv $T/p1.csv | awk -F, '{ d = \$1 - \$3; c = \$2 - \$4; if (d > 50 || d < -50 || c > 0.01 || c < -0.01) bad = 1 } END { exit bad }'"
+sed '/^blade_file/d' "$V" > "$T/keyed.vehicle"
+echo "rotor_map = map.ecsv" >> "$T/keyed.vehicle"
+t_sh "the vehicle key rotor_map (relative to the vehicle file) flies as --rotor-map" \
+    "trajopt -q --header=none $T/keyed.vehicle -m $A > $T/ak.csv && trajopt -q --header=none --rotor-map $M $V -m $A | cmp -s - $T/ak.csv"
+sed 's/^rotor_map = .*/rotor_map = nosuch.ecsv/' "$T/keyed.vehicle" > "$T/nokey.vehicle"
+t_fail "the vehicle key naming a missing map: the resolved path" 1 "trajopt: $T/nosuch.ecsv: No such file" trajopt "$T/nokey.vehicle" -m "$A"
+t_sh "--rotor-map overrides the vehicle's key" \
+    "trajopt -q --at 1 --rotor-map $M $T/nokey.vehicle -m $A | rec check -s waypoints/1 -"
+awk -f tests/trajopt/momentum_map.awk -v rho="$rho" -v nw=5 -v wmin=-2 -v wmax=2 > "$T/narrow.ecsv"
+t_sh "a solution beyond the map's grid is named on stderr (w up to 8.4 m/s, the map's to 2)" \
+    "trajopt --at 1 --rotor-map $T/narrow.ecsv $V -m $A 2>&1 >/dev/null | grep -q 'leaves the map.s grid .* extrapolated'"
+t_sh "-q: and silenced" "trajopt -q --at 1 --rotor-map $T/narrow.ecsv $V -m $A 2>&1 >/dev/null | wc -c | grep -qx 0"
+
+# --- bad maps: file and line, exit 1 ---
+H=$(grep -c '^#' "$M")    # header lines; the names row is H + 1, data from H + 2
+D=$((H + 2))
+bad() { # name, then an awk program over the map's comma-separated fields
+    awk -F, -v OFS=, -v D="$D" "$2" "$M" > "$T/$1.ecsv"
+}
+bad nocol '/^#/ { if ($0 !~ /name: power_W/) print; next } { $12 = "\001"; s = $0; sub(/,\001/, "", s); print s }'
+t_fail "a map without power_W" 1 "trajopt: $T/nocol.ecsv:$((H + 0)): missing required column 'power_W'" trajopt --rotor-map "$T/nocol.ecsv" "$V" -m "$A"
+bad text 'NR == D + 99 { $12 = "12kW" } { print }'
+t_fail "a non-numeric power" 1 "trajopt: $T/text.ecsv:$((D + 99)): column 12 'power_W': not a number: '12kW'" trajopt --rotor-map "$T/text.ecsv" "$V" -m "$A"
+bad omega 'NR == D + 5 { $10 = 75 } { print }'
+t_fail "a map at another rotor speed" 1 "trajopt: $T/omega.ecsv:$((D + 5)): omega_radps 75 is not the vehicle's 70 rad/s" trajopt --rotor-map "$T/omega.ecsv" "$V" -m "$A"
+bad radius 'NR == D + 6 { $9 = 2 } { print }'
+t_fail "a map of another radius" 1 "trajopt: $T/radius.ecsv:$((D + 6)): R_m 2 is not the vehicle's 1.92 m" trajopt --rotor-map "$T/radius.ecsv" "$V" -m "$A"
+bad blades 'NR == D + 7 { $8 = 4 } { print }'
+t_fail "a map of a four-bladed rotor" 1 "trajopt: $T/blades.ecsv:$((D + 7)): blades 4 is not the vehicle's 3" trajopt --rotor-map "$T/blades.ecsv" "$V" -m "$A"
+bad rho 'NR == D + 8 { $6 = 1.225 } { print }'
+t_fail "a map of sea-level air" 1 "trajopt: $T/rho.ecsv:$((D + 8)): rho_kgpm3 1.225 is not the air trajopt flies in, 1.20165148 kg/m3 \(ISA \+0 K at the mission's 200 m\)" trajopt --rotor-map "$T/rho.ecsv" "$V" -m "$A"
+bad uneven '!/^#/ && NR >= D && $2 == "10" { $2 = 11.5 } { print }'
+t_fail "an uneven w grid (10 moved to 11.5)" 1 "trajopt: $T/uneven.ecsv:$((D + 252)): w_mps 11.5 is off the evenly spaced grid of w_mps \(from -10 in steps of 1.66667\)" trajopt --rotor-map "$T/uneven.ecsv" "$V" -m "$A"
+bad missing 'NR != D + 200 { print }'
+t_fail "a missing grid point" 1 "trajopt: $T/missing.ecsv:$((D + 4366)): the map ends without the grid point \(u_mps, w_mps, ct\) = \(0, 5, 0.0064\): 4367 rows for a grid of 16 x 13 x 21" trajopt --rotor-map "$T/missing.ecsv" "$V" -m "$A"
+bad twice 'NR == D + 200 { print prev; next } { prev = $0; print }'
+t_fail "a grid point twice" 1 "trajopt: $T/twice.ecsv:$((D + 200)): the grid point .* appears twice \(also on line $((D + 199))\)" trajopt --rotor-map "$T/twice.ecsv" "$V" -m "$A"
+bad negu 'NR == D + 300 { $1 = -1 } { print }'
+t_fail "a negative u" 1 "trajopt: $T/negu.ecsv:$((D + 300)): u_mps -1 is negative" trajopt --rotor-map "$T/negu.ecsv" "$V" -m "$A"
+bad shifted 'NR >= D { $1 = sprintf("%.17g", $1 + 1) } { print }'
+t_fail "a u grid from 1 m/s (not 0 or half a step)" 1 "trajopt: $T/shifted.ecsv:$D: the u_mps grid starts at 1 m/s, step 2.66667: it must start at 0 or at half a step" trajopt --rotor-map "$T/shifted.ecsv" "$V" -m "$A"
+bad flat 'NR >= D && $3 != "0.002" && $3 != "0.0024000000000000002" && $3 != "0.0028" { next } { print }'
+t_fail "three values of ct" 1 "trajopt: $T/flat.ecsv:$D: ct takes 3 values: a map needs at least 4" trajopt --rotor-map "$T/flat.ecsv" "$V" -m "$A"
+t_fail "a mission file given as the map" 1 "trajopt: $A:[0-9]+: missing required column 'u_mps' \(rotormap/1\)" trajopt --rotor-map "$A" "$V" -m "$A"

@@ -3,6 +3,7 @@
 #include "check.h"
 #include "colloc.h"
 #include "flight.h"
+#include "mapfile.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -12,20 +13,51 @@
 
 static const char *veh = "data/vehicles/quad1.vehicle";
 
-static int load(struct flight *fl, const char *mission, struct err *e)
+static int load(struct flight *fl, const char *mission, const struct rotormap *map,
+                struct err *e)
 {
     struct vehicle v;
     struct mission m;
     if (vehicle_load(veh, &v, e) || mission_load(mission, &m, e))
         return -1;
-    return flight_setup(fl, &v, &m, e);
+    return flight_setup(fl, &v, &m, map, e);
 }
 
-static void test_derivatives(void)
+/* The momentum model of fl sampled on a 16 x 13 x 21 grid (u 0..40 m/s,
+ * w -10..10 m/s, C_T 0.002..0.010) and fitted: a rotor map that is the
+ * model itself, for checks of the map's path against the model's. */
+static int momentum_map(const struct flight *fl, double power_scale, struct rotormap *map)
+{
+    struct rotormap_axis ax[RMAP_DIM] = {{16, 0, 40.0 / 15}, {13, -10, 20.0 / 12},
+                                         {21, 0.002, 0.008 / 20}};
+    size_t n = 16 * 13 * 21;
+    double *val = malloc(sizeof(double) * 2 * n);
+    struct err e;
+    for (int i = 0; i < 16; i++)
+        for (int j = 0; j < 13; j++)
+            for (int k = 0; k < 21; k++) {
+                double u = ax[0].lo + i * ax[0].h, w = ax[1].lo + j * ax[1].h,
+                       ct = ax[2].lo + k * ax[2].h, wi, P, th;
+                size_t c = ((size_t)i * 13 + j) * 21 + k;
+                if (rotor_inflow(&fl->rp, ct, u, w, &wi, &e))
+                    return free(val), -1;
+                flight_rotor(fl, fl->rp.rho_kgpm3, ct, u, w, wi, &P, &th);
+                val[MAP_POWER * n + c] = power_scale * P;
+                val[MAP_COLLECTIVE * n + c] = th * 180 / M_PI;
+            }
+    int rc = rotormap_fit(map, ax, 1, MAP_NF, val, &e);
+    free(val);
+    return rc;
+}
+
+static void test_derivatives(const struct rotormap *map)
 {
     static struct flight fl;
     struct err e;
-    CHECK(load(&fl, "data/missions/approach.mission", &e) == 0, "quad1 and the approach load");
+    const char *with = map ? " with a rotor map" : "";
+    char what[128];
+    snprintf(what, sizeof what, "quad1 and the approach load%s", with);
+    CHECK(load(&fl, "data/missions/approach.mission", map, &e) == 0, what);
     struct ocp o;
     flight_ocp(&fl, &o);
     struct colloc c;
@@ -41,14 +73,13 @@ static void test_derivatives(void)
         z[X_W] += 0.3 * cos(3.0 * p);
     }
     double w = colloc_check_derivatives(&o, &c, 0.9, NULL);
-    char what[128];
-    snprintf(what, sizeof what, "flight NLP: analytic vs central differences %.2g", w);
+    snprintf(what, sizeof what, "flight NLP%s: analytic vs central differences %.2g", with, w);
     /* central differences with steps of 1e-6 relative: round-off of the
      * O(1e5) W power terms limits them to ~1e-5 */
     CHECK(w < 1e-4, what);
     fl.w_energy = 1 / fl.hover_power_W;
     w = colloc_check_derivatives(&o, &c, 0.9, NULL);
-    snprintf(what, sizeof what, "flight NLP with the energy cost: %.2g", w);
+    snprintf(what, sizeof what, "flight NLP%s with the energy cost: %.2g", with, w);
     CHECK(w < 1e-4, what);
     colloc_free(&c);
 }
@@ -60,16 +91,22 @@ struct run {
     int ok;
 };
 
-static void run(struct run *r, const char *vehicle, const char *mission, int N)
+static void run_map(struct run *r, const char *vehicle, const char *mission, int N,
+                    const struct rotormap *map)
 {
     struct vehicle v;
     struct mission m;
     struct err e;
     r->ok = vehicle_load(vehicle, &v, &e) == 0 && mission_load(mission, &m, &e) == 0 &&
-            flight_setup(&r->fl, &v, &m, &e) == 0 &&
+            flight_setup(&r->fl, &v, &m, map, &e) == 0 &&
             flight_solve(&r->fl, &r->o, &r->c, N, 5e-3, 0, -1, &e) == 0;
     if (!r->ok)
         printf("# %s: %s\n", mission, e.msg);
+}
+
+static void run(struct run *r, const char *vehicle, const char *mission, int N)
+{
+    run_map(r, vehicle, mission, N, NULL);
 }
 
 static double deg(double r) { return r * 180 / M_PI; }
@@ -288,17 +325,127 @@ static void test_infeasible(void)
     vehicle_load(veh, &v, &e);
     mission_load("data/missions/departure.mission", &m, &e);
     v.power_available_W = 50e3;
-    CHECK(flight_setup(&fl, &v, &m, &e) < 0 && strstr(e.msg, "beyond the power available"),
+    CHECK(flight_setup(&fl, &v, &m, NULL, &e) < 0 && strstr(e.msg, "beyond the power available"),
           "hover beyond the power available is refused");
     vehicle_load(veh, &v, &e);
     v.ct_max = 0.004;
-    CHECK(flight_setup(&fl, &v, &m, &e) < 0 && strstr(e.msg, "ct_max"),
+    CHECK(flight_setup(&fl, &v, &m, NULL, &e) < 0 && strstr(e.msg, "ct_max"),
           "a trim beyond ct_max is refused");
+}
+
+/* Largest |map - model| of the total power over the points of r's solution,
+ * the model's power evaluated at the same states and controls. */
+static double power_gap(const struct run *r, const struct flight *model)
+{
+    double worst = 0;
+    struct err e;
+    for (int p = 0; p <= 2 * r->c.N; p++) {
+        double z[FZ];
+        memcpy(z, r->c.z + p * r->c.nz, sizeof z);
+        for (int g = 0; g < 2; g++) /* the model's power needs its own w_in */
+            rotor_inflow(&model->rp, fmax(z[g ? X_CTR : X_CTF], 0), z[X_U], z[X_W],
+                         &z[NX + (g ? F_WIR : F_WIF)], &e);
+        worst = fmax(worst, fabs(flight_power(&r->fl, z) - flight_power(model, z)));
+    }
+    return worst;
+}
+
+/* trajopt with a map that is the momentum model sampled on a grid flies as
+ * it does without a map: same t_f, power and collective. */
+static void test_rotor_map(void)
+{
+    static struct flight base;
+    static struct rotormap map;
+    static struct run a0, a1, d0, d1, l0, l1;
+    struct err e;
+    char what[200];
+    if (load(&base, "data/missions/approach.mission", NULL, &e) || momentum_map(&base, 1, &map)) {
+        CHECK(0, "the momentum model's map is built");
+        return;
+    }
+    const char *dir = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
+    char vpath[512];
+    snprintf(vpath, sizeof vpath, "%s/trajopt_mapped_%d.vehicle", dir, (int)getpid());
+    write_file(vpath, veh, "power_available_W", "power_available_W = 66e3\n");
+    run_map(&a0, veh, "data/missions/approach.mission", 100, NULL);
+    run_map(&a1, veh, "data/missions/approach.mission", 100, &map);
+    run_map(&d0, veh, "data/missions/departure.mission", 100, NULL);
+    run_map(&d1, veh, "data/missions/departure.mission", 100, &map);
+    run_map(&l0, vpath, "data/missions/departure.mission", 100, NULL);
+    run_map(&l1, vpath, "data/missions/departure.mission", 100, &map);
+    remove(vpath);
+    CHECK(a0.ok && a1.ok && d0.ok && d1.ok && l0.ok && l1.ok,
+          "approach, departure and the 66 kW departure solve with the map");
+    if (!(a0.ok && a1.ok && d0.ok && d1.ok && l0.ok && l1.ok))
+        return;
+    struct run *with[3] = {&a1, &d1, &l1}, *without[3] = {&a0, &d0, &l0};
+    static const char *name[3] = {"approach", "departure", "66 kW departure"};
+    /* the power limit is inactive in the first two (t_f is then the
+     * kinematic optimum), active in the third, where t_f follows the power */
+    static const double tf_tol[3] = {1e-6, 1e-6, 1e-3};
+    for (int k = 0; k < 3; k++) {
+        snprintf(what, sizeof what, "%s with the momentum map: t_f %.6f s, without %.6f s",
+                 name[k], with[k]->c.tf, without[k]->c.tf);
+        CHECK(fabs(with[k]->c.tf - without[k]->c.tf) < tf_tol[k], what);
+        double gap = power_gap(with[k], &without[k]->fl);
+        snprintf(what, sizeof what,
+                 "%s: the map's power against the model's along the path: within %.0f W "
+                 "(%.2g of the hover power)",
+                 name[k], gap, gap / base.hover_power_W);
+        CHECK(gap < 3e-3 * base.hover_power_W, what);
+    }
+    double pmax = 0;
+    for (int p = 0; p <= 2 * l1.c.N; p++)
+        pmax = fmax(pmax, flight_power(&l1.fl, l1.c.z + p * l1.c.nz));
+    snprintf(what, sizeof what, "66 kW departure with the map: the limit is active (%.4f kW)",
+             pmax / 1e3);
+    CHECK(pmax > 66e3 * (1 - 1e-6) && pmax < 66e3 * (1 + 1e-8), what);
+    /* one rotor's power and collective at waypoints, map against model */
+    double dP = 0, dth = 0;
+    for (int i = 0; i <= 30; i++) {
+        double z[FZ], t = a0.c.tf * i / 30;
+        colloc_eval(&a0.o, &a0.c, t, z, z + NX);
+        for (int g = 0; g < 2; g++) {
+            double ct = z[g ? X_CTR : X_CTF], wi, P0, P1, th0, th1;
+            rotor_inflow(&base.rp, fmax(ct, 0), z[X_U], z[X_W], &wi, &e);
+            flight_rotor(&a0.fl, base.rp.rho_kgpm3, ct, z[X_U], z[X_W], wi, &P0, &th0);
+            flight_rotor(&a1.fl, base.rp.rho_kgpm3, ct, z[X_U], z[X_W], wi, &P1, &th1);
+            dP = fmax(dP, fabs(P1 - P0));
+            dth = fmax(dth, fabs(deg(th1 - th0)));
+        }
+    }
+    snprintf(what, sizeof what,
+             "approach waypoints: a rotor's power within %.1f W, collective within %.3g deg of "
+             "the model",
+             dP, dth);
+    CHECK(dP < 100 && dth < 0.02, what);
+    colloc_free(&a0.c), colloc_free(&a1.c), colloc_free(&d0.c), colloc_free(&d1.c);
+    colloc_free(&l0.c), colloc_free(&l1.c);
+    rotormap_free(&map);
+    /* the trims are checked with the map's power: twice the model's power
+     * puts the hover (59.6 kW by the model) beyond the 100 kW available */
+    static struct flight twice;
+    if (momentum_map(&base, 2, &map) == 0) {
+        int rc = load(&twice, "data/missions/approach.mission", &map, &e);
+        snprintf(what, sizeof what, "a map of twice the power: the hover trim is refused (%.120s)",
+                 rc ? e.msg : "accepted");
+        CHECK(rc < 0 && strstr(e.msg, "hover trim at 0 m/s needs 119"), what);
+        rotormap_free(&map);
+    }
 }
 
 int main(void)
 {
-    test_derivatives();
+    static struct flight fl;
+    static struct rotormap map;
+    struct err e;
+    test_derivatives(NULL);
+    if (load(&fl, "data/missions/approach.mission", NULL, &e) == 0 && momentum_map(&fl, 1, &map) == 0)
+        test_derivatives(&map);
+    else
+        CHECK(0, "the momentum model's map is built");
+    rotormap_free(&map);
+    test_rotor_map();
     test_infeasible();
     test_manoeuvres();
     test_power_and_costs();

@@ -157,6 +157,63 @@ static void test_vehicle(void)
         CHECK(st < 0 && strstr(e.msg, bad[k][1]) && strstr(e.msg, path), what);
         remove(path);
     }
+    /* rotor_map resolves against the vehicle file's directory, as blade_file */
+    char path[] = "/tmp/test_vehicle.XXXXXX";
+    int fd = mkstemp(path);
+    FILE *out = fdopen(fd, "w"), *in = fopen("tests/data/test.vehicle", "r");
+    char line[512];
+    while (fgets(line, sizeof line, in))
+        fputs(line, out);
+    fputs("rotor_map = maps/quad1.rotormap  # a comment\n", out);
+    fclose(in);
+    fclose(out);
+    int st = vehicle_load(path, &v, &e);
+    CHECK(st == 0 && strcmp(v.rotor_map, "/tmp/maps/quad1.rotormap") == 0,
+          "rotor_map resolves against the vehicle file's directory");
+    remove(path);
+    CHECK(vehicle_load("tests/data/test.vehicle", &v, &e) == 0 && v.rotor_map[0] == 0,
+          "no rotor_map key: an empty path");
+}
+
+/* The flight-path angle through hover: atan2 itself at V >= 0.1 m/s, 0 at
+ * V = 0, no flip for a vanishing backward velocity, continuous at the
+ * blend's edge. */
+static void test_path_angle(void)
+{
+    double Vh = MODEL_GAMMA_HOLD_MPS, worst = 0;
+    for (int k = 0; k < 360; k++) {
+        double a = k * M_PI / 180, V = Vh * (1 + k % 7);
+        worst = fmax(worst, fabs(model_path_angle(V * cos(a), V * sin(a)) -
+                                 atan2(V * sin(a), V * cos(a))));
+    }
+    char what[160];
+    snprintf(what, sizeof what, "gamma is atan2(hdot, xdot) at V >= %g m/s (%.2g rad)", Vh, worst);
+    CHECK(worst == 0, what);
+    CHECK(model_path_angle(0, 0) == 0, "gamma = 0 at V = 0");
+    /* trajopt's own hover end, --at 15.4 s of the approach: xdot -6.2e-6,
+     * hdot 1.7e-8 m/s gave gamma = 179.85 deg */
+    double g = model_path_angle(-6.2e-6, 1.7e-8) * 180 / M_PI;
+    snprintf(what, sizeof what, "a vanishing backward velocity: gamma %.3g deg, not 180", g);
+    CHECK(fabs(g) < 0.01, what);
+    double jump = 0, step = 0;
+    char wide[240];
+    for (int k = -80; k <= 80; k++) {
+        double a = k * M_PI / 180;
+        double lo = model_path_angle(Vh * (1 - 1e-9) * cos(a), Vh * (1 - 1e-9) * sin(a));
+        double hi = model_path_angle(Vh * (1 + 1e-9) * cos(a), Vh * (1 + 1e-9) * sin(a));
+        jump = fmax(jump, fabs(hi - lo));
+        /* and along a forward path decelerating to hover, small steps */
+        for (int i = 1; i <= 200; i++) {
+            double V0 = Vh * 1.5 * i / 200, V1 = Vh * 1.5 * (i - 1) / 200;
+            step = fmax(step, fabs(model_path_angle(V0 * cos(a), V0 * sin(a)) -
+                                   model_path_angle(V1 * cos(a), V1 * sin(a))));
+        }
+    }
+    snprintf(wide, sizeof wide,
+             "continuous at V = %g m/s (%.2g rad) and along forward paths to hover, directions "
+             "within 80 deg of level (largest step %.3g deg in steps of %g m/s)",
+             Vh, jump, step * 180 / M_PI, Vh * 1.5 / 200);
+    CHECK(jump < 1e-8 && step * 180 / M_PI < 3, wide);
 }
 
 int main(void)
@@ -164,5 +221,6 @@ int main(void)
     test_derivatives();
     test_trim();
     test_vehicle();
+    test_path_angle();
     return check_done();
 }
