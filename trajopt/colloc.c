@@ -610,6 +610,15 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
         set_int(ip, "print_level", opt->print_level);
         set_str(ip, "print_timing_statistics", "yes");
     }
+    if (opt->derivative_test_file) {
+        /* Ipopt's checker compares the first and second derivatives with
+         * finite differences at the start point and marks each entry whose
+         * relative error passes derivative_test_tol with a '*' */
+        set_str(ip, "derivative_test", "second-order");
+        set_num(ip, "derivative_test_tol", 1e-4);
+        set_str(ip, "output_file", opt->derivative_test_file);
+        set_int(ip, "file_print_level", 4);
+    }
     SetIntermediateCallback(ip, cb_progress);
 
     /* Ipopt writes to stdout, the record stream: point fd 1 at stderr */
@@ -627,6 +636,21 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     close(keep);
 
     unpack(&s, z, c);
+    c->derivative_errors = -1;
+    if (opt->derivative_test_file) {
+        FILE *fp = fopen(opt->derivative_test_file, "r");
+        char line[512];
+        int ran = 0, flagged = 0;
+        while (fp && fgets(line, sizeof line, fp)) {
+            if (strstr(line, "derivative checker"))
+                ran = 1;
+            if (line[0] == '*' && line[1] == ' ')
+                flagged++;
+        }
+        if (fp)
+            fclose(fp);
+        c->derivative_errors = ran ? flagged : -1;
+    }
     c->status = st;
     c->objective = obj;
     c->constr_viol = colloc_defect(o, c);

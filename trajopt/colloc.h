@@ -63,6 +63,7 @@ struct colloc {
     /* after colloc_solve */
     int status, iterations;
     double objective, constr_viol, cpu_s;
+    int derivative_errors; /* entries Ipopt's derivative checker flagged; -1 if it did not run */
 };
 
 struct colloc_options {
@@ -73,6 +74,10 @@ struct colloc_options {
     int verbose;       /* > 0: iterations on stderr */
     const char *prog;  /* prefix of progress lines */
     int print_level;     /* > 0: Ipopt's own log at this level, on stderr */
+    /* not NULL: Ipopt's own derivative checker (second order) runs at the
+     * start point, its report goes to this file, and colloc_solve counts the
+     * entries it flags into c->derivative_errors */
+    const char *derivative_test_file;
 };
 
 /* Allocates N intervals on a uniform mesh (tau NULL) or the given nodes.

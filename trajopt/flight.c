@@ -148,7 +148,10 @@ static void fl_g(void *ctx, const double *x, const double *u, double *g)
         glauert(z[group_wi[k]] / vt, z[X_U] / vt, z[X_W] / vt, z[group_ct[k]], &gl);
         g[G_GLAUERT_F + k] = gl.F;
     }
-    g[G_POWER] = flight_power(fl, z);
+    /* the power as a fraction of the power available: the unscaled NLP is
+     * then of order one throughout, so that finite differences of it (Ipopt's
+     * derivative checker) are not lost in the rounding of 1e5 W */
+    g[G_POWER] = flight_power(fl, z) / fl->power_available_W;
 }
 
 static void fl_gjac(void *ctx, const double *x, const double *u, double *J)
@@ -181,6 +184,8 @@ static void fl_gjac(void *ctx, const double *x, const double *u, double *J)
         Jp[X_W] += -nk * ct / vt;
         Jp[X_U] += nk * prof * 9.3 * x[X_U] / (vt * vt);
     }
+    for (int j = 0; j < FZ; j++)
+        Jp[j] /= fl->power_available_W;
 }
 
 static void fl_ghess(void *ctx, const double *x, const double *u, const double *lam, double *H)
@@ -188,6 +193,7 @@ static void fl_ghess(void *ctx, const double *x, const double *u, const double *
     const struct flight *fl = ctx;
     double vt = fl->vt_mps, v2 = vt * vt, kap = fl->rp.k_induced;
     double prof = fl->rp.solidity * fl->rp.cd0 / 8;
+    const double lam_P = lam[G_POWER] / fl->power_available_W; /* g is P / P_available */
     memset(H, 0, sizeof(double) * FZ * FZ);
 #define ADD(a, b, v)                                                                               \
     do {                                                                                           \
@@ -212,10 +218,10 @@ static void fl_ghess(void *ctx, const double *x, const double *u, const double *
             map_power(fl, x, k, NULL, Hp);
             for (int a = 0; a < RMAP_DIM; a++)
                 for (int b = 0; b <= a; b++)
-                    ADD(ix[a], ix[b], lam[G_POWER] * group_n(fl, k) * Hp[a][b]);
+                    ADD(ix[a], ix[b], lam_P * group_n(fl, k) * Hp[a][b]);
             continue;
         }
-        double lp = lam[G_POWER] * group_n(fl, k) * fl->kP_W;
+        double lp = lam_P * group_n(fl, k) * fl->kP_W;
         ADD(ct, wi, lp * kap / vt);
         ADD(ct, X_W, -lp / vt);
         ADD(X_U, X_U, lp * prof * 9.3 / v2);
@@ -237,7 +243,7 @@ static void fl_cost(void *ctx, const double *x, const double *u, double L[2], do
         L[0] = fl->w_energy * flight_power(fl, z);
         fl_gjac(ctx, x, u, Jg);
         for (int j = 0; j < FZ; j++)
-            grad[j] = fl->w_energy * Jg[G_POWER * FZ + j];
+            grad[j] = fl->w_energy * fl->power_available_W * Jg[G_POWER * FZ + j];
     }
     double rw = fl->rate_weight;
     L[1] = rw * (u[F_DCTF] * u[F_DCTF] + u[F_DCTR] * u[F_DCTR]);
@@ -247,7 +253,7 @@ static void fl_cost(void *ctx, const double *x, const double *u, double L[2], do
         return;
     memset(hess, 0, sizeof(double) * 2 * FZ * FZ);
     if (fl->w_energy > 0) {
-        double lam[FG] = {0, 0, fl->w_energy};
+        double lam[FG] = {0, 0, fl->w_energy * fl->power_available_W};
         fl_ghess(ctx, x, u, lam, Hg);
         memcpy(hess, Hg, sizeof Hg);
     }
@@ -378,10 +384,10 @@ int flight_setup(struct flight *fl, const struct vehicle *v, const struct missio
     fl->g_lo[G_GLAUERT_F] = fl->g_hi[G_GLAUERT_F] = 0;
     fl->g_lo[G_GLAUERT_R] = fl->g_hi[G_GLAUERT_R] = 0;
     fl->g_lo[G_POWER] = -inf;
-    fl->g_hi[G_POWER] = fl->power_available_W;
+    fl->g_hi[G_POWER] = 1; /* P / P_available */
     double ct_h = hover[X_CTF];
     fl->g_scale[G_GLAUERT_F] = fl->g_scale[G_GLAUERT_R] = ct_h;
-    fl->g_scale[G_POWER] = fl->power_available_W;
+    fl->g_scale[G_POWER] = 1;
     double V = fmax(mis->cruise_speed_mps, 1);
     double xs[NX] = {V, V, mis->q_max_radps, V * 10, fmax(fabs(mis->altitude_m), 10),
                      mis->pitch_max_rad, ct_h, ct_h};
@@ -516,9 +522,24 @@ int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, doub
     flight_guess(fl, o, c);
     struct colloc_options co = {.verbose = verbose > 0, .prog = "trajopt",
                                 .print_level = verbose > 1 ? 5 : 0};
+    co.derivative_test_file = fl->derivative_test_file;
     for (int ref = 0;; ref++) {
         if (colloc_solve(o, c, &co, e))
             return -1;
+        if (co.derivative_test_file) {
+            if (c->derivative_errors < 0)
+                return err_set(e, "Ipopt's derivative checker did not report (%s)",
+                               co.derivative_test_file);
+            if (verbose >= 0)
+                fprintf(stderr, "trajopt: Ipopt's derivative checker (second order, relative "
+                                "tolerance 1e-4, at the start point): %d entries flagged\n",
+                        c->derivative_errors);
+            if (c->derivative_errors > 0)
+                return err_set(e, "Ipopt's derivative checker flags %d entries of the gradient, "
+                                  "Jacobian or Hessian: see %s",
+                               c->derivative_errors, co.derivative_test_file);
+            co.derivative_test_file = NULL;
+        }
         double errs[NX];
         double worst = colloc_simulate(o, c, errs, e);
         if (worst < 0)

@@ -28,6 +28,9 @@ enum { G_GLAUERT_F, G_GLAUERT_R, G_POWER, FG };     /* path constraints */
 #define FZ (NX + FU)
 
 struct flight {
+    /* not NULL: Ipopt's derivative checker runs at the first solve's start,
+     * reporting into this file (flight_solve fails if it flags an entry) */
+    const char *derivative_test_file;
     struct model m;
     struct rotor_params rp;
     double vt_mps;      /* tip speed Omega R */

@@ -17,7 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF, OPT_MAP };
+enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF, OPT_MAP,
+       OPT_DERIV };
 
 static const struct opt_spec specs[] = {
     {"mission", 'm', "FILE", "the mission file (mission/1); required"},
@@ -28,6 +29,7 @@ static const struct opt_spec specs[] = {
     {"intervals", 'N', "N", "collocation intervals (default: the mission's nodes, 100)"},
     {"check-tol", OPT_TOL, "X", "largest forward-integration error allowed, in state scales (default 5e-3)"},
     {"refine", OPT_MAXREF, "K", "mesh doublings allowed when the check fails (default 2)"},
+    {"check-derivatives", OPT_DERIV, "FILE", "run Ipopt's derivative checker first, its report into FILE; fail if it flags an entry"},
     {"rotor-map", OPT_MAP, "FILE", "rotor power and collective from this rotormap/1 stream (default: the vehicle's rotor_map, else the momentum model)"},
     {0, 0, 0, 0},
 };
@@ -40,7 +42,7 @@ static const struct opt_prog prog = {
 #define MAX_AT 10000
 
 struct options {
-    const char *mission, *map;
+    const char *mission, *map, *derivative_test;
     double dt;
     double at[MAX_AT];
     int nat, nodes, states, N, maxref;
@@ -199,6 +201,7 @@ int main(int argc, char **argv)
         case OPT_TOL: op.tol = opt_double(&st, "--check-tol", arg, 1e-12, 1); break;
         case OPT_MAXREF: op.maxref = (int)opt_int(&st, "--refine", arg, 0, 6); break;
         case OPT_MAP: op.map = arg; break;
+        case OPT_DERIV: op.derivative_test = arg; break;
         }
     }
     if (argc - optind == 0)
@@ -232,6 +235,7 @@ int main(int argc, char **argv)
     static struct flight fl;
     if (flight_setup(&fl, &v, &mis, map_path ? &map : NULL, &e))
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
+    fl.derivative_test_file = op.derivative_test;
     struct ocp o;
     struct colloc col;
     if (flight_solve(&fl, &o, &col, op.N > 0 ? op.N : mis.nodes, op.tol, op.maxref,
