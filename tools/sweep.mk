@@ -22,7 +22,12 @@
 #   OUTDIR   where sweeps go   (out/sweep)
 #   NAME     the sweep's folder in OUTDIR (<vehicle>-<mission>-<scene>, the
 #            three files' names without their suffix: quad1-approach-vertiport)
-#   ROTORMAP a rotormap/1 file for trajopt --rotor-map (none)
+#   ROTORMAP the rotor map trajopt flies with: auto (default) builds one per
+#            sweep with bemt --map from VEHICLE and MISSION into
+#            OUTDIR/NAME/rotormap.ecsv (its grid covers the mission's
+#            u_max_mps and pitch_max_deg, which the sweep does not change);
+#            none: trajopt's momentum model; or a rotormap/1 file
+#   SWEEP_MAP_GRID bemt --map's grid options for auto (bemt's own grid)
 #   BUILD    the build folder, relative to the tree or absolute (build)
 #   POLARS, SWEEP_SPACING, SWEEP_DTHETA, SWEEP_H, SWEEP_GRID, SWEEP_DT, SWEEP_CHECK_TOL:
 #            see tools/sweep_run.sh
@@ -50,11 +55,14 @@ OUTDIR ?= out/sweep
 stem = $(basename $(notdir $(1)))
 NAME ?= $(call stem,$(VEHICLE))-$(call stem,$(MISSION))-$(call stem,$(SCENE))
 BUILD ?= build
-ROTORMAP ?=
-export VEHICLE MISSION SCENE AREAS ROTORMAP BUILD POLARS
+ROTORMAP ?= auto
+SWEEP_MAP_GRID ?=
+export VEHICLE MISSION SCENE AREAS BUILD POLARS
 export SWEEP_SPACING SWEEP_DTHETA SWEEP_H SWEEP_GRID SWEEP_DT SWEEP_CHECK_TOL
 
 DIR := $(OUTDIR)/$(NAME)
+# the map file a run uses ("" for none) and what it is made of
+MAPFILE := $(if $(filter auto,$(ROTORMAP)),$(DIR)/rotormap.ecsv,$(if $(filter none,$(ROTORMAP)),,$(ROTORMAP)))
 RUN := sh $(ROOT)/tools/sweep_run.sh
 RUNS := $(foreach p,$(PITCH),$(foreach v,$(SPEED),$(DIR)/p$(p)_v$(v).row))
 comma := ,
@@ -68,20 +76,34 @@ all: $(DIR)/sweep.csv $(DIR)/sweep.png
 # as make reads this file, and only when they changed, so that a changed
 # setting runs the sweep again (and make -n, or make after GNU Parallel or
 # Slurm, finds the runs done when they are).
-CONF = areas=$(AREAS) rotormap=$(abspath $(ROTORMAP)) polars=$(abspath $(POLARS)) \
+CONF = areas=$(AREAS) rotormap=$(if $(filter auto none,$(ROTORMAP)),$(ROTORMAP),$(abspath $(ROTORMAP))) \
+    map_grid=$(subst $(space),_,$(strip $(SWEEP_MAP_GRID))) polars=$(abspath $(POLARS)) \
     spacing=$(SWEEP_SPACING) dtheta=$(SWEEP_DTHETA) harmonics=$(SWEEP_H) grid=$(SWEEP_GRID) dt=$(SWEEP_DT) \
     check_tol=$(SWEEP_CHECK_TOL) vehicle=$(abspath $(VEHICLE)) mission=$(abspath $(MISSION)) \
     scene=$(abspath $(SCENE))
-CONF_ERROR := $(shell f='$(DIR)/sweep.conf'; mkdir -p '$(DIR)' && \
-    printf '%s\n' $(CONF) > "$$f.$$$$" && { cmp -s "$$f.$$$$" "$$f" && rm -f "$$f.$$$$" || \
+# keep_conf FILE, WORDS: writes the words to FILE, one a line, if they changed
+keep_conf = $(shell f='$(1)'; mkdir -p '$(DIR)' && \
+    printf '%s\n' $(2) > "$$f.$$$$" && { cmp -s "$$f.$$$$" "$$f" && rm -f "$$f.$$$$" || \
     mv "$$f.$$$$" "$$f"; } || echo "cannot write $$f")
+CONF_ERROR := $(call keep_conf,$(DIR)/sweep.conf,$(CONF))
+# what the rotor map is made of besides its files: the polars and its grid
+MAP_CONF = polars=$(abspath $(POLARS)) map_grid=$(subst $(space),_,$(strip $(SWEEP_MAP_GRID)))
+CONF_ERROR += $(if $(filter auto,$(ROTORMAP)),$(call keep_conf,$(DIR)/map.conf,$(MAP_CONF)))
+CONF_ERROR := $(strip $(CONF_ERROR))
 ifneq ($(CONF_ERROR),)
 $(error $(CONF_ERROR))
 endif
 
+# the sweep's own rotor map (ROTORMAP=auto), from the polars the runs use
+POLARFLAG = $(if $(POLARS),$(if $(wildcard $(POLARS)/.),--cache $(POLARS),--polars $(POLARS)))
+$(DIR)/rotormap.ecsv: $(VEHICLE) $(MISSION) $(BIN)/bemt $(DIR)/map.conf
+	$(BIN)/bemt -q $(POLARFLAG) --map $(SWEEP_MAP_GRID) $(VEHICLE) $(MISSION) > $@.tmp && \
+	    mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+map: $(MAPFILE)
+
 # p<PITCH>_v<SPEED>.row: one run
-$(DIR)/%.row: $(ROOT)/tools/sweep_run.sh $(VEHICLE) $(MISSION) $(SCENE) $(ROTORMAP) $(DIR)/sweep.conf
-	$(RUN) $(patsubst p%,%,$(word 1,$(subst _, ,$*))) \
+$(DIR)/%.row: $(ROOT)/tools/sweep_run.sh $(VEHICLE) $(MISSION) $(SCENE) $(MAPFILE) $(DIR)/sweep.conf
+	ROTORMAP='$(MAPFILE)' $(RUN) $(patsubst p%,%,$(word 1,$(subst _, ,$*))) \
 	    $(patsubst v%,%,$(word 2,$(subst _, ,$*))) $(DIR) > $@.tmp && mv $@.tmp $@ || \
 	    { rm -f $@.tmp; exit 1; }
 
@@ -105,5 +127,5 @@ $(DIR)/sweep.png: $(DIR)/sweep.csv
 runs:
 	@printf '%s\n' $(RUNS)
 
-.PHONY: all runs
+.PHONY: all runs map
 .DELETE_ON_ERROR:

@@ -2,7 +2,7 @@
 # sweep.slurm [SETTING=VALUE ...]: the sweep of tools/sweep.mk as a Slurm
 # job array, one run a task.  From the built tree, on a shared file system:
 #
-#   sbatch --array=0-8 tools/sweep.slurm
+#   make -f tools/sweep.mk map && sbatch --array=0-8 tools/sweep.slurm
 #   sbatch --array=0-3 tools/sweep.slurm VEHICLE=my/hexa.vehicle PITCH="5 15" SPEED="20 40"
 #   then: make -f tools/sweep.mk SETTINGS...    (the same settings: it finds
 #         every run done and only assembles OUTDIR/NAME/sweep.csv)
@@ -14,6 +14,8 @@
 # task per (pitch, speed) pair: 0 to (number of PITCH x number of SPEED) - 1;
 # `make -f tools/sweep.mk runs` lists them in order.  Task i runs
 # `make -f tools/sweep.mk SETTINGS... DIR/p<P>_v<V>.row` for the i-th.
+# Build the sweep's rotor map first (make -f tools/sweep.mk SETTINGS... map,
+# for ROTORMAP=auto), or every task builds its own copy of it at once.
 # Slurm runs a copy of this script, so the tree is the submit folder; from
 # elsewhere, set SWEEP_ROOT to the tree.
 #SBATCH --job-name=vtolnoise-sweep
@@ -21,7 +23,7 @@
 #SBATCH --time=00:20:00
 set -eu
 prog=sweep.slurm
-settings="VEHICLE MISSION SCENE AREAS PITCH SPEED OUTDIR NAME ROTORMAP BUILD POLARS
+settings="VEHICLE MISSION SCENE AREAS PITCH SPEED OUTDIR NAME ROTORMAP BUILD POLARS SWEEP_MAP_GRID
     SWEEP_SPACING SWEEP_DTHETA SWEEP_H SWEEP_GRID SWEEP_DT SWEEP_CHECK_TOL"
 for a in "$@"; do
     case " $(echo $settings) " in

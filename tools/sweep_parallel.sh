@@ -20,7 +20,7 @@
 set -eu
 prog=sweep_parallel.sh
 root=$(cd "$(dirname "$0")/.." && pwd)
-settings="VEHICLE MISSION SCENE AREAS PITCH SPEED OUTDIR NAME ROTORMAP BUILD POLARS
+settings="VEHICLE MISSION SCENE AREAS PITCH SPEED OUTDIR NAME ROTORMAP BUILD POLARS SWEEP_MAP_GRID
     SWEEP_SPACING SWEEP_DTHETA SWEEP_H SWEEP_GRID SWEEP_DT SWEEP_CHECK_TOL"
 while [ "$#" -gt 0 ]; do
     case $1 in
@@ -43,5 +43,6 @@ done
 mk="make -s --no-print-directory -f '$root/tools/sweep.mk'$args"
 runs=$(eval "$mk runs")
 [ -n "$runs" ] || { echo "$prog: no runs: PITCH and SPEED must each hold a value" >&2; exit 2; }
+eval "$mk map" # the rotor map first, once (ROTORMAP=auto), not in every job
 parallel "$@" "$mk {}" ::: $runs
 eval "$mk all"
