@@ -12,6 +12,13 @@
 #   FLIGHT_SPACING, FLIGHT_DTHETA   their receivers and beams (10 m, 2 degrees)
 #   POLARS     XFOIL polar cache (~/.cache/vtolnoise/polars), or a polar file
 #   TEMPERATURE_C  the quiescent air (22)
+#   VEHICLE    the vehicle file (data/vehicles/quad1.vehicle; quad1_tw10 has the
+#              blade twisted for hover)
+#   ROTORMAP   1 (default): trajopt flies with the rotor map of bemt --map,
+#              built once per vehicle, blade, mission air and bemt, and cached
+#              beside the polars (MAPS, ~/.cache/vtolnoise/maps); 0: trajopt's
+#              momentum model
+#   MAP_GRID   bemt --map's grid options (default: bemt's own grid)
 # Prints where each file is and how long each stage took.
 set -eu
 BUILD=${BUILD:-build}
@@ -25,7 +32,9 @@ FLIGHT_DT=${FLIGHT_DT:-1}
 FLIGHT_SPACING=${FLIGHT_SPACING:-10}
 FLIGHT_DTHETA=${FLIGHT_DTHETA:-2}
 TEMPERATURE_C=${TEMPERATURE_C:-22}
-V=data/vehicles/quad1.vehicle
+V=${VEHICLE:-data/vehicles/quad1.vehicle}
+ROTORMAP=${ROTORMAP:-1}
+MAP_GRID=${MAP_GRID:-}
 MISSIONS=data/missions
 mkdir -p "$OUT"
 W=$OUT/work
@@ -56,11 +65,32 @@ run() {
 files=""
 made() { files="$files $*"; }
 
-echo "case study: receivers every $SPACING m, beams every $DTHETA degrees, $TEMPERATURE_C C" >&2
+echo "case study: $V, receivers every $SPACING m, beams every $DTHETA degrees, $TEMPERATURE_C C" >&2
+
+# --- the rotor map trajopt flies with (both missions fly at the same
+# altitude, so the approach's air serves both; trajopt checks it) ---
+TFLAG=""
+if [ "$ROTORMAP" = 1 ]; then
+    blade=$(sed -n 's/^blade_file *= *\([^ #]*\).*/\1/p' "$V" | head -1)
+    case $blade in /*) ;; *) blade=$(dirname "$V")/$blade ;; esac
+    polar_key=$PFLAG
+    case $PFLAG in --polars*) polar_key=$(cat "$POLARS") ;; esac
+    key=$( { cat "$V" "$blade" "$MISSIONS/approach.mission" "$(command -v bemt)"; echo "$polar_key $MAP_GRID"; } \
+        | sha256sum | cut -c1-16)
+    MAPS=${MAPS:-${XDG_CACHE_HOME:-$HOME/.cache}/vtolnoise/maps}
+    mkdir -p "$MAPS"
+    MAPFILE=$MAPS/$(basename "$V" .vehicle)-$key.ecsv
+    if [ ! -s "$MAPFILE" ]; then
+        run bemt bemt -q $PFLAG --map $MAP_GRID "$V" "$MISSIONS/approach.mission" > "$MAPFILE.tmp"
+        mv "$MAPFILE.tmp" "$MAPFILE"
+    fi
+    echo "case study: rotor map $MAPFILE" >&2
+    TFLAG="--rotor-map $MAPFILE"
+fi
 
 # --- trajectories (Fig. 3) ---
 for man in approach departure; do
-    run trajopt trajopt -q "$V" -m "$MISSIONS/$man.mission" > "$OUT/$man.ecsv"
+    run trajopt trajopt -q $TFLAG "$V" -m "$MISSIONS/$man.mission" > "$OUT/$man.ecsv"
     made "$OUT/$man.ecsv"
     if rec --help 2>&1 | grep -q "plot"; then
         run plots rec plot -x t_s -y V_mps -y pitch_deg,alpha_disk_deg -y ct -y power_W -y x_m --by rotor \
@@ -70,8 +100,8 @@ for man in approach departure; do
 done
 
 # --- the four cases (Table 4): A, B of the approach, C, D of the departure ---
-run trajopt trajopt -q --at 2.5,13 "$V" -m "$MISSIONS/approach.mission" > "$W/wp_AB.ecsv"
-run trajopt trajopt -q --at 2.5,15 "$V" -m "$MISSIONS/departure.mission" > "$W/wp_CD.ecsv"
+run trajopt trajopt -q $TFLAG --at 2.5,13 "$V" -m "$MISSIONS/approach.mission" > "$W/wp_AB.ecsv"
+run trajopt trajopt -q $TFLAG --at 2.5,15 "$V" -m "$MISSIONS/departure.mission" > "$W/wp_CD.ecsv"
 for p in AB CD; do
     run bemt bemt -q $PFLAG "$V" "$W/wp_$p.ecsv" > "$W/loads_$p.ecsv"
     run hanson hanson -q -H 1 "$W/loads_$p.ecsv" > "$W/sphere_$p.ecsv"
@@ -146,7 +176,7 @@ made "$OUT/cases.txt"
 if [ "$FLIGHT" = 1 ]; then
     FS=$(scene_at "$FLIGHT_SPACING")
     for man in approach departure; do
-        run trajopt trajopt -q --dt "$FLIGHT_DT" "$V" -m "$MISSIONS/$man.mission" > "$W/flight_$man.ecsv"
+        run trajopt trajopt -q $TFLAG --dt "$FLIGHT_DT" "$V" -m "$MISSIONS/$man.mission" > "$W/flight_$man.ecsv"
         run bemt bemt -q $PFLAG "$V" "$W/flight_$man.ecsv" > "$W/flight_loads_$man.ecsv"
         run hanson hanson -q -H "$FLIGHT_H" "$W/flight_loads_$man.ecsv" > "$W/flight_sphere_$man.ecsv"
         run beamtrace beamtrace -q -s "$FS" --temperature "$TEMPERATURE_C" --dtheta "$FLIGHT_DTHETA" \

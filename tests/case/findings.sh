@@ -5,9 +5,13 @@
 # X = [-500, -250], Y = [-100, 100] (where the paper sees Case 3 fall), the
 # building area X = [-500, -100], Y = [-100, 100], and "far" X = [200, 400],
 # Y = [-100, 100] (where it sees Case 3 rise by 10 dB).
-OUT="$T/out" SPACING=20 DTHETA=2 FLIGHT=0 POLARS=tests/data/naca4412.csv \
+# (the rotor map on a coarse grid, into the test's own cache)
+OUT="$T/out" SPACING=20 DTHETA=2 FLIGHT=0 POLARS=tests/data/naca4412.csv MAPS="$T/maps" \
+    MAP_GRID="--map-u 0:45:6 --map-w -14:14:8 --map-ct 0:0.021:8" \
     sh tools/case_study.sh > "$T/log" 2>&1
 t_true "the case-study driver runs (reduced resolution)" "test -s $T/out/cases.txt && test -s $T/out/fig6_case4.png"
+t_true "the driver flies trajopt with bemt's rotor map, built once into the cache" \
+    "grep -q 'rotor map $T/maps/quad1-' $T/log && test \$(ls $T/maps | wc -l) = 1 && grep -q 'rotor-map' $T/out/approach.ecsv"
 region() { # case x0 x1 y0 y1 -> energy mean dB over ground and roofs
     rec select -c rx_m,ry_m,spl_dB --header=none "$T/out/ground_case$1.ecsv" | awk -F, \
         -v x0=$2 -v x1=$3 -v y0=$4 -v y1=$5 '$1 >= x0 && $1 <= x1 && $2 >= y0 && $2 <= y1 && $3 != "-inf" {e += 10 ^ ($3 / 10); n++}
