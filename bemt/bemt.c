@@ -342,7 +342,7 @@ struct job {
     char why[320];
 };
 
-#define BATCH 64
+#define BATCH 256
 
 /* Solves (and trims) one job; a failure is kept in the job, for main to
  * report in the order of the rows. */
@@ -563,7 +563,8 @@ static void mission_air(const char *path, const struct vehicle *v, struct option
      * m/s to the body-z speed of the pitch limit at that speed (level flight
      * at |alpha_disk| <= pitch_max) and 2 m/s past it; ct every 0.001 from 0
      * to ct_max or just past it.  The spacing keeps the interpolation within
-     * 1 % of direct BEMT along the manoeuvres (tests/bemt/map.sh). */
+     * 0.3 % and 0.03 deg of direct BEMT along both manoeuvres
+     * (tests/case/chain.sh). */
     if (!op->grid_set[0]) {
         double hi = 3 * ceil(1.1 * umax / 3);
         op->grid.u = (struct map_axis){0, hi, (int)lround(hi / 3) + 1};
