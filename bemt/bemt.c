@@ -606,6 +606,30 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
                  air.rho_kgpm3, air.c_mps, omega);
     if (map_compute(&d, &f, kT, g, pts, &e))
         err_die(EXIT_DATA, "--map: %s", e.msg);
+    /* Points whose trim ended on a jump of BEMT's thrust with the collective
+     * (another branch of the inflow's solution, in axial descent or climb)
+     * keep the nearer side: said, not hidden. */
+    int off = 0;
+    double worst = 0;
+    size_t iworst = 0;
+    for (size_t i = 0; i < np; i++) {
+        double want = kT * map_value(&g->ct, (int)(i % g->ct.n));
+        double miss = fabs(pts[i].thrust_N - want) / fmax(want, 1);
+        if (miss > 1e-6) {
+            off++;
+            if (miss > worst)
+                worst = miss, iworst = i;
+        }
+    }
+    if (off && st->verbosity >= 0) {
+        int iu = (int)(iworst / ((size_t)g->w.n * g->ct.n)), iw = (int)(iworst / g->ct.n % g->w.n);
+        int ic = (int)(iworst % g->ct.n);
+        err_warn("--map: %d of %zu points end off their thrust, where BEMT's thrust jumps with the "
+                 "collective (another branch of the inflow); the worst %.3g %% at u = %g m/s, "
+                 "w = %g m/s, ct %g (%.6g N for %.6g N): they keep the nearer side",
+                 off, np, 100 * worst, map_value(&g->u, iu), map_value(&g->w, iw),
+                 map_value(&g->ct, ic), pts[iworst].thrust_N, kT * map_value(&g->ct, ic));
+    }
 
     struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
                                           st->header_mode);

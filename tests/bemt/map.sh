@@ -44,6 +44,13 @@ bemt --polars "$P" -v --map "$V" "$M" 2>&1 > /dev/null | grep 'map:' > "$T/grid.
 t_true "the default grid from the mission: u every 3 m/s to 45, w every 2 m/s to +-14, ct every 0.001 to 0.021" \
     "grep -q 'map: 16 x 15 x 22 points: u 0..45 m/s, w -14..14 m/s, ct 0..0.021' $T/grid.txt"
 
+# In axial descent BEMT's thrust can jump with the collective (the inflow's
+# solution changes branch): a point there keeps the nearer side, and says so.
+bemt --polars "$P" --map --map-u 0:0:1 --map-w 8:14:4 --map-ct 0.002:0.012:6 "$V" "$M" \
+    > "$T/jump.ecsv" 2> "$T/jump.err"
+t_true "a trim that ends on a jump of the thrust is a warning naming the point, not a silent value" \
+    "rec check -s rotormap/1 $T/jump.ecsv && grep -Eq 'warning: --map: [1-9][0-9]* of 24 points end off their thrust.*at u = 0 m/s, w = 1[024] m/s' $T/jump.err"
+
 # --- bad input ---
 t_fail "--map without a mission" 2 "needs a vehicle file and a mission file" bemt --polars "$P" --map "$V"
 t_fail "--map with --totals" 2 "no --totals" bemt --polars "$P" --map --totals "$V" "$M"
