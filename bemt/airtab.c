@@ -40,10 +40,16 @@ void airtab_eval(const void *ctx, double alpha, double re, double mach, double *
 {
     (void)mach;
     const struct airtab *t = ctx;
-    /* alpha into [-pi, pi) */
+    /* alpha into [-pi, pi]: remainder() is exact for any finite alpha, where
+     * alpha - 2 pi floor(...) loses every digit at 1e300; the index is
+     * clamped as well, so that no angle (nan, inf) reads outside the table */
     if (alpha < -M_PI || alpha >= M_PI)
-        alpha -= 2 * M_PI * floor((alpha + M_PI) / (2 * M_PI));
+        alpha = remainder(alpha, 2 * M_PI);
     double x = (alpha - t->a0) / t->da;
+    if (!(x >= 0))
+        x = 0;
+    if (x > t->na - 1)
+        x = t->na - 1;
     int i = (int)x;
     if (i > t->na - 2)
         i = t->na - 2;

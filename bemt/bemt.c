@@ -20,7 +20,8 @@
 #include <sys/stat.h>
 
 enum { OPT_STEADY = 256, OPT_TOTALS, OPT_TRIM, OPT_NO_TRIM, OPT_AZ, OPT_POLARS, OPT_CACHE,
-       OPT_XFOIL, OPT_MAP, OPT_MAP_U, OPT_MAP_W, OPT_MAP_CT };
+       OPT_XFOIL, OPT_MAP, OPT_MAP_U, OPT_MAP_W, OPT_MAP_CT, OPT_XFOIL_TIMEOUT,
+       OPT_ALLOW_SUBSTITUTE };
 
 static const struct opt_spec specs[] = {
     {"harmonics", 'K', "K", "load harmonics k = 1..K in inclined flow (default: all that the "
@@ -42,6 +43,10 @@ static const struct opt_spec specs[] = {
     {"cache", OPT_CACHE, "DIR", "XFOIL polar cache (default ~/.cache/vtolnoise/polars)"},
     {"jobs", 'j', "N", "XFOIL processes at once (default: the cores)"},
     {"xfoil", OPT_XFOIL, "EXE", "the XFOIL program (default xfoil)"},
+    {"xfoil-timeout", OPT_XFOIL_TIMEOUT, "S", "CPU seconds an XFOIL run may use (default 10; "
+                                              "one asleep is killed after 20 times that)"},
+    {"allow-substitute", OPT_ALLOW_SUBSTITUTE, NULL, "a polar XFOIL cannot compute takes its "
+                                                     "neighbours' (a warning), not an error"},
     {0, 0, 0, 0},
 };
 
@@ -51,7 +56,8 @@ static const struct opt_prog prog = {
 };
 
 struct options {
-    int K, steady, totals, trim, nst, npsi, jobs, map;
+    int K, steady, totals, trim, nst, npsi, jobs, map, allow_substitute;
+    double xfoil_timeout_s;
     const char *polars, *cache, *xfoil;
     struct map_grid grid;
     int grid_set[3]; /* u, w, ct given on the command line */
@@ -154,17 +160,32 @@ static struct polar_set *make_polars(const struct blade *b, const struct options
         }
         first[b->nshape] = nj;
         struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
-                                .timeout_s = 10, .keep_going = 1};
-        int runs = 0, nfailed = 0;
+                                .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
+        int runs = 0, nfailed = 0, nretried = 0;
         if (xfoil_run(&xo, jobs, nj, &runs, &e))
             err_die(EXIT_DATA, "%s", e.msg);
+        for (int q = 0; q < nj; q++) {
+            nretried += jobs[q].retried;
+            nfailed += jobs[q].failed;
+            if (jobs[q].retried && !jobs[q].failed && verbose > 0)
+                err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
+                         "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
+        }
+        /* a polar that cannot be computed is an error: the results must not
+         * depend on which runs failed (--allow-substitute accepts that) */
+        if (nfailed && !op->allow_substitute) {
+            for (int q = 0; q < nj; q++)
+                if (jobs[q].failed)
+                    fprintf(stderr, "%s: %s\n", err_prog(), jobs[q].why);
+            err_die(EXIT_DATA, "XFOIL could not compute %d of %d polars (each retried once); "
+                    "--allow-substitute takes the neighbours' instead", nfailed, nj);
+        }
         for (int k = 0; k < b->nshape; k++) {
             struct polar_set *s = &sets[k];
             snprintf(s->name, sizeof s->name, "%s", b->shape[k].name);
             s->p = calloc(first[k + 1] - first[k] + 1, sizeof *s->p);
             for (int q = first[k]; q < first[k + 1]; q++) {
                 if (jobs[q].failed) {
-                    nfailed++;
                     if (verbose > 0)
                         err_warn("%s", jobs[q].why);
                     continue;
@@ -174,10 +195,13 @@ static struct polar_set *make_polars(const struct blade *b, const struct options
         }
         if (verbose >= 0 && runs)
             err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
+        if (verbose > 0 && runs)
+            err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
+                     "those succeeded", nretried, runs - nretried, nretried - nfailed);
         if (nfailed && verbose >= 0)
-            err_warn("XFOIL failed for %d of %d polars (-v names them); those Reynolds numbers "
-                     "take their neighbours', a shape without any takes the nearest shape's",
-                     nfailed, nj);
+            err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
+                     "--allow-substitute: those Reynolds numbers take their neighbours', a "
+                     "shape without any takes the nearest shape's", nfailed, nj);
         /* a shape XFOIL failed at every Re takes the polars of the shape at
          * the nearest station */
         for (int k = 0; k < b->nshape; k++) {
@@ -444,13 +468,33 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
                         "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
                         "the vehicle file",
                         rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
-            if (!(omega > 0) || !(rho > 0) || !(cs > 0) || !isfinite(V) ||
-                !isfinite(rec_num(r, h[C_ALPHA])) || !isfinite(rec_num(r, h[C_COLL])) ||
-                !(rec_num(r, h[C_CT]) >= 0))
+            /* physical ranges: an absurd value is refused here, by column,
+             * before it reaches the solver (a wrap of 1e300 deg, a ct of 1e9) */
+            static const struct {
+                int col;
+                double lo, hi;
+            } range[] = {{C_RHO, 0.01, 10},          {C_C, 100, 1000}, {C_ALPHA, -180, 180},
+                         {C_COLL, -90, 90},          {C_CT, 0, 1}};
+            for (int k = 0; k < (int)(sizeof range / sizeof *range); k++) {
+                double x = rec_num(r, h[range[k].col]);
+                if (!(x >= range[k].lo && x <= range[k].hi))
+                    err_die(EXIT_DATA, "%s:%ld: rotor '%s': column %s = %g %s: outside [%g, %g]",
+                            rec_filename(r), line, name, incols[range[k].col].name, x,
+                            incols[range[k].col].unit, range[k].lo, range[k].hi);
+            }
+            if (!(fabs(V) < cs))
                 err_die(EXIT_DATA,
-                        "%s:%ld: rotor '%s': omega, rho and c must be positive, ct >= 0, "
-                        "and V, alpha_disk and collective numbers",
-                        rec_filename(r), line, name);
+                        "%s:%ld: rotor '%s': column V_mps = %g m/s: |V| must be below the "
+                        "speed of sound, c_mps = %g m/s",
+                        rec_filename(r), line, name, V, cs);
+            if (!(omega > 0) || !(omega * v->R_m < cs))
+                err_die(EXIT_DATA,
+                        "%s:%ld: rotor '%s': column omega_radps = %g rad/s: omega must be "
+                        "positive, with a tip speed omega R below c_mps = %g m/s",
+                        rec_filename(r), line, name, omega, cs);
+            if (rec_int(r, h[C_SPIN]) != 1 && rec_int(r, h[C_SPIN]) != -1)
+                err_die(EXIT_DATA, "%s:%ld: rotor '%s': column spin = %lld: must be -1 or +1",
+                        rec_filename(r), line, name, rec_int(r, h[C_SPIN]));
             double mu = viscosity_at(cs);
             if (!have_setup) {
                 /* the polars, once: the Reynolds numbers from the first waypoint's air and
@@ -679,7 +723,7 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
 int main(int argc, char **argv)
 {
     struct opt_state st;
-    struct options op = {.K = -1, .nst = 40, .npsi = 36, .trim = 1};
+    struct options op = {.K = -1, .nst = 40, .npsi = 36, .trim = 1, .xfoil_timeout_s = 10};
     opt_init(&st, &prog, argc, argv);
     const char *arg;
     int c, gi;
@@ -706,6 +750,10 @@ int main(int argc, char **argv)
         case OPT_CACHE: op.cache = arg; break;
         case 'j': op.jobs = (int)opt_int(&st, "--jobs", arg, 1, 256); break;
         case OPT_XFOIL: op.xfoil = arg; break;
+        case OPT_XFOIL_TIMEOUT:
+            op.xfoil_timeout_s = opt_double(&st, "--xfoil-timeout", arg, 0.01, 1e5);
+            break;
+        case OPT_ALLOW_SUBSTITUTE: op.allow_substitute = 1; break;
         }
     }
     if (op.map && argc - optind != 2)

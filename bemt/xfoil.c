@@ -31,6 +31,15 @@ extern char **environ;
  * good run writes ~0.2 MB.  The file-size limit stops the loop with SIGXFSZ
  * long before the timeout and before it fills the disk. */
 #define LOG_LIMIT_MB 16
+/* The time limit counts CPU time, so that a busy machine does not fail a
+ * run; the wall clock stops only a process that sleeps (or waits on
+ * something that never comes), after this many times the CPU limit. */
+#define WALL_BACKSTOP 20
+/* A failed run is retried once with relaxed settings: this many times the
+ * iterations, and the sweep in steps this much smaller (each point starts
+ * from a nearer converged one); the polar keeps the sweep's own alphas. */
+#define RETRY_ITER 2
+#define RETRY_SUBSTEPS 2
 /* Part of the cache key: change it whenever the script or the parsing
  * changes what a polar holds. */
 #define SCRIPT_VERSION                                                                             \
@@ -39,7 +48,7 @@ extern char **environ;
 
 struct settings {
     char exe[PATH_MAX], shim[PATH_MAX], cache[PATH_MAX];
-    double ncrit, timeout_s, amin, amax, astep;
+    double ncrit, timeout_s, wall_s, amin, amax, astep;
     int iter, jobs;
 };
 
@@ -123,6 +132,9 @@ static int resolve_numbers(const struct xfoil_opts *o, struct settings *st, stru
     st->ncrit = o->ncrit > 0 ? o->ncrit : 9;
     st->iter = o->iter > 0 ? o->iter : 100;
     st->timeout_s = o->timeout_s > 0 ? o->timeout_s : 60;
+    if (!(st->timeout_s <= 1e6))
+        return err_set(e, "xfoil: a time limit of %g s: at most 1e6 s", st->timeout_s);
+    st->wall_s = WALL_BACKSTOP * st->timeout_s;
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
     st->jobs = o->jobs > 0 ? o->jobs : cores > 0 ? (int)cores : 1;
     int dflt = o->alpha_min_deg == 0 && o->alpha_max_deg == 0 && o->alpha_step_deg == 0;
@@ -219,10 +231,11 @@ static int cache_read(const char *path, struct xfoil_job *j)
 /* ---- one XFOIL process ---- */
 
 struct proc {
-    int job; /* its place in the list of jobs to run */
+    int job;     /* its place in the list of jobs to run */
+    int attempt; /* 1, or 2 for the retry with relaxed settings */
     pid_t pid;
     char dir[PATH_MAX];
-    double deadline;
+    double deadline; /* the wall-clock backstop */
 };
 
 static double now_s(void)
@@ -242,8 +255,10 @@ static int sweep_points(const struct settings *st)
  * numeric name such as "4412" from being read as coordinates), and the
  * verified script of PHYSICS.md 3.4, every empty line a Return. */
 static int write_inputs(const char *dir, const struct settings *st, const struct xfoil_job *j,
-                        struct err *e)
+                        int attempt, struct err *e)
 {
+    int iter = attempt > 1 ? RETRY_ITER * st->iter : st->iter;
+    double step = attempt > 1 ? st->astep / RETRY_SUBSTEPS : st->astep;
     char path[PATH_MAX + 8];
     snprintf(path, sizeof path, "%s/a.dat", dir);
     FILE *fp = fopen(path, "w");
@@ -260,8 +275,7 @@ static int write_inputs(const char *dir, const struct settings *st, const struct
             "PLOP\nG F\n\nLOAD a.dat\nPANE\nOPER\nVISC %.10g\nMACH %.10g\nVPAR\nN %.10g\n\n"
             "ITER %d\nPACC\np.pol\n\nASEQ 0 %.10g %.10g\nINIT\nASEQ %.10g %.10g %.10g\nPACC\n\n"
             "QUIT\n",
-            j->re, j->mach, st->ncrit, st->iter, st->amax, st->astep, -st->astep, st->amin,
-            -st->astep);
+            j->re, j->mach, st->ncrit, iter, st->amax, step, -step, st->amin, -step);
     bad |= fclose(fp) != 0;
     snprintf(path, sizeof path, "%s/p.pol", dir);
     unlink(path); /* an existing polar file is appended to, or prompts */
@@ -284,14 +298,19 @@ static void remove_dir(const char *dir)
     rmdir(dir);
 }
 
-/* Only async-signal-safe calls between fork and exec. */
-static void child(const char *dir, const char *exe, char **envp)
+/* Only async-signal-safe calls between fork and exec.  RLIMIT_CPU (whole
+ * seconds, a second above the polled limit) is the limit of any process
+ * XFOIL starts, which the parent's polling does not see. */
+static void child(const char *dir, const char *exe, char **envp, rlim_t cpu_s)
 {
     setpgid(0, 0);
-    struct rlimit fsize = {LOG_LIMIT_MB << 20, LOG_LIMIT_MB << 20}, core = {0, 0};
+    struct rlimit fsize = {LOG_LIMIT_MB << 20, LOG_LIMIT_MB << 20}, core = {0, 0},
+                  cpu = {cpu_s, cpu_s + 1};
     setrlimit(RLIMIT_FSIZE, &fsize);
     setrlimit(RLIMIT_CORE, &core);
+    setrlimit(RLIMIT_CPU, &cpu);
     signal(SIGXFSZ, SIG_DFL);
+    signal(SIGXCPU, SIG_DFL);
     int in = -1, out = -1;
     if (chdir(dir) == 0) {
         in = open("s.in", O_RDONLY);
@@ -308,22 +327,23 @@ static void child(const char *dir, const char *exe, char **envp)
     _exit(127);
 }
 
-static int start_job(const struct settings *st, const struct xfoil_job *j, char **envp,
+static int start_job(const struct settings *st, const struct xfoil_job *j, int attempt, char **envp,
                      struct proc *pr, struct err *e)
 {
     const char *tmp = getenv("TMPDIR");
     snprintf(pr->dir, sizeof pr->dir, "%s/vxf.XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(pr->dir))
         return err_set(e, "cannot create a work directory %s: %s", pr->dir, strerror(errno));
-    int rc = write_inputs(pr->dir, st, j, e);
+    int rc = write_inputs(pr->dir, st, j, attempt, e);
     if (rc == 0 && (pr->pid = fork()) < 0) rc = err_set(e, "fork: %s", strerror(errno));
     if (rc) {
         remove_dir(pr->dir);
         return -1;
     }
-    if (pr->pid == 0) child(pr->dir, st->exe, envp);
+    if (pr->pid == 0) child(pr->dir, st->exe, envp, (rlim_t)ceil(st->timeout_s) + 1);
     setpgid(pr->pid, pr->pid); /* both sides, so that a kill finds the group at once */
-    pr->deadline = now_s() + st->timeout_s;
+    pr->attempt = attempt;
+    pr->deadline = now_s() + st->wall_s;
     return 0;
 }
 
@@ -389,8 +409,11 @@ static int make_polar(const struct settings *st, struct point *p, int n, struct 
 {
     qsort(p, (size_t)n, sizeof *p, cmp_point);
     int m = 0;
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < n; i++) {
+        double k = p[i].alpha_deg / st->astep; /* the retry's half steps are dropped */
+        if (fabs(k - round(k)) > 1e-3) continue;
         if (m == 0 || p[i].alpha_deg != p[m - 1].alpha_deg) p[m++] = p[i];
+    }
     int want = sweep_points(st);
     if (m < MIN_POINTS)
         return err_set(e, "only %d of %d points converged (at least %d needed)", m, want,
@@ -433,12 +456,24 @@ static void log_tail(const char *dir, char *out, size_t size)
     fclose(fp);
 }
 
+enum { TIMED_OUT_CPU = 1, TIMED_OUT_WALL };
+
 static int check_status(const struct proc *pr, int status, int timed_out, const struct settings *st,
                         struct err *e)
 {
     char tail[200];
     log_tail(pr->dir, tail, sizeof tail);
-    if (timed_out) return err_set(e, "timed out after %g s (killed; log: %s)", st->timeout_s, tail);
+    if (timed_out == TIMED_OUT_CPU)
+        return err_set(e, "timed out: %g s of CPU time used (killed; log: %s)", st->timeout_s,
+                       tail);
+    if (timed_out == TIMED_OUT_WALL)
+        return err_set(e,
+                       "timed out: no end after %g s of wall-clock time, %d times the CPU "
+                       "limit, with less CPU time used: asleep or waiting (killed; log: %s)",
+                       st->wall_s, WALL_BACKSTOP, tail);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+        return err_set(e, "timed out: a process of XFOIL's used %g s of CPU time (log: %s)",
+                       ceil(st->timeout_s) + 1, tail);
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXFSZ)
         return err_set(e, "XFOIL wrote more than %d MB of log, looping (bad geometry?; log: %s)",
                        LOG_LIMIT_MB, tail);
@@ -508,20 +543,48 @@ static void free_env(char **env)
     free(env);
 }
 
+/* The CPU time (user and system) of a running process in seconds, from
+ * /proc/PID/stat (fields 14 and 15, after the parenthesised command); -1
+ * if it cannot be read, and then RLIMIT_CPU alone limits it. */
+static double cpu_time_s(pid_t pid)
+{
+    char path[64], buf[1024];
+    snprintf(path, sizeof path, "/proc/%ld/stat", (long)pid);
+    int fd = open(path, O_RDONLY);
+    if (fd < 0) return -1;
+    ssize_t n = read(fd, buf, sizeof buf - 1);
+    close(fd);
+    if (n <= 0) return -1;
+    buf[n] = 0;
+    const char *p = strrchr(buf, ')');
+    unsigned long long utime, stime;
+    long tick = sysconf(_SC_CLK_TCK);
+    /* state ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt utime stime */
+    if (!p || tick <= 0 ||
+        sscanf(p + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime, &stime) !=
+            2)
+        return -1;
+    return (double)(utime + stime) / (double)tick;
+}
+
 /* A finished or overdue process: 1 if it ended (status set), else 0. */
-static int reap(struct proc *pr, int *status, int *timed_out)
+static int reap(const struct settings *st, struct proc *pr, int *status, int *timed_out)
 {
     pid_t w = waitpid(pr->pid, status, WNOHANG);
     if (w == pr->pid || (w < 0 && errno == ECHILD)) {
         *timed_out = 0;
         return 1;
     }
-    if (now_s() < pr->deadline) return 0;
+    if (cpu_time_s(pr->pid) >= st->timeout_s)
+        *timed_out = TIMED_OUT_CPU;
+    else if (now_s() >= pr->deadline)
+        *timed_out = TIMED_OUT_WALL;
+    else
+        return 0;
     kill(-pr->pid, SIGKILL);
     kill(pr->pid, SIGKILL);
     while (waitpid(pr->pid, status, 0) < 0 && errno == EINTR)
         ;
-    *timed_out = 1;
     return 1;
 }
 
@@ -531,45 +594,76 @@ static void job_failed(const struct xfoil_job *j, const char *why, struct err *e
             why);
 }
 
-/* Runs the jobs todo[0..ntodo) with at most st->jobs processes at once;
- * failed[t] and fails[t] get the outcome of todo[t]. */
+/* The end of a job's run: 0 if it is done (its polar made, or failed[t]
+ * and fails[t] set), 1 if it is to run again with relaxed settings. */
+static int job_outcome(const struct settings *st, struct xfoil_job *j, int attempt, int rc,
+                       const char *why, int t, int *failed, struct err *fails)
+{
+    if (rc == 0) return 0;
+    if (attempt == 1) {
+        j->retried = 1;
+        snprintf(j->first_why, sizeof j->first_why, "%.511s", why);
+        return 1;
+    }
+    char both[sizeof fails->msg], relaxed[80];
+    snprintf(relaxed, sizeof relaxed, "retried with relaxed settings (ITER %d, steps of %g deg)",
+             RETRY_ITER * st->iter, st->astep / RETRY_SUBSTEPS);
+    if (strcmp(why, j->first_why) == 0)
+        snprintf(both, sizeof both, "%.800s (twice: %s)", why, relaxed);
+    else
+        snprintf(both, sizeof both, "%.450s; %s: %.450s", j->first_why, relaxed, why);
+    job_failed(j, both, &fails[t]);
+    failed[t] = 1;
+    return 0;
+}
+
+/* Runs the jobs todo[0..ntodo) with at most st->jobs processes at once,
+ * each failed run once more with relaxed settings (queued behind the
+ * others); failed[t] and fails[t] get the outcome of todo[t]. */
 static int run_pool(const struct settings *st, struct xfoil_job *jobs, const int *todo, int ntodo,
                     int *runs, int *failed, struct err *fails)
 {
     char **env = child_env(st->shim);
     struct proc *pr = err_xrealloc(NULL, (size_t)st->jobs * sizeof *pr);
-    int nrun = 0, next = 0, nfail = 0;
-    while (next < ntodo || nrun > 0) {
-        while (nrun < st->jobs && next < ntodo) {
-            struct xfoil_job *j = &jobs[todo[next]];
+    /* the runs to start: (todo index, attempt), first runs then retries */
+    int *queue = err_xrealloc(NULL, (size_t)(2 * ntodo) * sizeof *queue);
+    int nqueue = ntodo, nrun = 0, next = 0, nfail = 0;
+    for (int t = 0; t < ntodo; t++)
+        queue[t] = t;
+    while (next < nqueue || nrun > 0) {
+        while (nrun < st->jobs && next < nqueue) {
+            int t = queue[next] % ntodo, attempt = queue[next] < ntodo ? 1 : 2;
+            struct xfoil_job *j = &jobs[todo[t]];
             struct err e;
-            pr[nrun].job = next;
-            if (start_job(st, j, env, &pr[nrun], &e) == 0) {
+            pr[nrun].job = t;
+            if (start_job(st, j, attempt, env, &pr[nrun], &e) == 0) {
                 nrun++;
                 ++*runs;
             } else {
-                job_failed(j, e.msg, &fails[next]);
-                failed[next] = 1, nfail++;
+                job_failed(j, e.msg, &fails[t]);
+                failed[t] = 1;
             }
             next++;
         }
         int ended = 0;
         for (int k = 0; k < nrun; k++) {
             int status = 0, timed_out = 0;
-            if (!reap(&pr[k], &status, &timed_out)) continue;
+            if (!reap(st, &pr[k], &status, &timed_out)) continue;
             int t = pr[k].job;
             struct xfoil_job *j = &jobs[todo[t]];
             struct err e;
-            if (finish_job(st, j, &pr[k], status, timed_out, &e)) {
-                job_failed(j, e.msg, &fails[t]);
-                failed[t] = 1, nfail++;
-            }
+            int rc = finish_job(st, j, &pr[k], status, timed_out, &e);
+            if (job_outcome(st, j, pr[k].attempt, rc, e.msg, t, failed, fails))
+                queue[nqueue++] = ntodo + t;
             pr[k--] = pr[--nrun];
             ended = 1;
         }
         if (!ended && nrun > 0)
             nanosleep(&(struct timespec){0, 5000000}, NULL); /* XFOIL takes ~0.5 s a job */
     }
+    for (int t = 0; t < ntodo; t++)
+        nfail += failed[t];
+    free(queue);
     free(pr);
     free_env(env);
     return nfail;
@@ -621,8 +715,8 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
     if (prepare(o ? o : &none, &st, e)) return -1;
     for (int i = 0; i < njobs; i++) {
         jobs[i].polar = (struct polar){0};
-        jobs[i].cache_hit = jobs[i].failed_points = jobs[i].failed = 0;
-        jobs[i].why[0] = 0;
+        jobs[i].cache_hit = jobs[i].failed_points = jobs[i].failed = jobs[i].retried = 0;
+        jobs[i].why[0] = jobs[i].first_why[0] = 0;
         if (check_job(&jobs[i], e)) return -1;
     }
     int *todo = err_xrealloc(NULL, (size_t)(njobs > 0 ? njobs : 1) * sizeof *todo), ntodo = 0;
@@ -644,7 +738,7 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
             for (int t = 0; t < ntodo; t++)
                 if (failed[t]) {
                     jobs[todo[t]].failed = 1;
-                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%.255s", fails[t].msg);
+                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%.511s", fails[t].msg);
                     polar_free(&jobs[todo[t]].polar);
                 }
             nfail = 0;

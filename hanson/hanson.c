@@ -5,6 +5,7 @@
 #include "frame.h"
 #include "geometry.h"
 #include "kernel.h"
+#include "loads.h"
 #include "num.h"
 #include "observers.h"
 #include "opt.h"
@@ -56,94 +57,6 @@ static const struct opt_prog prog = {
 };
 
 #define MAX_M 200
-#define MAX_ROTORS 16
-#define MAX_STATIONS 400
-#define MAX_K 32
-
-struct rotor_block {
-    char name[64];
-    long line; /* first row, for messages */
-    int B, spin, n, K;
-    double R, omega, hx, hy, hz;
-    double r[MAX_STATIONS], dr[MAX_STATIONS], chord[MAX_STATIONS], tc[MAX_STATIONS];
-    double complex fx[MAX_STATIONS][MAX_K + 1], fphi[MAX_STATIONS][MAX_K + 1];
-    int have[MAX_STATIONS][MAX_K + 1];
-};
-
-struct waypoint {
-    long long wp;
-    double t, x, y, z, heading, pitch, gamma, V, rho, c;
-    int nrot;
-    struct rotor_block rot[MAX_ROTORS];
-};
-
-enum {
-    C_WP,
-    C_T,
-    C_X,
-    C_Y,
-    C_Z,
-    C_HEAD,
-    C_PITCH,
-    C_GAMMA,
-    C_V,
-    C_RHO,
-    C_C,
-    C_ROTOR,
-    C_BLADES,
-    C_R,
-    C_HX,
-    C_HY,
-    C_HZ,
-    C_SPIN,
-    C_OMEGA,
-    C_STATION,
-    C_RS,
-    C_DR,
-    C_CHORD,
-    C_TC,
-    C_K,
-    C_FXR,
-    C_FXI,
-    C_FPR,
-    C_FPI,
-    NCOL
-};
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-} incols[NCOL] = {
-    {"wp", "", REC_INT64},
-    {"t_s", "s", REC_FLOAT64},
-    {"x_m", "m", REC_FLOAT64},
-    {"y_m", "m", REC_FLOAT64},
-    {"z_m", "m", REC_FLOAT64},
-    {"heading_deg", "deg", REC_FLOAT64},
-    {"pitch_deg", "deg", REC_FLOAT64},
-    {"gamma_deg", "deg", REC_FLOAT64},
-    {"V_mps", "m/s", REC_FLOAT64},
-    {"rho_kgpm3", "kg/m3", REC_FLOAT64},
-    {"c_mps", "m/s", REC_FLOAT64},
-    {"rotor", "", REC_STRING},
-    {"blades", "", REC_INT64},
-    {"R_m", "m", REC_FLOAT64},
-    {"hub_x_m", "m", REC_FLOAT64},
-    {"hub_y_m", "m", REC_FLOAT64},
-    {"hub_z_m", "m", REC_FLOAT64},
-    {"spin", "", REC_INT64},
-    {"omega_radps", "rad/s", REC_FLOAT64},
-    {"station", "", REC_INT64},
-    {"r_m", "m", REC_FLOAT64},
-    {"dr_m", "m", REC_FLOAT64},
-    {"chord_m", "m", REC_FLOAT64},
-    {"tc", "", REC_FLOAT64},
-    {"k", "", REC_INT64},
-    {"fx_re_Npm", "N/m", REC_FLOAT64},
-    {"fx_im_Npm", "N/m", REC_FLOAT64},
-    {"fphi_re_Npm", "N/m", REC_FLOAT64},
-    {"fphi_im_Npm", "N/m", REC_FLOAT64},
-};
-
 static const char *out_cols[] = {"wp",
                                  "t_s",
                                  "x_m",
@@ -176,67 +89,6 @@ struct options {
 };
 
 static const char *fname;
-
-/* One row into the current waypoint's rotor block; errors name the line. */
-static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
-{
-    long line = rec_line(r);
-    const char *name = rec_str(r, h[C_ROTOR]);
-    struct rotor_block *b = NULL;
-    for (int i = 0; i < w->nrot; i++)
-        if (strcmp(w->rot[i].name, name) == 0) b = &w->rot[i];
-    if (!b) {
-        if (w->nrot == MAX_ROTORS)
-            err_die(EXIT_DATA, "%s:%ld: more than %d rotors at a waypoint", fname, line,
-                    MAX_ROTORS);
-        b = &w->rot[w->nrot++];
-        b->n = 0; /* the block is not cleared: its station arrays are large */
-        snprintf(b->name, sizeof b->name, "%s", name);
-        b->line = line;
-        b->B = (int)rec_int(r, h[C_BLADES]);
-        b->spin = rec_int(r, h[C_SPIN]) < 0 ? -1 : 1;
-        b->R = rec_num(r, h[C_R]);
-        b->omega = rec_num(r, h[C_OMEGA]);
-        b->hx = rec_num(r, h[C_HX]), b->hy = rec_num(r, h[C_HY]), b->hz = rec_num(r, h[C_HZ]);
-        b->K = 0;
-        double c = rec_num(r, h[C_C]);
-        if (!(b->B > 0) || !(b->R > 0) || !(b->omega > 0) || !(c > 0))
-            err_die(EXIT_DATA, "%s:%ld: rotor '%s': blades, R, omega and c must be positive", fname,
-                    line, name);
-        if (!(b->omega * b->R / c < 1))
-            err_die(EXIT_DATA,
-                    "%s:%ld: rotor '%s': tip Mach number %.3g >= 1: the formulation is "
-                    "subsonic",
-                    fname, line, name, b->omega * b->R / c);
-    }
-    long long s = rec_int(r, h[C_STATION]), k = rec_int(r, h[C_K]);
-    if (s < 0 || s >= MAX_STATIONS || k < 0 || k > MAX_K)
-        err_die(EXIT_DATA, "%s:%ld: station %lld or harmonic %lld out of range (0..%d, 0..%d)",
-                fname, line, s, k, MAX_STATIONS - 1, MAX_K);
-    if (k == 0) {
-        if (s != b->n)
-            err_die(EXIT_DATA,
-                    "%s:%ld: rotor '%s': station %lld where %d was expected (stations "
-                    "in order from 0)",
-                    fname, line, name, s, b->n);
-        double rr = rec_num(r, h[C_RS]), dr = rec_num(r, h[C_DR]), ch = rec_num(r, h[C_CHORD]);
-        if (!(ch > 0) || !(dr > 0) || !(rr > 0) || (b->n && !(rr > b->r[b->n - 1])) || !(rr < b->R))
-            err_die(EXIT_DATA,
-                    "%s:%ld: rotor '%s', station %lld: r must increase inside (0, R), "
-                    "chord and dr be positive",
-                    fname, line, name, s);
-        b->r[s] = rr, b->dr[s] = dr, b->chord[s] = ch, b->tc[s] = rec_num(r, h[C_TC]);
-        memset(b->have[s], 0, sizeof b->have[s]);
-        b->n++;
-    } else if (s >= b->n) {
-        err_die(EXIT_DATA, "%s:%ld: rotor '%s', station %lld: harmonic %lld before its k = 0 row",
-                fname, line, name, s, k);
-    }
-    b->fx[s][k] = rec_num(r, h[C_FXR]) + I * rec_num(r, h[C_FXI]);
-    b->fphi[s][k] = rec_num(r, h[C_FPR]) + I * rec_num(r, h[C_FPI]);
-    b->have[s][k] = 1;
-    if (k > b->K) b->K = (int)k;
-}
 
 /* The level of an rms pressure; -inf for 0 (on the axis of a steady rotor),
  * as sphere/1 says. */
@@ -472,6 +324,11 @@ int main(int argc, char **argv)
             for (int i = 0; i < op.nm; i++)
                 if (op.m[i] < 1 || op.m[i] > MAX_M)
                     opt_usage_error(&st, "-H: harmonic %lld is not in 1..%d", op.m[i], MAX_M);
+            /* a harmonic listed twice would write every direction twice */
+            for (int i = 0; i < op.nm; i++)
+                for (int j = 0; j < i; j++)
+                    if (op.m[i] == op.m[j])
+                        opt_usage_error(&st, "-H: harmonic %lld is listed twice", op.m[i]);
             break;
         case OPT_RADIUS:
             op.radius = opt_double(&st, "--radius", arg, 1e-3, 1e6);
@@ -513,9 +370,7 @@ int main(int argc, char **argv)
     if (!r) err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
     int h[NCOL];
-    for (int k = 0; k < NCOL; k++)
-        if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type, REC_REQUIRED, &h[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+    if (loads_bind(r, h, &e)) err_die(EXIT_DATA, "%s", e.msg);
     struct rec_writer *w = rec_writer_new(stdout, "standard output", "sphere/1", st.header_mode);
     int oc[NOUT];
     for (int k = 0; k < NOUT; k++) {
@@ -543,19 +398,9 @@ int main(int argc, char **argv)
         }
         if (!have) {
             wp.nrot = 0; /* not cleared whole: the rotor blocks are large */
-            wp.wp = id;
-            wp.t = rec_num(r, h[C_T]), wp.x = rec_num(r, h[C_X]), wp.y = rec_num(r, h[C_Y]);
-            wp.z = rec_num(r, h[C_Z]), wp.heading = rec_num(r, h[C_HEAD]);
-            wp.pitch = rec_num(r, h[C_PITCH]), wp.gamma = rec_num(r, h[C_GAMMA]);
-            wp.V = rec_num(r, h[C_V]), wp.rho = rec_num(r, h[C_RHO]), wp.c = rec_num(r, h[C_C]);
-            if (!(wp.rho > 0) || !(wp.c > 0) || !(wp.V >= 0) || !(wp.V < wp.c))
-                err_die(EXIT_DATA,
-                        "%s:%ld: waypoint %lld: rho and c must be positive and "
-                        "0 <= V < c",
-                        fname, rec_line(r), id);
             have = 1;
         }
-        add_row(&wp, r, h);
+        if (loads_add_row(&wp, r, h, &e)) err_die(EXIT_DATA, "%s", e.msg);
     }
     if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
     if (!have) err_die(EXIT_DATA, "%s: no loads", fname);

@@ -78,13 +78,16 @@ static int parse_binary(const char *path, const unsigned char *b, size_t size, s
                         struct err *e)
 {
     uint32_t n = get_u32(b + STL_HEADER);
-    if (size < 84 || (size - 84) % STL_RECORD != 0)
-        return err_set(e, "%s: truncated binary STL: %lu bytes, but %lu triangles need %lu", path,
-                       (unsigned long)size, (unsigned long)n, 84 + 50 * (unsigned long)n);
-    long have = (long)((size - 84) / STL_RECORD);
-    if (have != (long)n)
-        err_warn("%s: the header counts %lu triangles, the file holds %ld: reading %ld", path,
-                 (unsigned long)n, have, have);
+    unsigned long long need = 84 + (unsigned long long)STL_RECORD * n;
+    /* a size that disagrees with the count is a file cut short (or padded),
+     * whether or not it ends on a whole record: reading what is there would
+     * take part of a mesh for the whole */
+    if (size != need)
+        return err_set(e,
+                       "%s: truncated or corrupt binary STL: its header counts %lu triangles, "
+                       "which need %llu bytes; the file holds %llu",
+                       path, (unsigned long)n, need, (unsigned long long)size);
+    long have = (long)n;
     for (long i = 0; i < have; i++) {
         const unsigned char *rec = b + 84 + (size_t)i * STL_RECORD + 12; /* past the normal */
         float c[9];

@@ -14,14 +14,14 @@ struct stl_mesh {
 /* Reads an STL file: binary if its size is 84 + 50 N (N at byte 80), even
  * when the header starts with "solid"; else ASCII if it is text (several
  * solids, exponents, CRLF; normals ignored); else a binary file of the
- * wrong size: truncated (an error), or of 84 + 50 N' bytes for another N'
- * (the N' triangles read, with a warning).  Coordinates are rounded to
+ * wrong size, an error (cut short or corrupt, whether or not the size is
+ * 84 + 50 N' for another N').  Coordinates are rounded to
  * float, as binary files hold them, multiplied by scale (metres per file
  * unit) and welded by exact float bits (-0 = +0); degenerate triangles (two
  * corners welded into one vertex) are dropped.  Errors (unreadable,
  * truncated, a bad token, no triangles) name the file and the line (ASCII)
- * or triangle (binary); m is then empty.  Warns (err_warn) when a binary
- * header's count disagrees with the file's size. */
+ * or triangle (binary), a wrong size the bytes expected and found; m is
+ * then empty. */
 int stl_read(const char *path, double scale, struct stl_mesh *m, struct err *e);
 
 /* Writes the mesh (binary, or ASCII if ascii != 0) with 'header' as the

@@ -1,8 +1,10 @@
 /* polar: reading polar/1 tables, the Viterna-Corrigan extension against
  * the formulas of PHYSICS.md 3.5 written out by hand, interpolation. */
+#include "airtab.h"
 #include "check.h"
 #include "polar.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -356,6 +358,33 @@ static void test_eval(void)
     polar_eval(&s, 3e5, 100 * DEG, &c, &d);
     polar_eval(&s, 3e5, (100 - 720) * DEG, &c2, &d2);
     CHECK_NEAR(c, c2, 1e-12, "alpha wrapped by 360 deg");
+
+    /* the resampled table: the same wrap for any finite angle, and no read
+     * outside it for any angle (1e300 rad once lost every digit in the wrap
+     * and indexed far outside the table) */
+    struct airtab t;
+    CHECK(airtab_make(&s, 0.25, &t, &e) == 0, "airtab of the two polars");
+    airtab_eval(&t, 100 * DEG, 3e5, 0, &c, &d);
+    airtab_eval(&t, (100 - 720) * DEG, 3e5, 0, &c2, &d2);
+    CHECK_NEAR(c, c2, 1e-12, "airtab: alpha wrapped by 360 deg");
+    const double huge[] = {1e20, -1e20, 1e300, -1e300, DBL_MAX, -DBL_MAX};
+    int same = 1;
+    for (int i = 0; i < (int)(sizeof huge / sizeof *huge); i++) {
+        double w = remainder(huge[i], 2 * M_PI), cw, dw;
+        airtab_eval(&t, huge[i], 3e5, 0, &c, &d);
+        airtab_eval(&t, w, 3e5, 0, &cw, &dw);
+        same &= c == cw && d == dw && isfinite(c) && isfinite(d);
+    }
+    CHECK(same, "airtab: 1e20 .. DBL_MAX rad read as their exact remainder by 2 pi");
+    int inside = 1;
+    const double odd[] = {INFINITY, -INFINITY, NAN, M_PI, -M_PI};
+    for (int i = 0; i < (int)(sizeof odd / sizeof *odd); i++) {
+        c = d = NAN;
+        airtab_eval(&t, odd[i], 3e5, 0, &c, &d);
+        inside &= isfinite(c) && isfinite(d);
+    }
+    CHECK(inside, "airtab: inf, nan and +-pi read inside the table (finite cl, cd)");
+    airtab_free(&t);
     polar_free(&p[0]);
     polar_free(&p[1]);
 }

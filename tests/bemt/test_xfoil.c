@@ -1,6 +1,7 @@
 /* xfoil: NACA 4412 against XFOIL's published-by-PHYSICS.md values, two jobs
- * in parallel, the disk cache, and the failures (garbage contour, timeout,
- * missing program).  Uses a private cache under $TMPDIR; the shim is found
+ * in parallel, the disk cache, the failures (garbage contour, CPU-time
+ * limit, missing program), and the retry with relaxed settings on the real
+ * XFOIL.  Uses a private cache under $TMPDIR; the shim is found
  * the default way (../../lib/vtolnoise from build/tests/bemt). */
 #include "check.h"
 #include "naca.h"
@@ -11,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -86,7 +88,7 @@ static struct xfoil_job job(const char *name, const double *x, const double *y, 
     return j;
 }
 
-static void test_naca4412(const char *cache, const double *x, const double *y)
+static void test_naca4412(const char *cache, const double *x, const double *y, struct polar *keep)
 {
     struct xfoil_opts o = {0};
     o.cache_dir = cache;
@@ -165,17 +167,26 @@ static void test_naca4412(const char *cache, const double *x, const double *y)
     CHECK(rc < 0 && runs == 0 && strstr(e.msg, "/nonexistent/shim.so"), "a missing shim: error");
     printf("# %s\n", e.msg);
     o.shim = NULL;
-    /* a timeout shorter than any XFOIL run */
+    /* a CPU-time limit shorter than any XFOIL run: killed, retried once
+     * (the relaxed settings need more time, not less), killed again */
     o.timeout_s = 0.05;
     t0 = now_s();
     rc = xfoil_run(&o, k, 1, &runs, &e);
     t1 = now_s();
-    CHECK(rc < 0 && runs == 1 && strstr(e.msg, "timed out") && strstr(e.msg, "NACA 4412") &&
-              strstr(e.msg, "Re 300000") && t1 - t0 < 1,
-          "a timeout kills XFOIL and names the airfoil and Re");
+    CHECK(rc < 0 && runs == 2 && strstr(e.msg, "timed out: 0.05 s of CPU time") &&
+              strstr(e.msg, "NACA 4412") && strstr(e.msg, "Re 300000") && t1 - t0 < 2,
+          "a CPU-time limit kills XFOIL, the retry too; the error names the airfoil and Re");
+    CHECK(k[0].retried && strstr(k[0].first_why, "CPU time") &&
+              strstr(e.msg, "retried with relaxed settings (ITER 200, steps of 1 deg)"),
+          "the retry is recorded, and its reason");
     printf("# %s (%.2f s)\n", e.msg, t1 - t0);
     nfiles = count_files(cache, &tmp);
     CHECK(nfiles == 2 && tmp == 0 && k[0].polar.n == 0, "no cache file, no polar after failures");
+    /* a copy of Re 1e5's, for the retry */
+    polar_alloc(keep, j[0].polar.n);
+    keep->re = j[0].polar.re;
+    memcpy(keep->alpha_rad, j[0].polar.alpha_rad, sizeof(double) * (size_t)keep->n);
+    memcpy(keep->cl, j[0].polar.cl, sizeof(double) * (size_t)keep->n);
     for (int i = 0; i < 2; i++) {
         rc = polar_extend(&j[i].polar, 10, &e);
         CHECK(rc == 0 && j[i].polar.alpha_rad[0] == -M_PI &&
@@ -183,6 +194,60 @@ static void test_naca4412(const char *cache, const double *x, const double *y)
               rc ? e.msg : "XFOIL's polar extends to +-180 deg");
         polar_free(&j[i].polar);
     }
+}
+
+/* The retry's script with the real XFOIL: a wrapper that fails every run
+ * at the normal ITER 100 and runs XFOIL on the retry's (ITER 200, half
+ * steps).  The polar keeps the sweep's alphas and is close to a clean one. */
+static void test_retry(const char *cache, const char *tmp, const double *x, const double *y,
+                       const struct polar *clean)
+{
+    char exe[600];
+    snprintf(exe, sizeof exe, "%s/test_xfoil.%ld.wrap", tmp, (long)getpid());
+    FILE *fp = fopen(exe, "w");
+    if (!fp) {
+        CHECK(0, "cannot write the wrapper");
+        return;
+    }
+    fprintf(fp, "#!/bin/sh\ntee s.copy > /dev/null\n"
+                "if grep -qx 'ITER 100' s.copy; then echo flaky; exit 1; fi\n"
+                "exec /usr/bin/xfoil < s.copy\n");
+    fclose(fp);
+    chmod(exe, 0755);
+    struct xfoil_opts o = {0};
+    o.cache_dir = cache;
+    o.exe = exe;
+    struct xfoil_job j = job("NACA 4412", x, y, NPTS, 1e5);
+    j.mach = 0.01; /* not the clean job's cache file */
+    struct err e;
+    int runs = -1;
+    int rc = xfoil_run(&o, &j, 1, &runs, &e);
+    CHECK(rc == 0 && runs == 2 && j.retried && strstr(j.first_why, "exit status 1 (log: flaky)"),
+          rc ? e.msg : "a run that fails at ITER 100: retried, and the retry succeeds");
+    if (rc == 0) {
+        int on_grid = 1, compared = 0;
+        double dmax = 0, dstall = 0; /* |CL - clean CL| from -6 deg up, and below */
+        for (int i = 0; i < j.polar.n; i++) {
+            double a = j.polar.alpha_rad[i] / DEG, d = fabs(j.polar.cl[i] - cl_at(clean, a));
+            on_grid &= fabs(a / 2 - round(a / 2)) < 1e-9;
+            if (!isfinite(d)) continue;
+            if (a >= -6)
+                dmax = fmax(dmax, d), compared++;
+            else
+                dstall = fmax(dstall, d);
+        }
+        printf("# retry: %d points (clean run %d), %d failed; CL off the clean run's by %.4f at "
+               "most from -6 deg up (%d points), %.4f in the negative stall (separated: the "
+               "path matters)\n",
+               j.polar.n, clean->n, j.failed_points, dmax, compared, dstall);
+        CHECK(on_grid && j.polar.n + j.failed_points == 17 && j.polar.n >= 12,
+              "the retry's polar holds the sweep's alphas only (its half steps dropped)");
+        CHECK(compared >= 8 && dmax < 0.005,
+              "the retry's CL within 0.005 of the clean run's from -6 deg to the positive stall "
+              "(Mach 0.01 against 0)");
+    }
+    polar_free(&j.polar);
+    unlink(exe);
 }
 
 static void test_garbage(const char *cache)
@@ -209,7 +274,7 @@ static void test_garbage(const char *cache)
     CHECK(rc < 0 && strstr(e.msg, "zigzag") && strstr(e.msg, "Re 200000"),
           "a garbage contour: an error naming the airfoil and Re");
     printf("# %s (%.2f s, %d runs)\n", e.msg, t1 - t0, runs);
-    CHECK(t1 - t0 < 12, "within the timeout");
+    CHECK(t1 - t0 < 24, "within the time limit of a run and its retry");
     CHECK(j[0].polar.n == 0 && j[1].polar.n == 0, "no polar held after the failure");
     int tmp, nfiles = count_files(cache, &tmp);
     CHECK(tmp == 0, "no half-written cache file");
@@ -229,7 +294,10 @@ int main(void)
     struct err e;
     CHECK(naca4_coords("4412", NPTS, x, y, &e) == 0, "NACA 4412 coordinates");
     double t0 = now_s();
-    test_naca4412(cache, x, y);
+    struct polar clean = {0};
+    test_naca4412(cache, x, y, &clean);
+    test_retry(cache, tmp, x, y, &clean);
+    polar_free(&clean);
     test_garbage(cache);
     remove_tree(cache);
     printf("# total %.2f s\n", now_s() - t0);

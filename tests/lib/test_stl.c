@@ -141,11 +141,14 @@ static void copies(void)
     CHECK(stl_read(pb, 1, &b, &e) < 0 && strstr(e.msg, pb) && strstr(e.msg, "truncated"),
           "truncated binary: an error naming the file");
     printf("# %s\n", e.msg);
-    /* a wrong count in the header, the size a whole number of records */
+    /* cut at a record: the size is 84 + 50 N' for an N' below the count */
     CHECK(truncate(pb, 84 + 50 * 3) == 0, "binary cut at a record");
-    printf("# a warning is expected on stderr:\n");
-    fflush(stdout);
-    CHECK(stl_read(pb, 1, &b, &e) == 0 && b.nt == 3, "header count wrong: the size is trusted");
+    char want[128];
+    snprintf(want, sizeof want, "counts %d triangles, which need %d bytes; the file holds %d", m.nt,
+             84 + 50 * m.nt, 84 + 50 * 3);
+    CHECK(stl_read(pb, 1, &b, &e) < 0 && strstr(e.msg, pb) && strstr(e.msg, want) && b.nt == 0,
+          "cut at a record: an error naming the file, the bytes expected and found");
+    printf("# %s\n", e.msg);
     stl_free(&b);
     stl_free(&a);
     stl_free(&s);
@@ -237,6 +240,36 @@ static void binary_forms(void)
     CHECK(stl_read(p, 1, &m, &e) < 0 && strstr(e.msg, "triangle 1: a corner is not finite"),
           "a non-finite corner: the triangle named");
     CHECK(stl_read(p, 0, &m, &e) < 0 && strstr(e.msg, "scale"), "a zero scale is refused");
+    /* a count of 0xFFFFFFFF over one record: an error, not one triangle read */
+    c[4] = 0;
+    memcpy(rec + 84, c, sizeof c);
+    memset(rec + 80, 0xff, 4);
+    fp = fopen(p, "wb");
+    fwrite(rec, 1, sizeof rec, fp);
+    fclose(fp);
+    CHECK(stl_read(p, 1, &m, &e) < 0 && strstr(e.msg, p) &&
+              strstr(e.msg, "counts 4294967295 triangles, which need 214748364834 bytes; the "
+                            "file holds 134"),
+          "a count of 0xFFFFFFFF: an error with the bytes expected and found");
+    printf("# %s\n", e.msg);
+    /* a file of 100 triangles 3 % short: 3 records (150 bytes) missing */
+    unsigned char big[84 + 50 * 100] = {0};
+    big[80] = 100;
+    for (int t = 0; t < 100; t++) {
+        float tc[12] = {0, 0, 1, (float)t, 0, 0, (float)t + 1, 0, 0, (float)t, 1, 0};
+        memcpy(big + 84 + 50 * t, tc, sizeof tc);
+    }
+    fp = fopen(p, "wb");
+    fwrite(big, 1, sizeof big - 150, fp);
+    fclose(fp);
+    CHECK(stl_read(p, 1, &m, &e) < 0 && strstr(e.msg, p) &&
+              strstr(e.msg, "which need 5084 bytes; the file holds 4934"),
+          "3 percent short at a record boundary: an error, not 97 triangles read");
+    fp = fopen(p, "wb");
+    fwrite(big, 1, sizeof big, fp);
+    fclose(fp);
+    CHECK(stl_read(p, 1, &m, &e) == 0 && m.nt == 100, "the same file whole: 100 triangles");
+    stl_free(&m);
     remove(p);
 }
 
