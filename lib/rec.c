@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 struct binding {
@@ -42,8 +43,11 @@ struct rec_reader {
     int ncols;
     char **history;
     int nhist;
-    char **meta_extra; /* meta lines other than schema and history, normalised */
+    char **meta_extra; /* meta lines other than schema, trailer and history, normalised */
     int nextra;
+    int trailer;   /* meta.trailer: true, the stream must end with "# end: N rows" */
+    int end_seen;  /* that line has been read */
+    long long nrows; /* rows returned by rec_next */
 
     /* current row */
     char *arena;
@@ -194,6 +198,48 @@ static const char *csv_reason(struct rec_reader *r)
     return csv_strerror(code);
 }
 
+/* ---- the end of a stream ---- */
+
+/* A stream whose header says meta.trailer: true ends with "# end: N rows",
+ * N its number of rows: a stream cut short (its writer killed, a disk full, a
+ * stage that failed midway) lacks the line, and the reader refuses it, so that
+ * the last stage of a pipeline fails when any stage before it did not finish.
+ * Other '#' lines after the header stay comments. */
+static const char end_prefix[] = "# end:";
+
+static int err_missing_end(const struct rec_reader *r, struct err *e)
+{
+    return err_set(e, "%s:%ld: the stream ends without its '# end: N rows' line: the stage that "
+                   "wrote it did not finish",
+                   r->filename, r->lineno);
+}
+
+/* Checks a '#' line of a stream that declares its trailer: the end line
+ * (once, with the number of rows read) or a comment. */
+static int end_line(struct rec_reader *r, const char *line, size_t n, struct err *e)
+{
+    size_t k = sizeof end_prefix - 1;
+    if (n < k || memcmp(line, end_prefix, k) != 0)
+        return 0;
+    if (r->end_seen)
+        return err_set(e, "%s:%ld: a second '# end: N rows' line", r->filename, r->lineno);
+    long long count = 0;
+    size_t i = k, digits = 0;
+    if (i < n && line[i] == ' ')
+        i++;
+    for (; i < n && line[i] >= '0' && line[i] <= '9' && digits < 18; i++, digits++)
+        count = 10 * count + (line[i] - '0');
+    if (digits == 0 || n - i != 5 || memcmp(line + i, " rows", 5) != 0)
+        return err_set(e, "%s:%ld: garbled end line '%.*s' (expected '# end: N rows')",
+                       r->filename, r->lineno, (int)(n > 60 ? 60 : n), line);
+    if (count != r->nrows)
+        return err_set(e, "%s:%ld: the stream's end line says %lld rows but has %lld: rows were "
+                       "lost or added after it was written",
+                       r->filename, r->lineno, count, r->nrows);
+    r->end_seen = 1;
+    return 0;
+}
+
 /* Reads one CSV record (which may span lines inside quotes) into the row.
  * Returns 1, 0 at the end, -1 on error.  Comment and blank lines between
  * records are skipped. */
@@ -208,24 +254,31 @@ static int read_record(struct rec_reader *r, struct err *e)
         if (!line) {
             if (r->eof < 0)
                 return -1;
-            if (r->pending) {
-                if (csv_fini(&r->csv, on_field, on_record, r) != 0 || !r->row_done)
-                    return err_set(e, "%s:%ld: field %d%s%s%s: unterminated quoted field (the "
-                                   "record starts here)",
-                                   r->filename, r->row_line, r->nfields + 1,
-                                   r->nfields < r->ncols ? " '" : "",
-                                   r->nfields < r->ncols ? r->cols[r->nfields].name : "",
-                                   r->nfields < r->ncols ? "'" : "");
-                break;
-            }
-            return 0;
+            if (!r->pending)
+                return r->trailer && !r->end_seen ? err_missing_end(r, e) : 0;
+            if (csv_fini(&r->csv, on_field, on_record, r) != 0 || !r->row_done)
+                return err_set(e, "%s:%ld: field %d%s%s%s: unterminated quoted field (the "
+                               "record starts here)",
+                               r->filename, r->row_line, r->nfields + 1,
+                               r->nfields < r->ncols ? " '" : "",
+                               r->nfields < r->ncols ? r->cols[r->nfields].name : "",
+                               r->nfields < r->ncols ? "'" : "");
+            break;
         }
         if (!r->pending) {
             size_t n = len;
             if (n > 0 && line[n - 1] == '\r')
                 n--;
-            if (n == 0 || line[0] == '#')
+            if (n == 0)
                 continue;
+            if (line[0] == '#') {
+                if (r->trailer && end_line(r, line, n, e) < 0)
+                    return -1;
+                continue;
+            }
+            if (r->end_seen)
+                return err_set(e, "%s:%ld: a row after the stream's '# end: N rows' line",
+                               r->filename, r->lineno);
             r->row_line = r->lineno;
         }
         r->pending = 1;
@@ -525,6 +578,17 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, struct err
                 free(r->schema_name);
                 r->schema_name = yaml_scalar(&v, "", &bad);
                 r->schema_line = r->lineno;
+            } else if (kl == 7 && strncmp(q, "trailer", 7) == 0) {
+                char *b = yaml_scalar(&v, "", &bad);
+                if (!bad && strcasecmp(b, "true") != 0 && strcasecmp(b, "false") != 0) {
+                    free(b);
+                    free(flow);
+                    err_set(e, "%s:%ld: meta.trailer must be true or false", r->filename,
+                            r->lineno);
+                    return NULL;
+                }
+                r->trailer = strcasecmp(b, "true") == 0;
+                free(b);
             } else if (kl == 7 && strncmp(q, "history", 7) == 0) {
                 v = skip_ws(v);
                 if (*v == '[') { /* flow sequence: [a, 'b', ...] */
@@ -903,6 +967,7 @@ int rec_next(struct rec_reader *r, struct err *e)
     if (r->nfields != r->ncols)
         return err_set(e, "%s:%ld: %d fields, expected %d", r->filename, r->row_line, r->nfields,
                        r->ncols);
+    r->nrows++;
     for (int b = 0; b < r->nbind; b++) {
         struct binding *bd = &r->bind[b];
         const char *s = r->arena + r->off[bd->col];
@@ -1020,6 +1085,8 @@ struct rec_writer {
     char **extra;
     int nextra;
     int begun;
+    int failed;      /* a write failed: the stream is not whole, so it gets no trailer */
+    long long nrows; /* rows written */
     /* current row */
     char *arena;
     size_t len, cap;
@@ -1200,24 +1267,23 @@ int rec_w_begin(struct rec_writer *w, struct err *e)
             }
             fputs("}\n", fp);
         }
-        if (*w->schema_name || w->nhist || w->nextra) {
-            fputs("# meta:\n", fp);
-            if (*w->schema_name) {
-                fputs("#   schema: ", fp);
-                put_yaml(fp, w->schema_name, 0);
+        fputs("# meta:\n", fp);
+        if (*w->schema_name) {
+            fputs("#   schema: ", fp);
+            put_yaml(fp, w->schema_name, 0);
+            fputc('\n', fp);
+        }
+        fputs("#   trailer: true\n", fp);
+        if (w->nhist) {
+            fputs("#   history:\n", fp);
+            for (int i = 0; i < w->nhist; i++) {
+                fputs("#   - ", fp);
+                put_yaml(fp, w->hist[i], 1);
                 fputc('\n', fp);
             }
-            if (w->nhist) {
-                fputs("#   history:\n", fp);
-                for (int i = 0; i < w->nhist; i++) {
-                    fputs("#   - ", fp);
-                    put_yaml(fp, w->hist[i], 1);
-                    fputc('\n', fp);
-                }
-            }
-            for (int i = 0; i < w->nextra; i++)
-                fprintf(fp, "# %s\n", w->extra[i]);
         }
+        for (int i = 0; i < w->nextra; i++)
+            fprintf(fp, "# %s\n", w->extra[i]);
     }
     if (w->mode != REC_HEADER_NONE) {
         for (int i = 0; i < w->ncols; i++) {
@@ -1232,8 +1298,10 @@ int rec_w_begin(struct rec_writer *w, struct err *e)
     w->set = xrealloc(NULL, (size_t)(w->ncols ? w->ncols : 1));
     memset(w->set, 0, (size_t)w->ncols);
     w->begun = 1;
-    if (ferror(fp))
+    if (ferror(fp)) {
+        w->failed = 1;
         return err_set(e, "%s: write error: %s", w->filename, strerror(errno));
+    }
     return 0;
 }
 
@@ -1290,9 +1358,11 @@ int rec_w_row(struct rec_writer *w, struct err *e)
 {
     FILE *fp = w->fp;
     for (int i = 0; i < w->ncols; i++) {
-        if (!w->set[i])
+        if (!w->set[i]) {
+            w->failed = 1;
             return err_set(e, "%s: column '%s' was not set in this row", w->filename,
                            w->cols[i].name);
+        }
         if (i)
             putc_unlocked(',', fp);
         put_csv(fp, w->arena + w->off[i], w->flen[i]);
@@ -1300,14 +1370,21 @@ int rec_w_row(struct rec_writer *w, struct err *e)
     }
     putc_unlocked('\n', fp);
     w->len = 0;
-    if (ferror(fp))
+    w->nrows++;
+    if (ferror(fp)) {
+        w->failed = 1;
         return err_set(e, "%s: write error: %s", w->filename, strerror(errno));
+    }
     return 0;
 }
 
 int rec_w_end(struct rec_writer *w, struct err *e)
 {
     int st = 0;
+    /* The trailer says the stream is whole: only a full header declares it,
+     * and a writer whose header or a row failed leaves it out. */
+    if (w->begun && !w->failed && w->mode == REC_HEADER_FULL)
+        fprintf(w->fp, "# end: %lld rows\n", w->nrows);
     if (fflush(w->fp) != 0 || ferror(w->fp))
         st = err_set(e, "%s: write error: %s", w->filename, strerror(errno));
     for (int i = 0; i < w->ncols; i++) {

@@ -135,9 +135,10 @@ for c in 1 2 3 4; do
     made "$OUT/fig5_case$c.png" "$OUT/fig6_case$c.png"
 done
 # one stream of the four spheres, the case number as the waypoint: the first
-# header, then every file's rows
-awk 'FNR == 1 {names = 0; k++} /^#/ {if (k == 1) print; next}
-     !names++ {if (k == 1) print; next} {sub(/^[^,]*/, k); print}' \
+# header, then every file's rows, and one end line counting them all
+awk 'FNR == 1 {names = 0; k++} /^# end: / {next} /^#/ {if (k == 1) print; next}
+     !names++ {if (k == 1) print; next} {sub(/^[^,]*/, k); print; rows++}
+     END {print "# end: " rows + 0 " rows"}' \
     "$OUT"/sphere_case[1-4].ecsv > "$W/spheres.ecsv"
 run sphere sphere png --grid -o "$OUT/fig5.png" --range "$SR" "$W/spheres.ecsv"
 made "$OUT/fig5.png"

@@ -19,10 +19,12 @@ t_true "every point trimmed: thrust = ct rho pi Omega^2 R^4 within 1e-9; cp = po
 trajopt -q --at 0 "$V" -m "$M" | rec select -w rotor=front_left > "$T/wp1.ecsv"
 rec select -c u_mps,w_mps,ct --header=none "$T/map.ecsv" > "$T/pts.csv"
 awk -F, -v pts="$T/pts.csv" 'BEGIN {OFS = ","; while ((getline l < pts) > 0) p[n++] = l}
+    /^# end: / {next}
     /^#/ {print; next}
     !names {for (i = 1; i <= NF; i++) c[$i] = i; names = 1; print; next}
     {for (k = 0; k < n; k++) {split(p[k], q, ","); $c["wp"] = k; $c["V_mps"] = sqrt(q[1] * q[1] + q[2] * q[2]);
-        $c["alpha_disk_deg"] = ($c["V_mps"] > 0 ? atan2(q[2], q[1]) * 45 / atan2(1, 1) : 0); $c["ct"] = q[3]; print}}' \
+        $c["alpha_disk_deg"] = ($c["V_mps"] > 0 ? atan2(q[2], q[1]) * 45 / atan2(1, 1) : 0); $c["ct"] = q[3]; print; rows++}}
+    END {print "# end: " rows + 0 " rows"}' \
     "$T/wp1.ecsv" > "$T/wpgrid.ecsv"
 bemt -q --polars "$P" --totals "$V" "$T/wpgrid.ecsv" > "$T/direct.ecsv"
 rec select -c power_bemt_W,collective_bemt_deg,torque_Nm --header=none "$T/direct.ecsv" > "$T/direct.csv"

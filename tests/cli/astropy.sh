@@ -29,9 +29,31 @@ for row, trow in zip(rows, t):
 assert 'schema' in t.meta and 'history' in t.meta
 PYEOF
     done
+    # the end of a stream: astropy reads the '# end: N rows' line as a comment
+    # and meta.trailer as a key; what it writes back keeps the key but not the
+    # line, so it is refused until the key is deleted
+    rec cat tests/cli/ground.ecsv > "$T/trailer.ecsv"
+    t_true "the test stream ends with its end line" "tail -1 $T/trailer.ecsv | grep -qx '# end: 3 rows'"
+    t_ok "astropy reads a stream with its end line: 3 rows, meta.trailer True" $PY -c "
+from astropy.table import Table
+t = Table.read('$T/trailer.ecsv', format='ascii.ecsv')
+assert len(t) == 3 and t.meta['trailer'] is True, (len(t), t.meta)
+assert list(t['note']) == ['plain', 'with, comma', 'say \"hi\"'], list(t['note'])
+t.write('$T/astropy_key.ecsv', format='ascii.ecsv', delimiter=',', overwrite=True)"
+    t_fail "astropy's rewrite with trailer: true but no end line is refused" 1 \
+        "astropy_key\\.ecsv:[0-9]+: the stream ends without its '# end: N rows' line" rec check "$T/astropy_key.ecsv"
+    if $PY -c 'import pandas' 2>/dev/null; then
+        t_ok "pandas reads a stream with its end line (comment='#')" $PY -c "
+import pandas
+d = pandas.read_csv('$T/trailer.ecsv', comment='#')
+assert len(d) == 3 and list(d.columns)[:2] == ['wp', 't_s'], d"
+    else
+        echo "# pandas is not installed: its check is not run"
+    fi
     $PY -c "
 from astropy.table import Table
 t = Table.read('tests/cli/ground.ecsv', format='ascii.ecsv')
+del t.meta['trailer']
 t.write('$T/astropy.ecsv', format='ascii.ecsv', delimiter=',', overwrite=True)" 2>"$T/py.err"
     t_ok "rec checks what astropy writes" rec check "$T/astropy.ecsv"
     rec cat --header=none tests/cli/ground.ecsv > "$T/a.csv"

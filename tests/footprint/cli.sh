@@ -142,7 +142,8 @@ footprint --wp 3 -H 1 "$T/gauss.ecsv" > "$T/b.fp"
 footprint diff "$T/a.fp" "$T/b.fp" -m spl --summary --region X:0:60:-20:20 > "$T/ab.sum"
 t_near "diff of two tables: the mean change in a region against awk's" "$(stat "$T/ab.sum" X mean)" \
     "$(paste -d, "$T/a.fp" "$T/b.fp" | awk -F, '/^[-0-9]/ && $1 >= 0 && $1 <= 60 && $2 >= -20 && $2 <= 20 {s += $11 - $5; n++} END {printf "%.15g", s / n}')" 1e-9
-grep -v '^-100,' "$T/b.fp" > "$T/b_cut.fp"
+# (a hand-cut stream: rows removed, so its end line and trailer key go too)
+grep -v -e '^-100,' -e '^# end:' -e '^#   trailer: true' "$T/b.fp" > "$T/b_cut.fp"
 footprint diff "$T/a.fp" "$T/b_cut.fp" > "$T/cut.fp" 2> "$T/cut.err"
 t_true "receivers only in A are left out, with a warning" \
     "grep -q '11 receivers of .* are not in' $T/cut.err && test \$(rec select -c rx_m --header=none $T/cut.fp | wc -l) = 220"

@@ -29,7 +29,9 @@ static ssize_t read_text(void *ctx, char *buf, size_t n)
     return (ssize_t)k;
 }
 
-/* The ground/1 header as lib/rec writes it, from the schema. */
+/* The ground/1 header as lib/rec writes it, from the schema, but for its
+ * meta.trailer and "# end" lines: the rows are added by hand, as another tool
+ * would write them. */
 static char *header(void)
 {
     static const char *cols[] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface",
@@ -44,6 +46,11 @@ static char *header(void)
     rec_w_begin(w, &e);
     rec_w_end(w, &e);
     fclose(fp);
+    char *declared = strstr(buf, "#   trailer: true\n"), *end = strstr(buf, "# end: 0 rows\n");
+    if (end)
+        *end = '\0';
+    if (declared)
+        memmove(declared, declared + 18, strlen(declared + 18) + 1);
     return buf;
 }
 

@@ -299,12 +299,176 @@ static void test_memory(void)
     CHECK(large <= small + 4096, what);
 }
 
+/* Reads every row of s, `chunk` bytes at a time: the number of rows, or -1
+ * with e set. */
+static long read_rows(const char *s, size_t chunk, struct err *e)
+{
+    struct src src;
+    struct rec_reader *r = open_str(&src, s, chunk, NULL, e);
+    if (!r)
+        return -1;
+    long rows = 0;
+    int st;
+    while ((st = rec_next(r, e)) > 0)
+        rows++;
+    rec_close(r);
+    return st < 0 ? -1 : rows;
+}
+
+/* s read whole and 1 byte at a time fails with a message holding want. */
+static void check_refused(const char *s, const char *want, const char *what)
+{
+    struct err e1, e2;
+    long n1 = read_rows(s, 100000, &e1), n2 = read_rows(s, 1, &e2);
+    CHECK(n1 < 0 && n2 < 0 && strstr(e1.msg, want) && strcmp(e1.msg, e2.msg) == 0, what);
+    if (n1 >= 0 || !strstr(e1.msg, want))
+        printf("#   got: %s\n", n1 < 0 ? e1.msg : "(read)");
+}
+
+static void check_read(const char *s, long rows, const char *what)
+{
+    struct err e1, e2;
+    long n1 = read_rows(s, 100000, &e1), n2 = read_rows(s, 1, &e2);
+    CHECK(n1 == rows && n2 == rows, what);
+    if (n1 < 0)
+        printf("#   got: %s\n", e1.msg);
+}
+
+/* The writer's "# end: N rows" line, and the reader's check of it
+ * (vtolnoise-records(5), "The end of a stream"). */
+static void test_trailer(void)
+{
+    struct err e;
+    char *out = NULL;
+    size_t outlen = 0;
+    FILE *fp = open_memstream(&out, &outlen);
+    struct rec_writer *w = rec_writer_new(fp, "mem", NULL, REC_HEADER_FULL);
+    int cx = rec_w_col(w, "x_m", "m", "float64", NULL);
+    int cn = rec_w_col(w, "name", NULL, "string", NULL);
+    rec_w_history(w, NULL, "test: trailer");
+    int ok = rec_w_begin(w, &e) == 0;
+    for (int i = 0; i < 3 && ok; i++) {
+        rec_w_num(w, cx, i + 0.5);
+        rec_w_str(w, cn, i == 1 ? "# end: 3 rows" : "p");
+        ok = rec_w_row(w, &e) == 0;
+    }
+    CHECK(ok && rec_w_end(w, &e) == 0, "three rows written");
+    fclose(fp);
+    CHECK(strstr(out, "# meta:\n#   trailer: true\n#   history:\n") != NULL,
+          "the header says meta.trailer: true");
+    CHECK(outlen > 14 && strcmp(out + outlen - 14, "# end: 3 rows\n") == 0,
+          "the stream ends with '# end: 3 rows'");
+    check_read(out, 3, "the whole stream reads, whole and 1 byte at a time");
+
+    /* cut anywhere before its end line, the stream is refused */
+    char *cut = malloc(outlen + 1);
+    const char *names = strstr(out, "x_m,name\n");
+    size_t from = (size_t)(names - out) + 9, refused = 0, tried = 0;
+    for (size_t n = from; n < outlen - 1; n++, tried++) {
+        memcpy(cut, out, n);
+        cut[n] = '\0';
+        refused += read_rows(cut, 7, &e) < 0;
+    }
+    CHECK(tried > 0 && refused == tried, "the stream cut at any byte after its names row is refused");
+    memcpy(cut, out, outlen - 14);
+    cut[outlen - 14] = '\0';
+    check_refused(cut, "test:14: the stream ends without its '# end: N rows' line: the stage that "
+                       "wrote it did not finish",
+                  "no end line: refused with the file and line");
+    free(cut);
+
+    /* names-only and header-free output carry no trailer (plain CSV for awk) */
+    for (int mode = REC_HEADER_NAMES; mode <= REC_HEADER_NONE; mode++) {
+        char *plain = NULL;
+        size_t plainlen = 0;
+        fp = open_memstream(&plain, &plainlen);
+        w = rec_writer_new(fp, "mem", NULL, (enum rec_header)mode);
+        cx = rec_w_col(w, "x_m", "m", "float64", NULL);
+        rec_w_begin(w, &e);
+        rec_w_num(w, cx, 1);
+        rec_w_row(w, &e);
+        rec_w_end(w, &e);
+        fclose(fp);
+        CHECK(strcmp(plain, mode == REC_HEADER_NAMES ? "x_m\n1\n" : "1\n") == 0,
+              mode == REC_HEADER_NAMES ? "--header=names: no trailer" : "--header=none: no trailer");
+        free(plain);
+    }
+
+    /* a writer whose row failed writes no trailer: its stream is not whole */
+    char *part = NULL;
+    size_t partlen = 0;
+    fp = open_memstream(&part, &partlen);
+    w = rec_writer_new(fp, "mem", NULL, REC_HEADER_FULL);
+    cx = rec_w_col(w, "x_m", "m", "float64", NULL);
+    cn = rec_w_col(w, "name", NULL, "string", NULL);
+    rec_w_begin(w, &e);
+    rec_w_num(w, cx, 1);
+    rec_w_str(w, cn, "p");
+    rec_w_row(w, &e);
+    rec_w_num(w, cx, 2);
+    CHECK(rec_w_row(w, &e) < 0, "a row with a column not set fails");
+    rec_w_end(w, &e);
+    fclose(fp);
+    CHECK(!strstr(part, "# end:"), "after a failed row, no trailer");
+    check_refused(part, "test:11: ", "... and a reader refuses it");
+    free(part);
+    free(out);
+
+    const char *head = "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+                       "# - {name: x_m, unit: m, datatype: float64}\n"
+                       "# meta:\n#   trailer: true\nx_m\n1\n2\n";
+    char s[512];
+    snprintf(s, sizeof s, "%s# end: 3 rows\n", head);
+    check_refused(s, "test:11: the stream's end line says 3 rows but has 2", "too many rows said");
+    snprintf(s, sizeof s, "%s# end: 1 rows\n", head);
+    check_refused(s, "test:11: the stream's end line says 1 rows but has 2", "too few rows said");
+    const char *garbled[] = {"# end: two rows\n", "# end: 2 row\n", "# end: 2 rows x\n",
+                             "# end: -2 rows\n", "# end:\n", "# end: 99999999999999999999 rows\n"};
+    for (size_t i = 0; i < sizeof garbled / sizeof *garbled; i++) {
+        snprintf(s, sizeof s, "%s%s", head, garbled[i]);
+        char what[80];
+        snprintf(what, sizeof what, "a garbled end line is refused: %.*s", (int)strlen(garbled[i]) - 1,
+                 garbled[i]);
+        check_refused(s, "test:11: garbled end line", what);
+    }
+    snprintf(s, sizeof s, "%s# end: 2 rows\n3\n", head);
+    check_refused(s, "test:12: a row after the stream's '# end: N rows' line",
+                  "a row after the end line is refused");
+    snprintf(s, sizeof s, "%s# end: 2 rows\n# end: 2 rows\n", head);
+    check_refused(s, "test:12: a second '# end: N rows' line", "a second end line is refused");
+    snprintf(s, sizeof s, "%s3", head);
+    check_refused(s, "ends without its '# end: N rows' line", "a last row cut short is refused");
+    snprintf(s, sizeof s, "%s# a comment\n\n# end: 2 rows\r\n\n# after\n", head);
+    check_read(s, 2, "comments and blank lines around the end line, CRLF");
+    snprintf(s, sizeof s, "%s# end: 2 rows", head);
+    check_read(s, 2, "an end line without its newline");
+
+    /* streams without the key (other tools) read as they are */
+    const char *other = "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+                        "# - {name: x_m, unit: m, datatype: float64}\nx_m\n1\n2\n# end: 9 rows\n";
+    check_read(other, 2, "without meta.trailer, an end line is a comment");
+    check_read("x_m\n1\n2\n", 2, "plain CSV needs no end line");
+    snprintf(s, sizeof s, "%s", head);
+    char *t = strstr(s, "trailer: true");
+    memcpy(t, "trailer: no  ", 13);
+    check_refused(s, "test:7: meta.trailer must be true or false", "meta.trailer: no is refused");
+    memcpy(t, "trailer: false", 14);
+    strcpy(t + 14, "\nx_m\n1\n");
+    check_read(s, 1, "meta.trailer: false needs no end line");
+    /* astropy's !!omap form, as it writes back a stream of ours */
+    const char *omap = "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+                       "# - {name: x_m, unit: m, datatype: float64}\n"
+                       "# meta: !!omap\n# - {schema: none/1}\n# - {trailer: true}\nx_m\n1\n";
+    check_refused(omap, "ends without its '# end: N rows'", "the !!omap form of meta.trailer");
+}
+
 int main(void)
 {
     test_chunks();
     test_forms();
     test_reorder();
     test_writer();
+    test_trailer();
     test_memory();
     return check_done();
 }

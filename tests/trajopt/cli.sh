@@ -103,7 +103,7 @@ t_sh "a solution beyond the map's grid is named on stderr (w up to 8.4 m/s, the 
 t_sh "-q: and silenced" "trajopt -q --at 1 --rotor-map $T/narrow.ecsv $V -m $A 2>&1 >/dev/null | wc -c | grep -qx 0"
 
 # --- bad maps: file and line, exit 1 ---
-H=$(grep -c '^#' "$M")    # header lines; the names row is H + 1, data from H + 2
+H=$(grep -v '^# end: ' "$M" | grep -c '^#')    # header lines (not the end line); the names row is H + 1, data from H + 2
 D=$((H + 2))
 bad() { # name, then an awk program over the map's comma-separated fields
     awk -F, -v OFS=, -v D="$D" "$2" "$M" > "$T/$1.ecsv"
