@@ -433,6 +433,8 @@ int main(int argc, char **argv)
     } else {
         run.rx = scene_receivers(sc, &run.nrx);
     }
+    if (!run.nrx && op.receivers)
+        err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op.receivers);
     if (!run.nrx)
         opt_usage_error(&st, "no receivers: give a scene with receiver grids or --receivers FILE");
     run.rp = malloc((size_t)run.nrx * sizeof *run.rp);

@@ -97,6 +97,17 @@ static ssize_t read_fd(void *ctx, char *buf, size_t n)
     }
 }
 
+/* A UTF-8 byte order mark that spreadsheet programs put before a CSV file's
+ * first line is not part of the first column's name. */
+static char *skip_bom(const struct rec_reader *r, char *line, size_t *len)
+{
+    if (r->lineno == 1 && *len >= 3 && memcmp(line, "\xEF\xBB\xBF", 3) == 0) {
+        *len -= 3;
+        return line + 3;
+    }
+    return line;
+}
+
 /* Returns the next line (its newline replaced by a NUL; the buffer keeps room
  * for one more byte) or NULL at the end of input, or on a read error with e set
  * and r->eof < 0. */
@@ -111,7 +122,7 @@ static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
             *nl = '\0';
             r->beg += *len + 1;
             r->lineno++;
-            return line;
+            return skip_bom(r, line, len);
         }
         if (r->eof) {
             if (r->beg == r->end)
@@ -122,7 +133,7 @@ static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
             line[*len] = '\0';
             r->beg = r->end;
             r->lineno++;
-            return line;
+            return skip_bom(r, line, len);
         }
         /* refill: move the partial line to the front, grow if it fills the buffer */
         scan = r->end;

@@ -50,6 +50,13 @@ static int load_rotors(const struct kv *kv, struct vehicle *v, struct err *e)
         r->hub_x_m = kv_num(kv, "hub_x_m", 0, i);
         r->hub_y_m = kv_num(kv, "hub_y_m", 0, i);
         r->hub_z_m = kv_num(kv, "hub_z_m", 0, i);
+        /* a vehicle's rotors lie within a kilometre of its centre of gravity */
+        const char *hub_keys[3] = {"hub_x_m", "hub_y_m", "hub_z_m"};
+        const double hub[3] = {r->hub_x_m, r->hub_y_m, r->hub_z_m};
+        for (int k = 0; k < 3; k++)
+            if (!(fabs(hub[k]) <= 1e3))
+                return kv_error(kv, hub_keys[k], e, "rotor '%s': %g is not in [-1000, 1000] m",
+                                name, hub[k]);
         long long s = kv_int(kv, "spin", 0, i);
         if (s != 1 && s != -1)
             return kv_error(kv, "spin", e, "rotor '%s': spin %lld is not +1 or -1", name, s);

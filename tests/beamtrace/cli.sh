@@ -54,3 +54,6 @@ t_fail "no receivers at all" 2 "no receivers" beamtrace "$T/s.ecsv"
 t_fail "--dtheta 0" 2 "dtheta" beamtrace --dtheta 0 --receivers "$T/rx.csv" "$T/s.ecsv"
 t_fail "--temperature with -a" 2 "not with -a" beamtrace -a $D/atmosphere.csv --temperature 20 --receivers "$T/rx.csv" "$T/s.ecsv"
 t_fail "a missing scene file" 1 "nosuch.scene" beamtrace -s "$T/nosuch.scene" "$T/s.ecsv"
+printf 'x_m,y_m,z_m\n' > "$T/rx0.csv"
+t_fail "a --receivers file with a header and no rows: a data error naming it, not a usage error" 1 "rx0.csv: no receivers: the file has no rows" \
+    beamtrace --temperature 20 --receivers "$T/rx0.csv" "$T/s.ecsv"

@@ -131,3 +131,12 @@ t_out "golden: rec cols" $G/cols_ground.txt rec cols tests/cli/ground.ecsv
 t_out "golden: rec schema ground/1" $G/schema_ground.txt rec schema ground/1
 rec select -c rx_m,spl_dB,note -w surface=roof tests/cli/ground.ecsv | grep -v "rec select" > "$T/sel.ecsv"
 t_same "golden: rec select" $G/select_ground.ecsv "$T/sel.ecsv"
+# a UTF-8 byte order mark (as spreadsheets write CSV) before the first line is
+# not part of the first column's name, in plain CSV and in ECSV
+printf '\357\273\277x_m,y_m,z_m\n1,2,3\n' > "$T/bom.csv"
+t_ok "a plain CSV file with a UTF-8 byte order mark reads (its first column is x_m)" rec check -s points/1 "$T/bom.csv"
+{ printf '\357\273\277'; cat tests/data/waypoints.ecsv; } > "$T/bom.ecsv"
+t_true "an ECSV stream with a byte order mark reads as without it" \
+    "rec select -c wp,t_s --header=none $T/bom.ecsv | cmp -s - \$(rec select -c wp,t_s --header=none tests/data/waypoints.ecsv > $T/nobom.txt; echo $T/nobom.txt)"
+printf 'x_m,y\357\273\277_m,z_m\n1,2,3\n' > "$T/bommid.csv"
+t_fail "a byte order mark inside a name is not skipped" 1 "bommid.csv" rec check -s points/1 "$T/bommid.csv"
