@@ -358,8 +358,8 @@ struct job {
     long line;
     long long wp;
     const char *rotor; /* the vehicle's name of it */
-    struct disk_flow f;
-    double coll0, T_req, V, rho, omega;
+    struct disk_flow f; /* the row's air, speed, Omega and spin; its collective once solved */
+    double coll0, T_req;
     struct disk_loads L;
     double mismatch; /* thrust against T_req, before any trim */
     int failed;
@@ -374,22 +374,25 @@ static void solve_job(struct job *j, const struct disk *d, const struct options 
                       struct disk_loads *scratch)
 {
     struct err e;
+    /* the trim needs the steady part only (K = 0); where no harmonics are
+     * written, its last solve is the row's */
+    int harmonics = j->f.K > 0;
     if (op->trim) {
-        /* the trim needs the steady part only: K = 0 */
         struct disk_flow f0 = j->f;
         f0.K = 0;
-        if (disk_trim(d, &f0, j->T_req, scratch, &e)) {
+        if (disk_trim(d, &f0, j->T_req, harmonics ? scratch : &j->L, &e)) {
             snprintf(j->why, sizeof j->why,
                      "ct %.6g (%.6g N) cannot be trimmed at V %.4g m/s, alpha_disk %.4g deg: %.150s "
                      "(beyond the rotor's capability, or stalled)",
-                     j->T_req / (j->rho * M_PI * j->omega * j->omega * pow(d->R_m, 4)), j->T_req,
-                     j->V, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
+                     j->T_req / (j->f.rho_kgpm3 * M_PI * j->f.omega_radps * j->f.omega_radps *
+                                 pow(d->R_m, 4)),
+                     j->T_req, j->f.V_mps, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
             j->failed = 1;
             return;
         }
         j->f.collective_rad = f0.collective_rad;
     }
-    if (disk_solve(d, &j->f, &j->L, &e)) {
+    if ((harmonics || !op->trim) && disk_solve(d, &j->f, &j->L, &e)) {
         snprintf(j->why, sizeof j->why, "%.300s", e.msg);
         j->failed = 1;
         return;
@@ -445,8 +448,9 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
 
     static struct rotor_setup rs;
     static struct job jobs[BATCH];
+    int K = op->totals ? 0 : op->K; /* the totals need no harmonics */
     for (int i = 0; i < BATCH; i++)
-        if (disk_loads_alloc(&jobs[i].L, b->n, op->K))
+        if (disk_loads_alloc(&jobs[i].L, b->n, K))
             err_die(EXIT_DATA, "out of memory");
     struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, rs.stations, 1, 1};
     struct report rep = {0};
@@ -513,9 +517,8 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
             j->coll0 = rec_num(r, h[C_COLL]) * M_PI / 180 - b->twist75_rad;
             j->f = (struct disk_flow){omega, rho, mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
                                       (int)rec_int(r, h[C_SPIN]), j->coll0, op->npsi, op->steady,
-                                      op->K};
+                                      K};
             j->T_req = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
-            j->V = V, j->rho = rho, j->omega = omega;
             j->failed = 0;
         }
         if (status < 0)
@@ -542,8 +545,8 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
                 err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
                          j->wp, j->rotor, j->L.thrust_N, j->T_req, 100 * j->mismatch,
                          j->L.power_W / 1e3);
-            write_row(w, j->row, oc, b, &j->L, op, j->f.collective_rad, j->omega, j->rho, v->R_m,
-                      j->V, &e);
+            write_row(w, j->row, oc, b, &j->L, op, j->f.collective_rad, j->f.omega_radps,
+                      j->f.rho_kgpm3, v->R_m, j->f.V_mps, &e);
         }
     }
     if (!have_setup)
