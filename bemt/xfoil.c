@@ -617,23 +617,24 @@ static int job_outcome(const struct settings *st, struct xfoil_job *j, int attem
     return 0;
 }
 
-/* Runs the jobs todo[0..ntodo) with at most st->jobs processes at once,
- * each failed run once more with relaxed settings (queued behind the
- * others); failed[t] and fails[t] get the outcome of todo[t]. */
-static int run_pool(const struct settings *st, struct xfoil_job *jobs, const int *todo, int ntodo,
+/* Runs the jobs pend[0..npend) (those not in the cache) with at most
+ * st->jobs processes at once, each failed run once more with relaxed
+ * settings (queued behind the others); failed[t] and fails[t] get the
+ * outcome of pend[t]. */
+static int run_pool(const struct settings *st, struct xfoil_job *jobs, const int *pend, int npend,
                     int *runs, int *failed, struct err *fails)
 {
     char **env = child_env(st->shim);
     struct proc *pr = err_xrealloc(NULL, (size_t)st->jobs * sizeof *pr);
-    /* the runs to start: (todo index, attempt), first runs then retries */
-    int *queue = err_xrealloc(NULL, (size_t)(2 * ntodo) * sizeof *queue);
-    int nqueue = ntodo, nrun = 0, next = 0, nfail = 0;
-    for (int t = 0; t < ntodo; t++)
+    /* the runs to start: (index in pend, attempt), first runs then retries */
+    int *queue = err_xrealloc(NULL, (size_t)(2 * npend) * sizeof *queue);
+    int nqueue = npend, nrun = 0, next = 0, nfail = 0;
+    for (int t = 0; t < npend; t++)
         queue[t] = t;
     while (next < nqueue || nrun > 0) {
         while (nrun < st->jobs && next < nqueue) {
-            int t = queue[next] % ntodo, attempt = queue[next] < ntodo ? 1 : 2;
-            struct xfoil_job *j = &jobs[todo[t]];
+            int t = queue[next] % npend, attempt = queue[next] < npend ? 1 : 2;
+            struct xfoil_job *j = &jobs[pend[t]];
             struct err e;
             pr[nrun].job = t;
             if (start_job(st, j, attempt, env, &pr[nrun], &e) == 0) {
@@ -650,18 +651,18 @@ static int run_pool(const struct settings *st, struct xfoil_job *jobs, const int
             int status = 0, timed_out = 0;
             if (!reap(st, &pr[k], &status, &timed_out)) continue;
             int t = pr[k].job;
-            struct xfoil_job *j = &jobs[todo[t]];
+            struct xfoil_job *j = &jobs[pend[t]];
             struct err e;
             int rc = finish_job(st, j, &pr[k], status, timed_out, &e);
             if (job_outcome(st, j, pr[k].attempt, rc, e.msg, t, failed, fails))
-                queue[nqueue++] = ntodo + t;
+                queue[nqueue++] = npend + t;
             pr[k--] = pr[--nrun];
             ended = 1;
         }
         if (!ended && nrun > 0)
             nanosleep(&(struct timespec){0, 5000000}, NULL); /* XFOIL takes ~0.5 s a job */
     }
-    for (int t = 0; t < ntodo; t++)
+    for (int t = 0; t < npend; t++)
         nfail += failed[t];
     free(queue);
     free(pr);
@@ -719,31 +720,31 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
         jobs[i].why[0] = jobs[i].first_why[0] = 0;
         if (check_job(&jobs[i], e)) return -1;
     }
-    int *todo = err_xrealloc(NULL, (size_t)(njobs > 0 ? njobs : 1) * sizeof *todo), ntodo = 0;
+    int *pend = err_xrealloc(NULL, (size_t)(njobs > 0 ? njobs : 1) * sizeof *pend), npend = 0;
     for (int i = 0; i < njobs; i++) {
         char path[PATH_MAX + 128];
         cache_path(&st, &jobs[i], path, sizeof path);
         if ((jobs[i].cache_hit = cache_read(path, &jobs[i])))
             jobs[i].failed_points = sweep_points(&st) - jobs[i].polar.n;
         else
-            todo[ntodo++] = i;
+            pend[npend++] = i;
     }
     int rc = 0;
-    if (ntodo > 0 && (rc = prepare_exe(o ? o : &none, &st, e)) == 0) {
-        struct err *fails = err_xrealloc(NULL, (size_t)ntodo * sizeof *fails);
-        int *failed = err_xrealloc(NULL, (size_t)ntodo * sizeof *failed);
-        memset(failed, 0, (size_t)ntodo * sizeof *failed);
-        int nfail = run_pool(&st, jobs, todo, ntodo, xfoil_runs, failed, fails);
+    if (npend > 0 && (rc = prepare_exe(o ? o : &none, &st, e)) == 0) {
+        struct err *fails = err_xrealloc(NULL, (size_t)npend * sizeof *fails);
+        int *failed = err_xrealloc(NULL, (size_t)npend * sizeof *failed);
+        memset(failed, 0, (size_t)npend * sizeof *failed);
+        int nfail = run_pool(&st, jobs, pend, npend, xfoil_runs, failed, fails);
         if (o && o->keep_going) {
-            for (int t = 0; t < ntodo; t++)
+            for (int t = 0; t < npend; t++)
                 if (failed[t]) {
-                    jobs[todo[t]].failed = 1;
-                    snprintf(jobs[todo[t]].why, sizeof jobs[todo[t]].why, "%.511s", fails[t].msg);
-                    polar_free(&jobs[todo[t]].polar);
+                    jobs[pend[t]].failed = 1;
+                    snprintf(jobs[pend[t]].why, sizeof jobs[pend[t]].why, "%.511s", fails[t].msg);
+                    polar_free(&jobs[pend[t]].polar);
                 }
             nfail = 0;
         }
-        for (int t = 0; t < ntodo && nfail > 0; t++) /* the first in the caller's order */
+        for (int t = 0; t < npend && nfail > 0; t++) /* the first in the caller's order */
             if (failed[t]) {
                 rc = nfail > 1 ? err_set(e, "%s (and %d more jobs failed)", fails[t].msg, nfail - 1)
                                : err_set(e, "%s", fails[t].msg);
@@ -752,7 +753,7 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
         free(failed);
         free(fails);
     }
-    free(todo);
+    free(pend);
     if (rc)
         for (int i = 0; i < njobs; i++)
             polar_free(&jobs[i].polar);
