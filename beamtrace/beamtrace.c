@@ -38,7 +38,7 @@ static const struct opt_spec specs[] = {
 static const struct opt_prog prog = {
     "beamtrace", "[options] [SPHERE]",
     "Gaussian beam tracing of noise spheres to receivers; sphere/1 in, ground/1 out.",
-    specs, 1,
+    specs, 1, NULL, 0,
 };
 
 struct options {

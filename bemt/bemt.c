@@ -52,7 +52,7 @@ static const struct opt_spec specs[] = {
 
 static const struct opt_prog prog = {
     "bemt", "[options] VEHICLE [WAYPOINTS]\n       bemt --map [options] VEHICLE MISSION",
-    "Blade loads of every rotor at every waypoint by BEMT; waypoints/1 in, loads/1 out.", specs, 1,
+    "Blade loads of every rotor at every waypoint by BEMT; waypoints/1 in, loads/1 out.", specs, 1, NULL, 0,
 };
 
 struct options {

@@ -57,13 +57,13 @@ static const struct opt_prog prog = {
     "footprint", "[options] [GROUND]",
     "Noise maps and metrics (Lmax, LAmax, SEL, LAeq) of a flight from ground/1 levels;\n"
     "footprint/1 out.  `footprint diff A B` maps B - A.",
-    specs, 1,
+    specs, 1, NULL, 0,
 };
 static const struct opt_prog prog_diff = {
     "footprint", "diff [options] A B",
     "Differences B - A of two runs (ground/1 streams or footprint/1 tables), matched by\n"
     "receiver position; footprint/1 out.",
-    specs, 1,
+    specs, 1, NULL, 0,
 };
 
 #define MAX_REGIONS 64

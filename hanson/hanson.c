@@ -53,7 +53,7 @@ static const struct opt_prog prog = {
     "[options] [LOADS]",
     "Tonal rotor noise on a noise sphere by Hanson's formulation; loads/1 in, sphere/1 out.",
     specs,
-    1,
+    1, NULL, 0,
 };
 
 #define MAX_M 200

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { KEY_HEADER = 1000 };
+enum { KEY_HEADER = 1000, KEY_MAX_WORK };
 
 static const struct opt_spec common_specs[] = {
     {"help", 'h', NULL, "print this help and exit"},
@@ -24,6 +24,8 @@ static const struct opt_spec common_specs[] = {
 
 static const struct opt_spec header_spec = {"header", KEY_HEADER, "full|names|none",
                                             "header of the output stream (default full)"};
+static const struct opt_spec work_spec = {"max-work", KEY_MAX_WORK, "N",
+                                          "refuse a run estimated above N (see the man page)"};
 
 /* A word as the shell would need it: quoted when it holds anything special. */
 static void append_word(char **buf, size_t *len, size_t *cap, const char *w)
@@ -82,6 +84,7 @@ void opt_init(struct opt_state *st, const struct opt_prog *prog, int argc, char 
     st->argc = argc;
     st->argv = argv;
     st->header_mode = REC_HEADER_FULL;
+    st->max_work = prog->work_limit;
     err_init(prog->name);
 
     /* Messages may follow the user's locale, numbers never do. */
@@ -107,6 +110,8 @@ void opt_init(struct opt_state *st, const struct opt_prog *prog, int argc, char 
         add_spec(st, &nl, s);
     if (prog->writes_stream)
         add_spec(st, &nl, &header_spec);
+    if (prog->work_unit)
+        add_spec(st, &nl, &work_spec);
     for (const struct opt_spec *s = prog->specs; s && s->key; s++)
         add_spec(st, &nl, s);
     st->longs[nl] = (struct option){0, 0, 0, 0};
@@ -138,6 +143,8 @@ static _Noreturn void usage(const struct opt_state *st)
         print_spec(s);
     if (p->writes_stream)
         print_spec(&header_spec);
+    if (p->work_unit)
+        print_spec(&work_spec);
     for (const struct opt_spec *s = common_specs; s->key; s++)
         print_spec(s);
     printf("\nSee %s(1).\n", p->name);
@@ -200,6 +207,9 @@ int opt_next(struct opt_state *st, const char **arg)
             else
                 opt_usage_error(st, "--header: expected full, names or none, not '%s'", optarg);
             continue;
+        case KEY_MAX_WORK:
+            st->max_work = opt_double(st, "--max-work", optarg, 1, 1e300);
+            continue;
         case ':':
             opt_usage_error(st, "option %s needs an argument",
                             optopt ? optname(st, optopt, name, sizeof name)
@@ -236,6 +246,14 @@ long long opt_int(const struct opt_state *st, const char *opt, const char *arg, 
     if (v < lo || v > hi)
         opt_usage_error(st, "%s: %s is outside [%lld, %lld]", opt, arg, lo, hi);
     return v;
+}
+
+void opt_check_work(const struct opt_state *st, double est, const char *what)
+{
+    if (est <= st->max_work)
+        return;
+    err_die(EXIT_DATA, "%s: about %.3g %s, above the limit of %.3g; --max-work=N raises it", what,
+            est, st->prog->work_unit, st->max_work);
 }
 
 void opt_finish(void)

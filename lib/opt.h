@@ -5,6 +5,7 @@
  *   -q, --quiet     no warnings
  *   -v, --verbose   progress on stderr
  *   --header=full|names|none   (programs that write a record stream)
+ *   --max-work=N    (programs that bound their work: see opt_check_work)
  *
  * A program lists its own options in a table of struct opt_spec, calls
  * opt_init() and then opt_next() until it returns -1; the common options are
@@ -28,6 +29,11 @@ struct opt_prog {
     const char *summary;          /* one line: what the program does */
     const struct opt_spec *specs; /* terminated by an entry with key 0 */
     int writes_stream;            /* 1: accept --header */
+    /* Bounded work: a program that estimates its work before it starts names
+     * the unit of the estimate ("kernel evaluations") and its default limit;
+     * it then accepts --max-work=N.  NULL: no limit, no option. */
+    const char *work_unit;
+    double work_limit;
 };
 
 #define OPT_MAX 64
@@ -38,6 +44,7 @@ struct opt_state {
     char **argv;
     int header_mode;   /* enum rec_header */
     int verbosity;     /* -1, 0, 1, 2 ... */
+    double max_work;   /* prog->work_limit, or --max-work */
     char *command;     /* "prog VERSION: prog args..." for meta.history */
     char shorts[3 * OPT_MAX + 8];
     struct option longs[OPT_MAX + 8];
@@ -58,6 +65,13 @@ double opt_double(const struct opt_state *st, const char *opt, const char *arg, 
                   double hi);
 long long opt_int(const struct opt_state *st, const char *opt, const char *arg, long long lo,
                   long long hi);
+
+/* Bounded work: est is the work of the run in the program's work_unit,
+ * estimated from its inputs and options before it starts (what says from
+ * what: "--grid 0.1: 6.5e6 directions x 4 harmonics").  Above the limit (or
+ * not finite) it prints "prog: WHAT: about EST UNIT, above the limit of
+ * LIMIT; --max-work=N raises it" and exits 1. */
+void opt_check_work(const struct opt_state *st, double est, const char *what);
 
 /* Flushes and closes stdout; a write error (disk full, closed pipe handled by
  * SIGPIPE) is reported and exits 1. */

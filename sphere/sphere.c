@@ -64,7 +64,7 @@ static const struct opt_prog prog = {
     "sphere", "COMMAND [options] [SPHERE...]",
     "Noise spheres (sphere/1): combine, weight, resample, inspect, draw and export them.\n"
     "Commands: select, sum, diff, weight, oaspl, spectrum, stats, resample, png, export, import.",
-    specs, 1,
+    specs, 1, NULL, 0,
 };
 
 static const char *cmd_names[NCMD] = {"select", "sum", "diff", "weight", "oaspl", "spectrum",

@@ -56,7 +56,7 @@ static const struct opt_spec specs[] = {
 
 static const struct opt_prog prog = {
     "rec", "[options] info|cols|check|cat|select|schema|plot [FILE|NAME]",
-    "Inspect, check and reshape the record streams of the vtolnoise toolchain.", specs, 1,
+    "Inspect, check and reshape the record streams of the vtolnoise toolchain.", specs, 1, NULL, 0,
 };
 
 #define MAX_WHERE 32

@@ -36,7 +36,7 @@ static const struct opt_spec specs[] = {
 
 static const struct opt_prog prog = {
     "trajopt", "[options] VEHICLE -m MISSION",
-    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1,
+    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1, NULL, 0,
 };
 
 #define MAX_AT 10000

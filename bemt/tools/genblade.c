@@ -37,7 +37,7 @@ static const struct opt_prog prog = {
     "[options] TABLE OUT.stl",
     "Generate a blade STL from a blade/1 table of NACA 4-digit sections.",
     specs,
-    0,
+    0, NULL, 0,
 };
 
 /* The rows of the table, each with its section's coordinates. */
