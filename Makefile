@@ -115,7 +115,7 @@ check: all $(TEST_BINS)
 	@BUILD=$(BUILD) sh tests/run
 
 asan:
-	$(MAKE) check BUILD=build-asan OPTFLAGS='-O1 -g -fno-omit-frame-pointer' \
+	T_FAIL_TIMEOUT=60 $(MAKE) check BUILD=build-asan OPTFLAGS='-O1 -g -fno-omit-frame-pointer' \
 	    SANFLAGS='-fsanitize=address,undefined -fno-sanitize-recover=undefined'
 
 bench: all $(BUILD)/bench/gen_loads $(BUILD)/bench/read_bench

@@ -472,33 +472,14 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
                         "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
                         "the vehicle file",
                         rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
-            /* physical ranges: an absurd value is refused here, by column,
-             * before it reaches the solver (a wrap of 1e300 deg, a ct of 1e9) */
-            static const struct {
-                int col;
-                double lo, hi;
-            } range[] = {{C_RHO, 0.01, 10},          {C_C, 100, 1000}, {C_ALPHA, -180, 180},
-                         {C_COLL, -90, 90},          {C_CT, 0, 1}};
-            for (int k = 0; k < (int)(sizeof range / sizeof *range); k++) {
-                double x = rec_num(r, h[range[k].col]);
-                if (!(x >= range[k].lo && x <= range[k].hi))
-                    err_die(EXIT_DATA, "%s:%ld: rotor '%s': column %s = %g %s: outside [%g, %g]",
-                            rec_filename(r), line, name, incols[range[k].col].name, x,
-                            incols[range[k].col].unit, range[k].lo, range[k].hi);
-            }
-            if (!(fabs(V) < cs))
+            /* every column in the schema's range (lib/rec checks them as it
+             * reads: V in [0, c), a collective of 1e300 deg refused), the tip
+             * subsonic here */
+            if (!(omega * v->R_m < cs))
                 err_die(EXIT_DATA,
-                        "%s:%ld: rotor '%s': column V_mps = %g m/s: |V| must be below the "
-                        "speed of sound, c_mps = %g m/s",
-                        rec_filename(r), line, name, V, cs);
-            if (!(omega > 0) || !(omega * v->R_m < cs))
-                err_die(EXIT_DATA,
-                        "%s:%ld: rotor '%s': column omega_radps = %g rad/s: omega must be "
-                        "positive, with a tip speed omega R below c_mps = %g m/s",
+                        "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
+                        "omega R must be below c_mps = %g m/s",
                         rec_filename(r), line, name, omega, cs);
-            if (rec_int(r, h[C_SPIN]) != 1 && rec_int(r, h[C_SPIN]) != -1)
-                err_die(EXIT_DATA, "%s:%ld: rotor '%s': column spin = %lld: must be -1 or +1",
-                        rec_filename(r), line, name, rec_int(r, h[C_SPIN]));
             double mu = viscosity_at(cs);
             if (!have_setup) {
                 /* the polars, once: the Reynolds numbers from the first waypoint's air and
@@ -598,10 +579,8 @@ static void mission_air(const char *path, const struct vehicle *v, struct option
     double dT = kv_lines(kv, "temperature_offset_K") ? kv_num(kv, "temperature_offset_K", 0, 0) : 0;
     double umax = kv_lines(kv, "u_max_mps") ? kv_num(kv, "u_max_mps", 0, 0) : 40;
     double pmax = kv_lines(kv, "pitch_max_deg") ? kv_num(kv, "pitch_max_deg", 0, 0) : 15;
-    if (atmos_isa(h, dT, air, &e)) {
-        kv_error(kv, "altitude_m", &e, "%s", e.msg);
-        err_die(EXIT_DATA, "%s", e.msg);
-    }
+    if (atmos_isa(h, dT, air, &e))
+        err_die(EXIT_DATA, "%s:%ld: altitude_m: %s", path, kv_line(kv, "altitude_m", 0), e.msg);
     if (!(umax > 0) || !(pmax > 0) || !(pmax < 90))
         err_die(EXIT_DATA, "%s: u_max_mps and pitch_max_deg must be positive (and the pitch "
                            "below 90 deg) for the map's default grid",

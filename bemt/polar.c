@@ -2,14 +2,13 @@
  * their interpolation in (log Re, alpha) (PHYSICS.md §3.4-3.5). */
 #include "polar.h"
 
+#include "afile.h"
 #include "rec.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #define DEG (M_PI / 180)
 #define POLAR_MIN_POINTS 5
@@ -60,21 +59,9 @@ static int cmp_row(const void *a, const void *b)
     return x->line < y->line ? -1 : x->line > y->line;
 }
 
-static int check_row(const char *path, const struct row *w, struct err *e)
-{
-    if (!(w->re > 0) || !isfinite(w->re))
-        return err_set(e, "%s:%ld: re %g: must be positive", path, w->line, w->re);
-    if (!(fabs(w->alpha_deg) <= 180))
-        return err_set(e, "%s:%ld: alpha_deg %g: outside [-180, 180]", path, w->line, w->alpha_deg);
-    if (!isfinite(w->cl) || !(w->cd >= 0) || !isfinite(w->cd))
-        return err_set(e, "%s:%ld: cl %g, cd %g: cd must be finite and >= 0", path, w->line, w->cl,
-                       w->cd);
-    if (!(w->mach >= 0 && w->mach < 1))
-        return err_set(e, "%s:%ld: mach %g: outside [0, 1)", path, w->line, w->mach);
-    return 0;
-}
-
-/* Reads every row; the file is small (a few Re x a few dozen alphas). */
+/* Reads every row; the file is small (a few Re x a few dozen alphas).  The
+ * values are in the schema's ranges (lib/rec checks them: re > 0, |alpha|
+ * <= 180, cd >= 0, mach in [0, 1)). */
 static int read_rows(const char *path, struct row **rows, int *nrows, struct err *e)
 {
     struct rec_reader *r = rec_open_path(path, "polar/1", 0, e);
@@ -97,7 +84,6 @@ static int read_rows(const char *path, struct row **rows, int *nrows, struct err
                             rec_num(r, h[3]),
                             h[4] >= 0 ? rec_num(r, h[4]) : 0,
                             rec_line(r)};
-        if ((st = check_row(path, &w[n], e)) < 0) break;
         n++;
     }
     rec_close(r);
@@ -207,29 +193,18 @@ static int write_table(FILE *fp, const char *path, const struct polar_set *s, st
     return rc;
 }
 
-/* Written to a temporary file beside path, then renamed: a reader (another
- * bemt sharing the cache) never sees half a table, and a failure leaves none. */
+/* Written to a temporary file beside path, then renamed (lib/afile): a
+ * reader (another bemt sharing the cache) never sees half a table, and a
+ * failure leaves none. */
 int polar_write(const char *path, const struct polar_set *s, struct err *e)
 {
-    size_t len = strlen(path);
-    char *tmp = err_xrealloc(NULL, len + 8);
-    memcpy(tmp, path, len);
-    memcpy(tmp + len, ".XXXXXX", 8);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        err_set(e, "%s: cannot create a temporary file: %s", path, strerror(errno));
-        free(tmp);
+    struct afile out;
+    if (afile_open(&out, path, e)) return -1;
+    if (write_table(out.fp, path, s, e)) {
+        afile_discard(&out);
         return -1;
     }
-    FILE *fp = fdopen(fd, "w");
-    int rc = fp ? write_table(fp, path, s, e) : err_set(e, "%s: %s", path, strerror(errno));
-    if (fp && fclose(fp) != 0 && rc == 0) rc = err_set(e, "%s: %s", path, strerror(errno));
-    if (!fp) close(fd);
-    if (rc == 0 && rename(tmp, path) != 0)
-        rc = err_set(e, "%s: cannot rename %s: %s", path, tmp, strerror(errno));
-    if (rc) unlink(tmp);
-    free(tmp);
-    return rc;
+    return afile_close(&out, e);
 }
 
 /* ---- Viterna-Corrigan extension (PHYSICS.md 3.5) ---- */

@@ -8,10 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Levels above this are no sound pressure levels (1 atm rms is 194 dB); a
- * bound keeps the energies 10^(L/10) finite. */
-static const double MAX_LEVEL_DB = 1000;
-
 enum { C_WP, C_T, C_M, C_F, C_X, C_Y, C_Z, C_SURF, C_SPL, C_FRX, NCOL };
 static const struct {
     const char *name, *unit;
@@ -219,11 +215,7 @@ int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground
                                g->rx.z[i], id, m);
             if (!g->nan_rows++)
                 g->nan_line = line;
-        } else if (!(L < MAX_LEVEL_DB)) {
-            return err_set(e, "%s:%ld: column %d 'spl_dB': %g dB is no sound pressure level "
-                              "(at most %g)",
-                           rd.file, line, rd.colno[C_SPL], L, MAX_LEVEL_DB);
-        }
+        } /* above 300 dB (the schema's range) lib/rec refuses: 10^(L/10) stays finite */
         if (row_weight(&rd, w, h, &a, e))
             return -1;
         uint64_t bit = (uint64_t)1 << h;

@@ -43,50 +43,11 @@ static const struct {
     {"fphi_im_Npm", "N/m", REC_FLOAT64},
 };
 
-/* The physical ranges, closed, of the float columns; 0 < V < c, the tip
- * Mach number below 1 and r inside (0, R), increasing, are checked beside
- * them.  Wide enough for any rotorcraft, narrow enough that no product in
- * the kernel overflows. */
-struct range {
-    int col;
-    double lo, hi;
-};
-static const struct range waypoint_range[] = {
-    {C_T, -1e9, 1e9},    {C_X, -1e6, 1e6},     {C_Y, -1e6, 1e6},   {C_Z, -1e6, 1e6},
-    {C_HEAD, -360, 360}, {C_PITCH, -180, 180}, {C_GAMMA, -90, 90}, {C_V, 0, 1000},
-    {C_RHO, 0.01, 10},   {C_C, 100, 1000},
-};
-#define NWAYPOINT (int)(sizeof waypoint_range / sizeof *waypoint_range)
-static const struct range rotor_range[] = {
-    {C_R, 1e-3, 100}, {C_HX, -1e3, 1e3}, {C_HY, -1e3, 1e3}, {C_HZ, -1e3, 1e3}, {C_OMEGA, 0, 1e5},
-};
-static const struct range load_range[] = {
-    {C_TC, 0, 1}, {C_FXR, -1e8, 1e8}, {C_FXI, -1e8, 1e8}, {C_FPR, -1e8, 1e8}, {C_FPI, -1e8, 1e8},
-};
-
 int loads_bind(struct rec_reader *r, int *h, struct err *e)
 {
     for (int k = 0; k < NCOL; k++)
         if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type, REC_REQUIRED, &h[k], e))
             return -1;
-    return 0;
-}
-
-/* "who: column name = value unit: outside [lo, hi]" for the first value of
- * rg[0..n) out of its range; 0 if none is. */
-static int check_ranges(const struct rec_reader *r, const int *h, const struct range *rg, int n,
-                        const char *who, struct err *e)
-{
-    for (int i = 0; i < n; i++) {
-        double x = rec_num(r, h[rg[i].col]);
-        if (x >= rg[i].lo && x <= rg[i].hi) continue;
-        char v[NUM_BUFSIZE];
-        num_format_double(x, v);
-        return err_set(e, "%s:%ld: %s: column %s = %s%s%s: outside [%g, %g]", rec_filename(r),
-                       rec_line(r), who, incols[rg[i].col].name, v,
-                       *incols[rg[i].col].unit ? " " : "", incols[rg[i].col].unit, rg[i].lo,
-                       rg[i].hi);
-    }
     return 0;
 }
 
@@ -103,22 +64,17 @@ static int disagree(const struct rec_reader *r, const char *who, int col, double
                    rec_filename(r), rec_line(r), who, incols[col].name, a, b, what, at);
 }
 
-/* A new waypoint from its first row: its columns, in range. */
+/* A new waypoint from its first row.  Its columns are in their ranges, the
+ * schema's (lib/rec checks them as it reads: V_mps in [0, c_mps)). */
 static int begin_waypoint(struct waypoint *w, const struct rec_reader *r, const int *h,
                           struct err *e)
 {
     w->wp = rec_int(r, h[C_WP]);
     w->line = rec_line(r);
-    char who[64];
-    snprintf(who, sizeof who, "waypoint %lld", w->wp);
-    if (check_ranges(r, h, waypoint_range, NWAYPOINT, who, e)) return -1;
     w->t = rec_num(r, h[C_T]), w->x = rec_num(r, h[C_X]), w->y = rec_num(r, h[C_Y]);
     w->z = rec_num(r, h[C_Z]), w->heading = rec_num(r, h[C_HEAD]);
     w->pitch = rec_num(r, h[C_PITCH]), w->gamma = rec_num(r, h[C_GAMMA]);
     w->V = rec_num(r, h[C_V]), w->rho = rec_num(r, h[C_RHO]), w->c = rec_num(r, h[C_C]);
-    if (!(w->V < w->c))
-        return err_set(e, "%s:%ld: %s: column V_mps = %g m/s: must be below c_mps = %g m/s",
-                       rec_filename(r), w->line, who, w->V, w->c);
     return 0;
 }
 
@@ -151,20 +107,11 @@ static int begin_rotor(struct rotor_block *b, const struct waypoint *w, const st
     b->K = 0;
     char who[96];
     snprintf(who, sizeof who, "rotor '%s'", name);
-    long long B = rec_int(r, h[C_BLADES]), spin = rec_int(r, h[C_SPIN]);
-    if (B < 1 || B > 100)
-        return err_set(e, "%s:%ld: %s: column blades = %lld: outside [1, 100]", f, line, who, B);
-    if (spin != 1 && spin != -1)
-        return err_set(e, "%s:%ld: %s: column spin = %lld: must be -1 or +1", f, line, who, spin);
-    if (check_ranges(r, h, rotor_range, (int)(sizeof rotor_range / sizeof *rotor_range), who, e))
-        return -1;
-    b->B = (int)B, b->spin = (int)spin;
+    /* blades, spin, R, Omega and the hub in the schema's ranges */
+    b->B = (int)rec_int(r, h[C_BLADES]), b->spin = (int)rec_int(r, h[C_SPIN]);
     b->R = rec_num(r, h[C_R]);
     b->omega = rec_num(r, h[C_OMEGA]);
     b->hx = rec_num(r, h[C_HX]), b->hy = rec_num(r, h[C_HY]), b->hz = rec_num(r, h[C_HZ]);
-    if (!(b->omega > 0))
-        return err_set(e, "%s:%ld: %s: column omega_radps = %g rad/s: must be positive", f, line,
-                       who, b->omega);
     if (!(b->omega * b->R / w->c < 1))
         return err_set(e,
                        "%s:%ld: %s: tip Mach number %.3g >= 1: the formulation is "
@@ -190,8 +137,8 @@ static int same_rotor(const struct rotor_block *b, const struct rec_reader *r, c
     return 0;
 }
 
-/* The k = 0 row of station s: its strip, r increasing inside (0, R), chord
- * and dr in (0, R]. */
+/* The k = 0 row of station s: its strip, r increasing (r inside (0, R),
+ * chord and dr in (0, R] by the schema). */
 static int add_station(struct rotor_block *b, const struct rec_reader *r, const int *h, long long s,
                        const char *who, struct err *e)
 {
@@ -203,15 +150,6 @@ static int add_station(struct rotor_block *b, const struct rec_reader *r, const 
                        "from 0)",
                        f, line, who, s, b->n);
     double rr = rec_num(r, h[C_RS]), dr = rec_num(r, h[C_DR]), ch = rec_num(r, h[C_CHORD]);
-    const int col[] = {C_DR, C_CHORD};
-    const double val[] = {dr, ch};
-    for (int i = 0; i < 2; i++)
-        if (!(val[i] > 0 && val[i] <= b->R))
-            return err_set(e, "%s:%ld: %s: column %s = %g m: outside (0, R = %g m]", f, line, who,
-                           incols[col[i]].name, val[i], b->R);
-    if (!(rr > 0) || !(rr < b->R))
-        return err_set(e, "%s:%ld: %s: column r_m = %g m: r must be inside (0, R = %g m)", f, line,
-                       who, rr, b->R);
     if (b->n && !(rr > b->r[b->n - 1]))
         return err_set(e, "%s:%ld: %s: column r_m = %g m: r must increase (%g m at station %d)", f,
                        line, who, rr, b->r[b->n - 1], b->n - 1);
@@ -245,8 +183,6 @@ int loads_add_row(struct waypoint *w, const struct rec_reader *r, const int *h, 
                        line, s, k, MAX_STATIONS - 1, MAX_K);
     char who[128];
     snprintf(who, sizeof who, "rotor '%s', station %lld", b->name, s);
-    if (check_ranges(r, h, load_range, (int)(sizeof load_range / sizeof *load_range), who, e))
-        return -1;
     if (k == 0) {
         if (add_station(b, r, h, s, who, e)) return -1;
     } else if (s >= b->n) {

@@ -173,6 +173,38 @@ static int check_entry(const struct kv *kv, struct entry *en, struct err *e)
     return 0;
 }
 
+/* The value of a range's other key (its first value), nan when absent. */
+static double ref_value(const struct kv *kv, const char *ref)
+{
+    const struct entry *en = ref ? find(kv, ref, 0) : NULL;
+    return en && en->nvals > 0 ? en->nums[0] : NAN;
+}
+
+/* Every number against its key's range (or finite), once the whole file is
+ * read, since a range may refer to a key set further down. */
+static int check_ranges(const struct kv *kv, struct err *e)
+{
+    for (int i = 0; i < kv->nent; i++) {
+        const struct entry *en = &kv->ent[i];
+        const struct schema_field *f = schema_field_find(kv->schema, en->key);
+        if (strcmp(f->datatype, "string") == 0)
+            continue;
+        double lo = ref_value(kv, f->range ? f->range->lo.ref : NULL);
+        double hi = ref_value(kv, f->range ? f->range->hi.ref : NULL);
+        for (int k = 0; k < en->nvals; k++)
+            if (!schema_value_ok(f, en->nums[k], lo, hi)) {
+                char why[256];
+                schema_value_why(f, lo, hi, why, sizeof why);
+                if (en->nvals == 1)
+                    return err_set(e, "%s:%ld: key '%s': %s is %s", kv->file, en->line, en->key,
+                                   en->vals[k], why);
+                return err_set(e, "%s:%ld: key '%s': value %d, %s, is %s", kv->file, en->line,
+                               en->key, k + 1, en->vals[k], why);
+            }
+    }
+    return 0;
+}
+
 static int parse_line(struct kv *kv, char *line, long lineno, struct err *e)
 {
     char *p = line;
@@ -244,11 +276,14 @@ struct kv *kv_load(const char *path, const char *schema, struct err *e)
         if (s->fields[i].required && !find(kv, s->fields[i].name, 0))
             bad = err_set(e, "%s: missing required key '%s' (%s: %s)", path, s->fields[i].name,
                           s->name, s->fields[i].description);
+    if (!bad) {
+        build_index(kv);
+        bad = check_ranges(kv, e) < 0;
+    }
     if (bad) {
         kv_free(kv);
         return NULL;
     }
-    build_index(kv);
     return kv;
 }
 

@@ -6,6 +6,7 @@
 #include <csv.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +19,12 @@ struct binding {
     int nan_ok;
     double d;
     long long i;
+    /* the schema's check of the value: none (strings, no schema), finite
+     * (a float64 without a range) or its range, whose ends may refer to the
+     * values of other bindings (-1: none, or the column is absent) */
+    enum { CHECK_NONE, CHECK_FINITE, CHECK_RANGE } check;
+    const struct schema_field *field;
+    int lo_ref, hi_ref;
 };
 
 struct rec_reader {
@@ -111,7 +118,7 @@ static char *skip_bom(const struct rec_reader *r, char *line, size_t *len)
 /* Returns the next line (its newline replaced by a NUL; the buffer keeps room
  * for one more byte) or NULL at the end of input, or on a read error with e set
  * and r->eof < 0. */
-static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
+static char *next_raw_line(struct rec_reader *r, size_t *len, struct err *e)
 {
     size_t scan = r->beg;
     for (;;) {
@@ -157,6 +164,21 @@ static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
             r->eof = 1;
         r->end += (size_t)k;
     }
+}
+
+/* next_raw_line, refusing a NUL byte (as a read error: r->eof < 0), which
+ * would cut a field or a name short where it is read as a C string. */
+static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
+{
+    char *line = next_raw_line(r, len, e);
+    const char *nul = line ? memchr(line, '\0', *len) : NULL;
+    if (nul) {
+        err_set(e, "%s:%ld: character %ld is a NUL byte (a stream is text)", r->filename,
+                r->lineno, (long)(nul - line) + 1);
+        r->eof = -1;
+        return NULL;
+    }
+    return line;
 }
 
 /* Puts the newline back at the end of a line (a last line without one gets
@@ -951,14 +973,28 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
             return 0;
         }
     int nan_ok = (flags & REC_NAN_OK) != 0;
-    if (r->expect) {
-        const struct schema_field *f = schema_field_find(r->expect, name);
-        if (f)
-            nan_ok = f->nan_ok;
-    }
+    const struct schema_field *f = r->expect ? schema_field_find(r->expect, name) : NULL;
+    if (f)
+        nan_ok = f->nan_ok;
     r->bind = xrealloc(r->bind, (size_t)(r->nbind + 1) * sizeof *r->bind);
-    r->bind[r->nbind] = (struct binding){c, type, nan_ok, 0, 0};
-    *handle = r->nbind++;
+    int b = r->nbind++;
+    r->bind[b] = (struct binding){c, type, nan_ok, 0, 0, CHECK_NONE, f, -1, -1};
+    *handle = b;
+    if (!f || type == REC_STRING)
+        return 0;
+    r->bind[b].check = f->range ? CHECK_RANGE : type == REC_FLOAT64 ? CHECK_FINITE : CHECK_NONE;
+    /* The fields a range refers to are read too (their own checks with them). */
+    const char *refs[2] = {f->range ? f->range->lo.ref : NULL, f->range ? f->range->hi.ref : NULL};
+    for (int k = 0; k < 2; k++) {
+        int h = -1;
+        const struct schema_field *rf = refs[k] ? schema_field_find(r->expect, refs[k]) : NULL;
+        if (rf && rec_bind(r, rf->name, rf->unit, REC_FLOAT64, 0, &h, e) < 0)
+            return -1;
+        if (k == 0)
+            r->bind[b].lo_ref = h;
+        else
+            r->bind[b].hi_ref = h;
+    }
     return 0;
 }
 
@@ -993,6 +1029,22 @@ int rec_next(struct rec_reader *r, struct err *e)
             if ((ns = num_parse_int(s, len, &bd->i)) != NUM_OK)
                 return bad_field(r, bd->col,
                                  ns == NUM_SYNTAX ? "not an integer" : num_status_str(ns), e);
+            bd->d = (double)bd->i;
+        }
+    }
+    /* The schema's ranges, once every bound field of the row is parsed. */
+    for (int b = 0; b < r->nbind; b++) {
+        const struct binding *bd = &r->bind[b];
+        if (bd->check == CHECK_NONE || bd->d != bd->d)
+            continue;
+        if (bd->check == CHECK_FINITE && bd->d - bd->d == 0)
+            continue;
+        double lo = bd->lo_ref >= 0 ? r->bind[bd->lo_ref].d : NAN;
+        double hi = bd->hi_ref >= 0 ? r->bind[bd->hi_ref].d : NAN;
+        if (!schema_value_ok(bd->field, bd->d, lo, hi)) {
+            char why[256];
+            schema_value_why(bd->field, lo, hi, why, sizeof why);
+            return bad_field(r, bd->col, why, e);
         }
     }
     return 1;
@@ -1096,6 +1148,7 @@ struct rec_writer {
     char **extra;
     int nextra;
     int begun;
+    int head_done;   /* the header is written (with the first row, or at the end) */
     int failed;      /* a write failed: the stream is not whole, so it gets no trailer */
     long long nrows; /* rows written */
     /* current row */
@@ -1240,26 +1293,11 @@ static void put_csv(FILE *fp, const char *s, size_t len)
     fputc_unlocked('"', fp);
 }
 
-int rec_w_begin(struct rec_writer *w, struct err *e)
+/* The header, written with the first row or at the end of a stream without
+ * rows, so that a stage that fails before its first row leaves its output
+ * empty (a header alone would read as a stream in the making). */
+static void write_header(struct rec_writer *w)
 {
-    if (w->schema) {
-        for (int i = 0; i < w->schema->nfields; i++) {
-            const struct schema_field *f = &w->schema->fields[i];
-            int c = rec_w_find(w, f->name);
-            if (c < 0) {
-                if (f->required)
-                    return err_set(e, "%s: the %s stream lacks its required column '%s'",
-                                   w->filename, w->schema->name, f->name);
-                continue;
-            }
-            if (strcmp(w->cols[c].unit, f->unit) != 0)
-                return err_set(e, "%s: column '%s' has unit '%s', %s wants '%s'", w->filename,
-                               f->name, w->cols[c].unit, w->schema->name, f->unit);
-            if (!type_fits(w->cols[c].datatype, type_of(f->datatype)))
-                return err_set(e, "%s: column '%s' is %s, %s wants %s", w->filename, f->name,
-                               w->cols[c].datatype, w->schema->name, f->datatype);
-        }
-    }
     FILE *fp = w->fp;
     if (w->mode == REC_HEADER_FULL) {
         fputs("# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n", fp);
@@ -1304,15 +1342,34 @@ int rec_w_begin(struct rec_writer *w, struct err *e)
         }
         fputc('\n', fp);
     }
+    w->head_done = 1;
+}
+
+int rec_w_begin(struct rec_writer *w, struct err *e)
+{
+    if (w->schema) {
+        for (int i = 0; i < w->schema->nfields; i++) {
+            const struct schema_field *f = &w->schema->fields[i];
+            int c = rec_w_find(w, f->name);
+            if (c < 0) {
+                if (f->required)
+                    return err_set(e, "%s: the %s stream lacks its required column '%s'",
+                                   w->filename, w->schema->name, f->name);
+                continue;
+            }
+            if (strcmp(w->cols[c].unit, f->unit) != 0)
+                return err_set(e, "%s: column '%s' has unit '%s', %s wants '%s'", w->filename,
+                               f->name, w->cols[c].unit, w->schema->name, f->unit);
+            if (!type_fits(w->cols[c].datatype, type_of(f->datatype)))
+                return err_set(e, "%s: column '%s' is %s, %s wants %s", w->filename, f->name,
+                               w->cols[c].datatype, w->schema->name, f->datatype);
+        }
+    }
     w->off = xrealloc(NULL, (size_t)(w->ncols ? w->ncols : 1) * sizeof *w->off);
     w->flen = xrealloc(NULL, (size_t)(w->ncols ? w->ncols : 1) * sizeof *w->flen);
     w->set = xrealloc(NULL, (size_t)(w->ncols ? w->ncols : 1));
     memset(w->set, 0, (size_t)w->ncols);
     w->begun = 1;
-    if (ferror(fp)) {
-        w->failed = 1;
-        return err_set(e, "%s: write error: %s", w->filename, strerror(errno));
-    }
     return 0;
 }
 
@@ -1368,6 +1425,8 @@ void rec_w_copy_row(struct rec_writer *w, const struct rec_row *row)
 int rec_w_row(struct rec_writer *w, struct err *e)
 {
     FILE *fp = w->fp;
+    if (!w->head_done)
+        write_header(w);
     for (int i = 0; i < w->ncols; i++) {
         if (!w->set[i]) {
             w->failed = 1;
@@ -1394,6 +1453,8 @@ int rec_w_end(struct rec_writer *w, struct err *e)
     int st = 0;
     /* The trailer says the stream is whole: only a full header declares it,
      * and a writer whose header or a row failed leaves it out. */
+    if (w->begun && !w->failed && !w->head_done)
+        write_header(w);
     if (w->begun && !w->failed && w->mode == REC_HEADER_FULL)
         fprintf(w->fp, "# end: %lld rows\n", w->nrows);
     if (fflush(w->fp) != 0 || ferror(w->fp))

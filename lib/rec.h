@@ -110,7 +110,9 @@ int rec_w_col(struct rec_writer *w, const char *name, const char *unit, const ch
 void rec_w_input_cols(struct rec_writer *w, const struct rec_reader *r);
 int rec_w_find(const struct rec_writer *w, const char *name);
 void rec_w_history(struct rec_writer *w, const struct rec_reader *from, const char *line);
-/* Checks the columns against the schema and writes the header. */
+/* Checks the columns against the schema.  The header is written with the
+ * first row, or by rec_w_end if there is none: a stage that dies before its
+ * first row leaves nothing on its output. */
 int rec_w_begin(struct rec_writer *w, struct err *e);
 
 void rec_w_num(struct rec_writer *w, int col, double v);
@@ -122,7 +124,8 @@ void rec_w_copy_input(struct rec_writer *w, const struct rec_reader *r);
 void rec_w_copy_row(struct rec_writer *w, const struct rec_row *row);
 /* Writes the row (every column must have been set) and clears it. */
 int rec_w_row(struct rec_writer *w, struct err *e);
-/* Flushes, reports write errors and frees the writer (it does not close fp). */
+/* Writes the header if no row did, and the trailer, unless a write failed;
+ * flushes, reports write errors and frees the writer (it does not close fp). */
 int rec_w_end(struct rec_writer *w, struct err *e);
 
 #endif

@@ -32,19 +32,22 @@ t_sh() {
     [ $_s = 0 ]; _report $? "$_n" "exit $_s"
 }
 
-# t_fail NAME STATUS REGEX CMD...: CMD exits STATUS, stdout holds no records
-# (at most a header and its names row), and stderr matches the extended
-# regular expression REGEX.
+# t_fail NAME STATUS REGEX CMD...: CMD exits STATUS, stdout holds no header,
+# no records and no trailer (a stage that fails before its first row writes
+# nothing), and stderr matches the extended regular expression REGEX, within
+# 10 s (T_FAIL_TIMEOUT; the sanitizer build allows more).
 t_fail() {
     _n=$1; _want=$2; _re=$3; shift 3
-    "$@" >"$_out" 2>"$_err"
+    timeout "${T_FAIL_TIMEOUT:-10}" "$@" >"$_out" 2>"$_err"
     _s=$?
-    if [ $_s != "$_want" ]; then
+    if [ $_s = 124 ]; then
+        _report 1 "$_n" "still running after ${T_FAIL_TIMEOUT:-10} s: a bad input must fail fast"
+    elif [ $_s != "$_want" ]; then
         _report 1 "$_n" "exit $_s, expected $_want"
     elif ! grep -Eq -- "$_re" "$_err"; then
         _report 1 "$_n" "stderr does not match /$_re/"
-    elif [ "$(grep -cv '^#' "$_out")" -gt 1 ]; then
-        _report 1 "$_n" "stdout holds records: $(grep -v '^#' "$_out" | sed -n 2p)"
+    elif [ "$(grep -cv '^#' "$_out")" -gt 0 ] || grep -q '^# end: ' "$_out"; then
+        _report 1 "$_n" "stdout holds a header, records or a trailer: $(grep -v '^#' "$_out" | head -c 200)"
     else
         _report 0 "$_n"
     fi

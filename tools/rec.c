@@ -338,6 +338,9 @@ static void print_schema(const struct schema *s)
                    f->required ? "yes" : "no", f->nan_ok ? "yes" : "no", f->description);
         }
     }
+    for (int i = 0; i < s->nfields; i++)
+        if (s->fields[i].range)
+            printf("range   %s %s\n", s->fields[i].name, s->fields[i].range->text);
 }
 
 static void cmd_schema(const char *name)

@@ -40,7 +40,7 @@ printf 'z_m,T_K,wind_x_mps,wind_y_mps,rh_pct\n0,295,0,0,70\n100,294,1,0,70\n' > 
 t_fail "an atmosphere that does not cover the source height" 1 "waypoint 0: the source at z = 199.99.* m is outside the atmosphere profile \(0 to 100 m\)" \
     beamtrace -a "$T/low.csv" --receivers "$T/rx.csv" "$T/s.ecsv"
 printf 'z_m,T_K,wind_x_mps,wind_y_mps,rh_pct\n0,295,0,0,70\n100,-3,1,0,70\n' > "$T/cold.csv"
-t_fail "an atmosphere row with a negative temperature" 1 "cold.csv:3: T_K must be positive" \
+t_fail "an atmosphere row with a negative temperature" 1 "cold.csv:3: column 2 'T_K': outside \(0, 1000\]: '-3'" \
     beamtrace -a "$T/cold.csv" --receivers "$T/rx.csv" "$T/s.ecsv"
 printf 'x_m,y_m,z_m\n-65,-25,5\n' > "$T/inside.csv"
 t_fail "a receiver inside a building" 1 "inside.csv:2: .*inside" \

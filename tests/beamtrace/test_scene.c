@@ -239,7 +239,7 @@ static void points(void)
         {"a point on the ground under a building", "x_m,y_m,z_m\n5,5,0\n", ":2: the receiver (5, 5, 0) is inside"},
         {"a table without z_m", "x_m,y_m\n1,2\n", "z_m"},
         {"a value that is no number", "x_m,y_m,z_m\n1,2,high\n", ":2"},
-        {"an infinite point", "x_m,y_m,z_m\n1,inf,3\n", ":2: a receiver must be finite"},
+        {"an infinite point", "x_m,y_m,z_m\n1,inf,3\n", ":2: column 2 'y_m': outside [-1e6, 1e6]: 'inf'"},
     };
     for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
         p = put("badpts.csv", bad[k].text);
@@ -327,11 +327,11 @@ static void errors(void)
         {NULL, NULL,
          "a region without a spacing", "receiver_region_m = 0 1 0 1\n", ":1: receiver_region_m: needs receiver_spacing_m"},
         {NULL, NULL,
-         "a zero spacing", "receiver_spacing_m = 0\nreceiver_region_m = 0 1 0 1\n", ":1: receiver_spacing_m: must be positive"},
+         "a zero spacing", "receiver_spacing_m = 0\nreceiver_region_m = 0 1 0 1\n", ":1: key 'receiver_spacing_m': 0 is outside (0, 1e5]"},
         {NULL, NULL,
          "a region upside down", "receiver_spacing_m = 1\nreceiver_region_m = 0 1 5 1\n", ":2: receiver_region_m: wants x0 x1"},
         {NULL, NULL,
-         "a negative height", "receiver_spacing_m = 1\nreceiver_region_m = 0 1 0 1\nreceiver_height_m = -1\n", ":3: receiver_height_m: must be 0 or more"},
+         "a negative height", "receiver_spacing_m = 1\nreceiver_region_m = 0 1 0 1\nreceiver_height_m = -1\n", ":3: key 'receiver_height_m': -1 is outside [0, 1e4]"},
         {NULL, NULL,
          "an unknown receiver surface", "receiver_spacing_m = 1\nreceiver_region_m = 0 1 0 1\nreceiver_surfaces = ground wall\n", ":3: receiver_surfaces: unknown surface 'wall'"},
         {NULL, NULL,
@@ -339,7 +339,7 @@ static void errors(void)
         {NULL, NULL,
          "a domain with 5 values", "domain_m = 0 1 0 1 5\n", ":1: key 'domain_m' takes 6 values, not 5"},
         {NULL, NULL,
-         "an infinite ground", "ground_z_m = inf\n", ":1: ground_z_m: must be finite"},
+         "an infinite ground", "ground_z_m = inf\n", ":1: key 'ground_z_m': inf is outside [-1e4, 1e4]"},
         {NULL, NULL,
          "a box upside down", "box_m = 10 0 0 10 5\n", ":1: box_m: wants x0 y0 x1 y1 height"},
         {NULL, NULL,

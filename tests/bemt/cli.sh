@@ -56,7 +56,7 @@ t_true "mirrored rotors (spin +1 and -1 side by side) carry the same thrust to 1
 sed 's/front_left/nose_left/' "$T/wp.ecsv" > "$T/badrotor.ecsv"
 t_fail "a rotor the vehicle file lacks" 1 "badrotor.ecsv:[0-9]+: rotor 'nose_left' is not in" bemt --polars "$P" "$V" "$T/badrotor.ecsv"
 awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$20 = 0; print}' "$T/wp.ecsv" > "$T/omega0.ecsv"
-t_fail "Omega = 0" 1 "omega0.ecsv:[0-9]+: rotor 'front_left': column omega_radps = 0 rad/s: omega must be positive" bemt --polars "$P" "$V" "$T/omega0.ecsv"
+t_fail "Omega = 0" 1 "omega0.ecsv:[0-9]+: column 20 'omega_radps': outside \(0, 1e4\]: '0'" bemt --polars "$P" "$V" "$T/omega0.ecsv"
 awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$9 = "nan"; print}' "$T/wp.ecsv" > "$T/nan.ecsv"
 t_fail "a nan speed" 1 "nan.ecsv:[0-9]+: column 9 'V_mps': nan is not allowed" bemt --polars "$P" "$V" "$T/nan.ecsv"
 rec select -c wp,t_s,rotor "$T/wp.ecsv" > "$T/cols.ecsv" 2>/dev/null

@@ -26,7 +26,7 @@ t_fail "a bad number" 1 "num.blade:4: column 3 'twist_deg': not a number: 'five'
 table order 0.5,0.08,5,0.12,4412 0.4,0.08,5,0.12,4412
 t_fail "radii must increase" 1 "order.blade:5: r_m 0.4: radii must increase" bemt-genblade $T/order.blade $T/out.stl
 table chord 0.5,0,5,0.12,4412
-t_fail "a zero chord" 1 "chord.blade:4: r_m and chord_m must be positive" bemt-genblade $T/chord.blade $T/out.stl
+t_fail "a zero chord" 1 "chord.blade:4: column 2 'chord_m': outside \(0, 100\]: '0'" bemt-genblade $T/chord.blade $T/out.stl
 table one
 t_fail "a single row" 1 "one.blade: 1 rows: a blade needs at least 2" bemt-genblade $T/one.blade $T/out.stl
 printf 'r_m,chord_m,tc,airfoil\n0.2,0.1,0.12,4412\n' > $T/col.blade

@@ -33,20 +33,20 @@ t_fail "rec check: a garbled end line" 1 "garbled end line" sh -c "sed '\$ s/row
 t_ok "a stream without meta.trailer (another tool's) reads as it is" sh -c "sed '/^# end: /d; /^#   trailer: true\$/d' $T/loads.ecsv | rec check"
 
 # pipelines whose first stage did not finish fail at their last stage (no pipefail)
-t_fail "head -c -300 wp | bemt | hanson | rec check: exit 1" 1 "rec: <stdin>:[0-9]+: the stream ends without its '# end: N rows' line" \
+t_fail "head -c -300 wp | bemt | hanson | rec check: exit 1" 1 "rec: <stdin>(:[0-9]+: the stream ends without its '# end: N rows' line|: empty stream \\(no header\\))" \
     sh -c "head -c -300 $T/wp.ecsv | bemt -q --polars $P $V | hanson -q -H 1 --grid 15 | rec check"
 t_fail "a truncated loads file through hanson | sphere stats: exit 1" 1 "the stream ends without|fields, expected" \
     sh -c "hanson -q -H 1 --grid 15 $T/cut.ecsv | sphere stats"
 # bemt killed with SIGKILL midway, writing to a pipe: the reader passes the
 # first 20000 bytes on, kills bemt (blocked on the full pipe, or still
 # solving), then passes what is left
-t_fail "bemt killed midway (kill -9) | hanson | rec check: exit 1" 1 "rec: <stdin>:[0-9]+: the stream ends without its '# end: N rows' line" \
+t_fail "bemt killed midway (kill -9) | hanson | rec check: exit 1" 1 "rec: <stdin>(:[0-9]+: the stream ends without its '# end: N rows' line|: empty stream \\(no header\\))" \
     sh -c "{ bemt -q --polars $P $V $T/wp.ecsv & echo \$! > $T/bemt.pid; wait; } |
         { dd bs=20000 count=1 iflag=fullblock 2>/dev/null; kill -9 \$(cat $T/bemt.pid); cat; } |
         hanson -q -H 1 --grid 15 | rec check"
 # trajopt's stream cut 300 bytes before its end at a pipe, and trajopt killed
 cut=$(($(wc -c < "$T/wp.ecsv") - 300))
-t_fail "trajopt cut and killed (kill -9) | bemt | rec check: exit 1" 1 "rec: <stdin>:[0-9]+: the stream ends without its '# end: N rows' line" \
+t_fail "trajopt cut and killed (kill -9) | bemt | rec check: exit 1" 1 "rec: <stdin>(:[0-9]+: the stream ends without its '# end: N rows' line|: empty stream \\(no header\\))" \
     sh -c "{ trajopt -q --at 2.5,13 $V -m $A & echo \$! > $T/traj.pid; wait; } |
         { dd bs=$cut count=1 iflag=fullblock 2>/dev/null; kill -9 \$(cat $T/traj.pid) 2>/dev/null; } |
         bemt -q --polars $P $V | rec check"

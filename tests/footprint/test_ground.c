@@ -202,7 +202,7 @@ static void test_bad(void)
         "two waypoints at one time");
     bad("0,0,1,100,0,0,0,lawn,70\n", &all, "unknown surface 'lawn'", "an unknown surface");
     bad("0,0,1,0,0,0,0,ground,70\n", &all, "must be positive", "a frequency of 0 Hz");
-    bad("0,0,1,100,0,0,0,ground,inf\n", &all, "no sound pressure level", "a level of +inf");
+    bad("0,0,1,100,0,0,0,ground,inf\n", &all, "column 9 'spl_dB': outside [-inf, 300]: 'inf'", "a level of +inf");
     long long h5[1] = {5};
     struct ground_opts o = {h5, 1, 0, 0, 0xf, 0};
     bad("0,0,1,100,0,0,0,ground,70\n", &o, "no rows left", "-H of a harmonic not in the stream");

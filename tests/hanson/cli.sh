@@ -22,7 +22,7 @@ t_true "hover (wp 1): the BPF level is the same at every longitude of a latitude
 rec select -c wp,t_s,rotor "$T/loads.ecsv" > "$T/cols.ecsv" 2>/dev/null
 t_fail "a stream without the load columns" 1 "cols.ecsv:[0-9]+: (wrong schema|missing required column)" hanson "$T/cols.ecsv"
 awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} $25 == 5 && $31 == 0 {$28 = -0.1} {print}' "$T/loads.ecsv" > "$T/chord.ecsv"
-t_fail "a negative chord" 1 "chord.ecsv:[0-9]+: rotor 'front_left', station 5: column chord_m = -0.1 m: outside \(0, R = 1.92 m\]" hanson -H 1 --grid 45 "$T/chord.ecsv"
+t_fail "a negative chord" 1 "chord.ecsv:142: column 28 'chord_m': outside \(0, R_m\] \(R_m = 1.92\): '-0.1'" hanson -H 1 --grid 45 "$T/chord.ecsv"
 awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} !($25 == 3 && $31 == 0) {print}' "$T/loads.ecsv" > "$T/nok0.ecsv"
 t_fail "a harmonic without its k = 0 row" 1 "nok0.ecsv:[0-9]+: rotor 'front_left', station (3|4): " hanson -H 1 --grid 45 "$T/nok0.ecsv"
 awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$12 = 100; print}' "$T/loads.ecsv" > "$T/mach.ecsv"

@@ -462,6 +462,75 @@ static void test_trailer(void)
     check_refused(omap, "ends without its '# end: N rows'", "the !!omap form of meta.trailer");
 }
 
+/* A NUL byte is refused where it stands, in a row or in the header: read
+ * as a C string it would cut a field or a name short. */
+static void test_nul(void)
+{
+    static const char row[] = "x_m,name\n1,ab\n2,a\0b\n";
+    static const char head[] = "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n"
+                               "# - {name: x\0_m, datatype: float64}\nx_m\n1\n";
+    const struct {
+        const char *s;
+        size_t len;
+        const char *want, *what;
+    } cases[] = {
+        {row, sizeof row - 1, "test:3: character 4 is a NUL byte", "a NUL byte inside a field"},
+        {head, sizeof head - 1, "test:5: character 13 is a NUL byte", "a NUL byte in the header"},
+    };
+    for (int k = 0; k < 2; k++) {
+        for (size_t chunk = 1; chunk <= 100000; chunk *= 100000) {
+            struct src src = {cases[k].s, cases[k].len, 0, chunk};
+            struct err e = {""};
+            struct rec_reader *r = rec_open_fn(read_src, &src, "test", NULL, 0, &e);
+            int st = 0, rows = 0;
+            while (r && (st = rec_next(r, &e)) > 0)
+                rows++;
+            int ok = (!r || st < 0) && strstr(e.msg, cases[k].want) != NULL;
+            char what[160];
+            snprintf(what, sizeof what, "%s (read %zu bytes at a time)", cases[k].what, chunk);
+            CHECK(ok, what);
+            if (!ok)
+                printf("#   got: %s\n", e.msg);
+            rec_close(r);
+        }
+    }
+}
+
+/* The header goes out with the first row (or at the end of a stream of no
+ * rows): a stage that fails before its first row leaves its output empty. */
+static void test_lazy_header(void)
+{
+    struct err e;
+    char *out = NULL;
+    size_t outlen = 0;
+    FILE *fp = open_memstream(&out, &outlen);
+    struct rec_writer *w = rec_writer_new(fp, "mem", NULL, REC_HEADER_FULL);
+    int c = rec_w_col(w, "x_m", "m", "float64", "");
+    CHECK(c == 0 && rec_w_begin(w, &e) == 0, "a writer begun");
+    fflush(fp);
+    CHECK(outlen == 0, "nothing written before the first row");
+    rec_w_num(w, c, 1.5);
+    CHECK(rec_w_row(w, &e) == 0, "a row");
+    fflush(fp);
+    CHECK(strncmp(out, "# %ECSV 1.0\n", 12) == 0 && strstr(out, "\nx_m\n1.5\n") != NULL,
+          "the header then the row, with the first row");
+    CHECK(rec_w_end(w, &e) == 0 && strstr(out, "1.5\n# end: 1 rows\n") != NULL,
+          "the trailer at the end");
+    fclose(fp);
+    free(out);
+
+    out = NULL;
+    fp = open_memstream(&out, &outlen);
+    w = rec_writer_new(fp, "mem", NULL, REC_HEADER_FULL);
+    c = rec_w_col(w, "x_m", "m", "float64", "");
+    rec_w_begin(w, &e);
+    CHECK(rec_w_end(w, &e) == 0, "a stream of no rows ends");
+    fclose(fp);
+    CHECK(out && strncmp(out, "# %ECSV 1.0\n", 12) == 0 && strstr(out, "\nx_m\n# end: 0 rows\n"),
+          "a stream of no rows: its header and trailer, written at the end");
+    free(out);
+}
+
 int main(void)
 {
     test_chunks();
@@ -469,6 +538,8 @@ int main(void)
     test_reorder();
     test_writer();
     test_trailer();
+    test_nul();
+    test_lazy_header();
     test_memory();
     return check_done();
 }

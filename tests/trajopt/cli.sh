@@ -54,10 +54,10 @@ sed 's/^t_max_s = 60/t_max_s = 5/' $A > "$T/short.mission"
 t_fail "no manoeuvre within t_max_s: Ipopt's failure, exit 1" 1 "short.mission: Ipopt failed: .*infeasible" trajopt "$V" -m "$T/short.mission"
 t_fail "a vehicle file that is not there" 1 "nosuch.vehicle" trajopt "$T/nosuch.vehicle" -m "$A"
 sed 's/^hub_y_m = .*/hub_y_m = -2.1 inf -2.1 2.1/' "$V" > "$T/hubinf.vehicle"
-t_fail "a hub at y = inf: the file, line and rotor named (trajopt)" 1 "hubinf.vehicle:[0-9]+: .*hub_y_m.*rotor 'front_right': inf is not in \[-1000, 1000\] m" trajopt "$T/hubinf.vehicle" -m "$A"
-t_fail "a hub at y = inf: bemt refuses the vehicle too" 1 "hubinf.vehicle:[0-9]+: .*hub_y_m.*front_right" bemt --polars tests/data/naca4412.csv "$T/hubinf.vehicle" tests/data/waypoints.ecsv
+t_fail "a hub at y = inf: the file, line and rotor named (trajopt)" 1 "hubinf.vehicle:[0-9]+: key 'hub_y_m': value 2, inf, is outside \[-1000, 1000\]" trajopt "$T/hubinf.vehicle" -m "$A"
+t_fail "a hub at y = inf: bemt refuses the vehicle too" 1 "hubinf.vehicle:[0-9]+: key 'hub_y_m': value 2, inf" bemt --polars tests/data/naca4412.csv "$T/hubinf.vehicle" tests/data/waypoints.ecsv
 sed 's/^hub_z_m = .*/hub_z_m = -1.73 -1.73 -2.40 -2400/' "$V" > "$T/hubfar.vehicle"
-t_fail "a hub 2.4 km away" 1 "hubfar.vehicle:[0-9]+: .*hub_z_m.*rear_right': -2400 is not in" trajopt "$T/hubfar.vehicle" -m "$A"
+t_fail "a hub 2.4 km away" 1 "hubfar.vehicle:[0-9]+: key 'hub_z_m': value 4, -2400, is outside \[-1000, 1000\]" trajopt "$T/hubfar.vehicle" -m "$A"
 t_fail "--at outside the manoeuvre" 1 "--at: 99 s is outside the manoeuvre \[0, 15.46" trajopt --at 99 "$V" -m "$A"
 t_fail "--check-tol too tight for the mesh" 1 "forward integration of the controls departs .* give more intervals" trajopt --check-tol 1e-9 --refine 0 -N 20 "$V" -m "$A"
 

@@ -132,10 +132,13 @@ static void test_vehicle(void)
     CHECK_NEAR(v.twist_rad, -12 * M_PI / 180, 1e-15, "twist in radians");
     CHECK_NEAR(v.hub_radius_m, 0.2 * 1.92, 1e-15, "default hub radius 0.2 R");
     const char *bad[][2] = {
-        {"spin = 1 -1 0 1\n", "spin 0 is not +1 or -1"},
+        {"spin = 1 -1 0 1\n", "key 'spin': value 3, 0, is outside {-1, 1}"},
         {"hub_x_m = 2.39 2.30 -2.79 -2.79\n", "must share one hub x"},
         {"hub_y_m = 1 2 3\n", "3 values for 4 rotors"},
-        {"R_m = -1\n", "R_m: -1 is not in (0, 100]"},
+        {"R_m = -1\n", "key 'R_m': -1 is outside (0, 100]"},
+        {"solidity = 0\n", "key 'solidity': 0 is outside (0, 1]"},
+        {"twist_deg = -91\n", "key 'twist_deg': -91 is outside [-90, 90]"},
+        {"blades = 33\n", "key 'blades': 33 is outside [1, 32]"},
         {"hub_x_m = 2 2 2 2\n", "both ahead of and behind"},
         {"rotors = fl fl rl rr\n", "rotor 'fl' is named twice"},
     };

@@ -302,10 +302,12 @@ static void test_fit_errors(void)
     rotormap_free(&m);
 }
 
-/* A rotormap/1 file of poly() as power and 2 poly() as collective, rows in
+/* A rotormap/1 file of poly() as power and 2 poly() - 50 as collective, rows in
  * a scrambled order, read back and compared with the fit in memory. */
 static void test_file(void)
 {
+    /* thrust coefficients up to 0.85: the schema's range of ct is [-1, 1] */
+    static const struct rotormap_axis fgrid[3] = {{9, 0, 0.5}, {7, -2, 2.0 / 3}, {6, 0.1, 0.15}};
     const char *dir = getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp";
     char path[512];
     snprintf(path, sizeof path, "%s/trajopt_map_%d.ecsv", dir, (int)getpid());
@@ -316,13 +318,13 @@ static void test_file(void)
     }
     fprintf(f, "u_mps,w_mps,ct,V_mps,alpha_disk_deg,rho_kgpm3,c_mps,blades,R_m,omega_radps,"
                "thrust_N,power_W,torque_Nm,cp,collective_deg\n");
-    int n = grid[0].n * grid[1].n * grid[2].n;
+    int n = fgrid[0].n * fgrid[1].n * fgrid[2].n;
     for (int s = 0; s < n; s++) {
         int c = (s * 101) % n; /* 101 is prime to 378: a permutation */
-        int i = c / (grid[1].n * grid[2].n), j = c / grid[2].n % grid[1].n, k = c % grid[2].n;
-        double x[3] = {i * grid[0].h, grid[1].lo + j * grid[1].h, grid[2].lo + k * grid[2].h};
+        int i = c / (fgrid[1].n * fgrid[2].n), j = c / fgrid[2].n % fgrid[1].n, k = c % fgrid[2].n;
+        double x[3] = {i * fgrid[0].h, fgrid[1].lo + j * fgrid[1].h, fgrid[2].lo + k * fgrid[2].h};
         fprintf(f, "%.17g,%.17g,%.17g,0,0,1.2,340,3,1.92,70,0,%.17g,0,0,%.17g\n", x[0], x[1], x[2],
-                poly(x), 2 * poly(x));
+                poly(x), 2 * poly(x) - 50);
     }
     fclose(f);
     struct mapfile_expect want = {.blades = 3, .R_m = 1.92, .omega_radps = 70, .rho_kgpm3 = 1.2};
@@ -331,14 +333,14 @@ static void test_file(void)
     int rc = mapfile_load(path, &want, &m, &e);
     if (rc) printf("# %s\n", e.msg);
     CHECK(rc == 0, "a plain-CSV rotormap/1 file in scrambled order loads");
-    fit(&ref, grid, 1, poly);
+    fit(&ref, fgrid, 1, poly);
     double worst = 0;
     for (int s = 0; !rc && s < 100; s++) {
         double x[3] = {-4 + 8 * hash01(17 * s), -2 + 4 * hash01(17 * s + 1),
-                       0.1 + hash01(17 * s + 2)};
+                       0.1 + 0.75 * hash01(17 * s + 2)};
         worst = fmax(
             worst, fabs(value(&m, MAP_POWER, x[0], x[1], x[2]) - value(&ref, 0, x[0], x[1], x[2])));
-        worst = fmax(worst, fabs(value(&m, MAP_COLLECTIVE, x[0], x[1], x[2]) -
+        worst = fmax(worst, fabs(value(&m, MAP_COLLECTIVE, x[0], x[1], x[2]) + 50 -
                                  value(&ref, 1, x[0], x[1], x[2])));
     }
     char what[160];
