@@ -6,6 +6,7 @@
 #include <csv.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -19,10 +20,13 @@ struct binding {
     int nan_ok;
     double d;
     long long i;
-    /* the schema's check of the value: none (strings, no schema), finite
-     * (a float64 without a range) or its range, whose ends may refer to the
-     * values of other bindings (-1: none, or the column is absent) */
-    enum { CHECK_NONE, CHECK_FINITE, CHECK_RANGE } check;
+    /* the schema's check of the value: none (strings, no schema), inline
+     * (lo <= v <= hi, open ends made closed with nextafter; a float64
+     * without a range must be finite: lo, hi = -+DBL_MAX), or once the row
+     * is parsed (a set, or ends that refer to the values of other bindings:
+     * lo_ref, hi_ref, -1 if none or the column is absent) */
+    enum { CHECK_NONE, CHECK_INLINE, CHECK_ROW } check;
+    double lo, hi;
     const struct schema_field *field;
     int lo_ref, hi_ref;
 };
@@ -66,6 +70,8 @@ struct rec_reader {
 
     struct binding *bind;
     int nbind;
+    int *row_checks; /* the bindings checked once the row is parsed */
+    int nrow_checks;
 };
 
 /* ---- small helpers ---- */
@@ -896,6 +902,7 @@ void rec_close(struct rec_reader *r)
     free(r->off);
     free(r->flen);
     free(r->bind);
+    free(r->row_checks);
     free(r);
 }
 
@@ -978,11 +985,26 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
         nan_ok = f->nan_ok;
     r->bind = xrealloc(r->bind, (size_t)(r->nbind + 1) * sizeof *r->bind);
     int b = r->nbind++;
-    r->bind[b] = (struct binding){c, type, nan_ok, 0, 0, CHECK_NONE, f, -1, -1};
+    r->bind[b] = (struct binding){c, type, nan_ok, 0, 0, CHECK_NONE, 0, 0, f, -1, -1};
     *handle = b;
     if (!f || type == REC_STRING)
         return 0;
-    r->bind[b].check = f->range ? CHECK_RANGE : type == REC_FLOAT64 ? CHECK_FINITE : CHECK_NONE;
+    const struct schema_range *rg = f->range;
+    struct binding *bd = &r->bind[b];
+    if (!rg) {
+        bd->check = type == REC_FLOAT64 ? CHECK_INLINE : CHECK_NONE;
+        bd->lo = -DBL_MAX, bd->hi = DBL_MAX;
+        return 0;
+    }
+    if (!rg->nset && !rg->lo.ref && !rg->hi.ref) {
+        bd->check = CHECK_INLINE;
+        bd->lo = rg->lo.open ? nextafter(rg->lo.v, INFINITY) : rg->lo.v;
+        bd->hi = rg->hi.open ? nextafter(rg->hi.v, -INFINITY) : rg->hi.v;
+        return 0;
+    }
+    bd->check = CHECK_ROW;
+    r->row_checks = xrealloc(r->row_checks, (size_t)(r->nrow_checks + 1) * sizeof *r->row_checks);
+    r->row_checks[r->nrow_checks++] = b;
     /* The fields a range refers to are read too (their own checks with them). */
     const char *refs[2] = {f->range ? f->range->lo.ref : NULL, f->range ? f->range->hi.ref : NULL};
     for (int k = 0; k < 2; k++) {
@@ -991,7 +1013,7 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
         if (rf && rec_bind(r, rf->name, rf->unit, REC_FLOAT64, 0, &h, e) < 0)
             return -1;
         if (k == 0)
-            r->bind[b].lo_ref = h;
+            r->bind[b].lo_ref = h; /* r->bind may have moved: no bd here */
         else
             r->bind[b].hi_ref = h;
     }
@@ -1015,6 +1037,9 @@ int rec_next(struct rec_reader *r, struct err *e)
         return err_set(e, "%s:%ld: %d fields, expected %d", r->filename, r->row_line, r->nfields,
                        r->ncols);
     r->nrows++;
+    /* Each field parsed, then checked against its range when it has two
+     * numeric ends; a range that refers to other fields (or a set) is checked
+     * once the whole row is parsed (nrow_checks of them). */
     for (int b = 0; b < r->nbind; b++) {
         struct binding *bd = &r->bind[b];
         const char *s = r->arena + r->off[bd->col];
@@ -1023,21 +1048,28 @@ int rec_next(struct rec_reader *r, struct err *e)
         if (bd->type == REC_FLOAT64) {
             if ((ns = num_parse_double(s, len, &bd->d)) != NUM_OK)
                 return bad_field(r, bd->col, num_status_str(ns), e);
-            if (bd->d != bd->d && !bd->nan_ok)
-                return bad_field(r, bd->col, "nan is not allowed here", e);
+            if (bd->d != bd->d) {
+                if (!bd->nan_ok)
+                    return bad_field(r, bd->col, "nan is not allowed here", e);
+                continue;
+            }
         } else if (bd->type == REC_INT64) {
             if ((ns = num_parse_int(s, len, &bd->i)) != NUM_OK)
                 return bad_field(r, bd->col,
                                  ns == NUM_SYNTAX ? "not an integer" : num_status_str(ns), e);
             bd->d = (double)bd->i;
         }
+        if (bd->check == CHECK_INLINE) {
+            if (bd->d >= bd->lo && bd->d <= bd->hi)
+                continue;
+            char why[256];
+            schema_value_why(bd->field, NAN, NAN, why, sizeof why);
+            return bad_field(r, bd->col, why, e);
+        }
     }
-    /* The schema's ranges, once every bound field of the row is parsed. */
-    for (int b = 0; b < r->nbind; b++) {
-        const struct binding *bd = &r->bind[b];
-        if (bd->check == CHECK_NONE || bd->d != bd->d)
-            continue;
-        if (bd->check == CHECK_FINITE && bd->d - bd->d == 0)
+    for (int k = 0; k < r->nrow_checks; k++) {
+        const struct binding *bd = &r->bind[r->row_checks[k]];
+        if (bd->d != bd->d)
             continue;
         double lo = bd->lo_ref >= 0 ? r->bind[bd->lo_ref].d : NAN;
         double hi = bd->hi_ref >= 0 ? r->bind[bd->hi_ref].d : NAN;
