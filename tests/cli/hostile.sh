@@ -18,3 +18,16 @@ t_fail "bemt on a collective of 1e300 deg: exit 1, empty stdout" 1 "coll\\.ecsv:
     bemt --polars tests/data/naca4412.csv data/vehicles/quad1.vehicle "$T/coll.ecsv"
 t_fail "... | hanson: the empty stream refused" 1 "hanson: <stdin>: empty stream \\(no header\\)" \
     sh -c "bemt -q --polars tests/data/naca4412.csv data/vehicles/quad1.vehicle $T/coll.ecsv | hanson -q -H 1 --grid 45"
+
+# a binary STL cut 3 % short, and one whose header counts 0xFFFFFFFF
+# triangles: errors naming the file, not warnings
+stl=data/blades/quad1.stl
+head -c $(($(wc -c < $stl) * 97 / 100)) $stl > "$T/short.stl"
+python3 -c "import struct, sys; sys.stdout.buffer.write(b'\0' * 80 + struct.pack('<I', 0xFFFFFFFF) + b'\0' * 150)" > "$T/count.stl"
+for s in short count; do
+    sed "s|^blade_file.*|blade_file = $T/$s.stl|" data/vehicles/quad1.vehicle > "$T/$s.vehicle"
+done
+t_fail "bemt on a binary STL 3 % short" 1 "short\\.stl: truncated or corrupt binary STL: its header counts [0-9]+ triangles" \
+    bemt --polars tests/data/naca4412.csv "$T/short.vehicle" "$T/wp.ecsv"
+t_fail "bemt on an STL of 0xFFFFFFFF triangles" 1 "count\\.stl: truncated or corrupt binary STL: its header counts 4294967295 triangles" \
+    bemt --polars tests/data/naca4412.csv "$T/count.vehicle" "$T/wp.ecsv"
