@@ -114,7 +114,7 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
     }
     stl_free(&m);
     if (rc)
-        return err_set(e, "%s: %s", path, e->msg);
+        return err_prefix(e, "%s", path);
     return 0;
 }
 
@@ -251,7 +251,7 @@ static int from_table(const char *path, struct blade *b, struct err *e)
         st->tc = a->tc + t * (c->tc - a->tc);
         int k = table_shape(b, path, a->airfoil, e);
         if (k < 0)
-            return err_set(e, "%s:%ld: %s", path, a->line, e->msg);
+            return err_prefix(e, "%s:%ld", path, a->line);
         st->shape = k;
     }
     return 0;

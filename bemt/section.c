@@ -272,10 +272,8 @@ int section_cut(const struct stl_mesh *m, double r0, int npts, struct section *s
         st = section_measure((const double(*)[2])ch[best].p, ch[best].n - 1, npts, s, e);
         if (st == 0) {
             s->r_m = r0;
-        } else if (e) {
-            char why[sizeof e->msg];
-            snprintf(why, sizeof why, "%s", e->msg);
-            err_set(e, "section at r = %g m: %s", r0, why);
+        } else {
+            err_prefix(e, "section at r = %g m", r0);
         }
     }
     for (int i = 0; i < nc; i++)

@@ -2,6 +2,7 @@
  * receivers (ground/1): Lmax, LAmax, SEL, LAeq per receiver (footprint/1),
  * maps (PNG, SVG), ESRI grids, GeoJSON contours and a summary (fpsummary/1);
  * `footprint diff A B` the same of B - A. */
+#include "afile.h"
 #include "cli.h"
 #include "err.h"
 #include "gridout.h"
@@ -16,7 +17,6 @@
 #include "summary.h"
 #include "track.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -224,23 +224,22 @@ static void parse_options(struct opt_state *st, struct options *op)
         ro->g.surfaces = (1u << SURF_COUNT) - 1;
 }
 
-/* The footprint/1 table of run to fp. */
-static void write_table(FILE *fp, const char *name, const struct run *run,
-                        const struct opt_state *st, const char *history)
+/* The footprint/1 table of run to fp; 0, or -1 with e set. */
+static int write_table(FILE *fp, const char *name, const struct run *run,
+                       const struct opt_state *st, const char *history, struct err *e)
 {
-    struct err e;
     struct rec_writer *w = rec_writer_new(fp, name, "footprint/1", st->header_mode);
     static const char *pos[4] = {"rx_m", "ry_m", "rz_m", "surface"};
     int c[4 + MET_COUNT];
     for (int k = 0; k < 4 + run->nm; k++) {
         const struct metric_info *mi = k >= 4 ? &metric_info[run->met[k - 4]] : NULL;
-        if ((c[k] = rec_w_schema_col(w, mi ? (run->diff ? mi->diff : mi->column) : pos[k], &e)) <
+        if ((c[k] = rec_w_schema_col(w, mi ? (run->diff ? mi->diff : mi->column) : pos[k], e)) <
             0)
-            err_die(EXIT_DATA, "%s", e.msg);
+            return -1;
     }
     rec_w_history(w, run->r, history);
-    if (rec_w_begin(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_begin(w, e))
+        return -1;
     for (int i = 0; i < run->rx.n; i++) {
         rec_w_num(w, c[0], run->rx.x[i]);
         rec_w_num(w, c[1], run->rx.y[i]);
@@ -248,11 +247,10 @@ static void write_table(FILE *fp, const char *name, const struct run *run,
         rec_w_str(w, c[3], surface_names[run->rx.surf[i]]);
         for (int k = 0; k < run->nm; k++)
             rec_w_num(w, c[4 + k], run->v[k][i]);
-        if (rec_w_row(w, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (rec_w_row(w, e))
+            return -1;
     }
-    if (rec_w_end(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    return rec_w_end(w, e);
 }
 
 static void write_summary(const struct run *run, const struct layout *L,
@@ -415,17 +413,23 @@ int main(int argc, char **argv)
     }
     const char *hist = history ? history : st.command;
     if (op.table && strcmp(op.table, "-") != 0) {
-        FILE *fp = fopen(op.table, "w");
-        if (!fp)
-            err_die(EXIT_DATA, "%s: %s", op.table, strerror(errno));
-        write_table(fp, op.table, &out, &st, hist);
-        if (fclose(fp) != 0)
-            err_die(EXIT_DATA, "%s: write error: %s", op.table, strerror(errno));
+        /* a temporary renamed over the file when whole: a full disk or an
+         * error leaves no truncated table (and an old one as it was) */
+        struct afile tab;
+        if (afile_open(&tab, op.table, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+        if (write_table(tab.fp, op.table, &out, &st, hist, &e)) {
+            afile_discard(&tab);
+            err_die(EXIT_DATA, "%s", e.msg);
+        }
+        if (afile_close(&tab, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
     }
     if (op.summary)
         write_summary(&out, &L, &op, &st, hist);
     else if (!op.table || strcmp(op.table, "-") == 0)
-        write_table(stdout, "standard output", &out, &st, hist);
+        if (write_table(stdout, "standard output", &out, &st, hist, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
     layout_free(&L);
     outline_free(&scene);
     if (op.track)

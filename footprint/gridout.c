@@ -1,35 +1,12 @@
 /* gridout: ESRI ASCII grids and GeoJSON contour polygons.  See gridout.h. */
 #include "gridout.h"
 
+#include "afile.h"
 #include "num.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-
-static FILE *create(const char *path, struct err *e)
-{
-    FILE *fp = fopen(path, "w");
-    if (!fp)
-        err_set(e, "%s: %s", path, strerror(errno));
-    return fp;
-}
-
-/* Closes fp, reporting a write error (and removing the file). */
-static int finish(FILE *fp, const char *path, struct err *e)
-{
-    int bad = ferror(fp), werr = errno;
-    if (fclose(fp) != 0 && !bad) {
-        bad = 1;
-        werr = errno;
-    }
-    if (!bad)
-        return 0;
-    unlink(path);
-    return err_set(e, "%s: write error: %s", path, strerror(werr));
-}
 
 static void put_num(FILE *fp, double v)
 {
@@ -40,9 +17,10 @@ static void put_num(FILE *fp, double v)
 
 int asc_write(const char *path, const struct contour_grid *g, struct err *e)
 {
-    FILE *fp = create(path, e);
-    if (!fp)
+    struct afile out; /* a temporary renamed over path when whole */
+    if (afile_open(&out, path, e))
         return -1;
+    FILE *fp = out.fp;
     fprintf(fp, "ncols %d\nnrows %d\nxllcorner ", g->nx, g->ny);
     put_num(fp, g->x0 - g->dx / 2);
     fputs("\nyllcorner ", fp);
@@ -69,7 +47,7 @@ int asc_write(const char *path, const struct contour_grid *g, struct err *e)
         }
         putc('\n', fp);
     }
-    return finish(fp, path, e);
+    return afile_close(&out, e);
 }
 
 static void put_ring(FILE *fp, const struct polyline *p)
@@ -100,9 +78,10 @@ double contour_region_area(const struct contour_grid *g, double level)
 int geojson_write(const char *path, const struct contour_grid *g, const double *levels, int n,
                   const char *column, struct err *e)
 {
-    FILE *fp = create(path, e);
-    if (!fp)
+    struct afile out; /* a temporary renamed over path when whole */
+    if (afile_open(&out, path, e))
         return -1;
+    FILE *fp = out.fp;
     fputs("{\"type\":\"FeatureCollection\",\"features\":[", fp);
     for (int l = 0; l < n; l++) {
         struct contour_set rings;
@@ -137,5 +116,5 @@ int geojson_write(const char *path, const struct contour_grid *g, const double *
         contour_set_free(&rings);
     }
     fputs("\n]}\n", fp);
-    return finish(fp, path, e);
+    return afile_close(&out, e);
 }

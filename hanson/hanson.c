@@ -48,12 +48,21 @@ static const struct opt_spec specs[] = {
     {0, 0, 0, 0},
 };
 
+/* Bounded work: a waypoint estimated above this many kernel terms
+ * (hanson_work: directions x harmonics x rotor stations, weighted by the
+ * load harmonics and the Bessel orders) is refused before it starts.  The
+ * largest run of tests/ and bench/, bench/hanson.sh (2664 directions, m =
+ * 1..10, 4 rotors of 40 stations, K = 17), is 2.4e8 terms, 1.5 s on one
+ * core; the limit, 20 times that, allows about 30 s a waypoint on one core
+ * (a 1 degree sphere at m = 1..10 is above it, at m = 1..3 below). */
+#define HANSON_WORK_LIMIT 5e9
+
 static const struct opt_prog prog = {
     "hanson",
     "[options] [LOADS]",
     "Tonal rotor noise on a noise sphere by Hanson's formulation; loads/1 in, sphere/1 out.",
     specs,
-    1, NULL, 0,
+    1, "kernel terms", HANSON_WORK_LIMIT,
 };
 
 #define MAX_M 200
@@ -139,10 +148,44 @@ static void put_row(struct rec_writer *w, const int *oc, const struct waypoint *
     if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
 }
 
+/* Refuses (exit 1) a waypoint whose work is above the limit, before any of
+ * it is done (the sphere's grid is not made yet). */
+static void check_work(const struct opt_state *st, const struct waypoint *wp,
+                       const struct options *op, const int *mlist)
+{
+    int ndir = op->fixed.n ? op->fixed.n : observers_sphere_count(op->grid_deg), nst = 0;
+    double est = 0;
+    for (int i = 0; i < wp->nrot; i++) {
+        const struct rotor_block *b = &wp->rot[i];
+        est += hanson_work(b->B, b->K, b->n, op->nm, mlist);
+        nst += b->n;
+    }
+    char grid[48] = "", what[256];
+    if (!op->fixed.n) snprintf(grid, sizeof grid, " (--grid %g)", op->grid_deg);
+    snprintf(what, sizeof what,
+             "%s:%ld: waypoint %lld: %d %s%s x %d harmonics x %d stations of %d rotors", fname,
+             wp->line, wp->wp, ndir, op->fixed.n ? "observers" : "directions", grid, op->nm, nst,
+             wp->nrot);
+    opt_check_work(st, est * ndir, what);
+}
+
+/* The first waypoint's rotors, stations and harmonics (nwp = 0), or a later
+ * one's checked against them: a waypoint built from part of its rows is
+ * refused before its sphere is written. */
+static void same_shape(const struct waypoint *wp, struct loads_shape *first, int nwp)
+{
+    struct err e;
+    if (nwp == 0)
+        loads_shape_of(wp, first);
+    else if (loads_same_shape(wp, first, fname, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
 /* Writes the sphere (or observers) of one waypoint; returns the number of
  * directions.  pg draws the bar over the directions (-v on a terminal). */
 static int write_waypoint(struct rec_writer *w, const int *oc, const struct waypoint *wp,
-                          const struct options *op, struct progress *pg)
+                          const struct options *op, const struct opt_state *ost,
+                          struct progress *pg)
 {
     static struct hanson_station st[MAX_ROTORS][MAX_STATIONS];
     double Rmax = 0;
@@ -167,6 +210,10 @@ static int write_waypoint(struct rec_writer *w, const int *oc, const struct wayp
                                         b->tc[s],       b->fx[s],        b->fphi[s]};
         }
     }
+    int mlist[MAX_M];
+    for (int mi = 0; mi < op->nm; mi++)
+        mlist[mi] = (int)op->m[mi];
+    check_work(ost, wp, op, mlist);
     struct observers grid = {0};
     const struct observers *ob = &op->fixed;
     if (!ob->n) {
@@ -175,9 +222,6 @@ static int write_waypoint(struct rec_writer *w, const int *oc, const struct wayp
     }
     struct flight_state fs = {wp->pitch * M_PI / 180, wp->gamma * M_PI / 180, wp->V, wp->c};
     const int nm = op->nm, ndir = ob->n, nr = wp->nrot;
-    int mlist[MAX_M];
-    for (int mi = 0; mi < nm; mi++)
-        mlist[mi] = (int)op->m[mi];
     /* non-default chordwise shapes, tabulated up to the largest |kx| of this
      * waypoint: 2 B_D ((m B + K) / z + m B M_T / (1 - M)) */
     struct hanson_shape shape_tab[2];
@@ -382,6 +426,7 @@ int main(int argc, char **argv)
     rec_w_history(w, r, st.command);
     if (rec_w_begin(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     static struct waypoint wp;
+    static struct loads_shape shape;
     int have = 0, status, nwp = 0;
     struct progress pg;
     progress_init(&pg);
@@ -391,7 +436,8 @@ int main(int argc, char **argv)
         long long id = rec_int(r, h[C_WP]);
         if (!line0) line0 = rec_line(r);
         if (have && id != wp.wp) {
-            int ndir = write_waypoint(w, oc, &wp, &op, &pg);
+            same_shape(&wp, &shape, nwp);
+            int ndir = write_waypoint(w, oc, &wp, &op, &st, &pg);
             report_waypoint(&wp, ndir, wp_t0, ++nwp, rec_line(r), line0, lines, &pg);
             wp_t0 = progress_clock();
             have = 0;
@@ -404,7 +450,8 @@ int main(int argc, char **argv)
     }
     if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
     if (!have) err_die(EXIT_DATA, "%s: no loads", fname);
-    int ndir = write_waypoint(w, oc, &wp, &op, &pg);
+    same_shape(&wp, &shape, nwp);
+    int ndir = write_waypoint(w, oc, &wp, &op, &st, &pg);
     report_waypoint(&wp, ndir, wp_t0, ++nwp, lines, line0, lines, &pg);
     if (rec_w_end(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     rec_close(r);

@@ -64,4 +64,13 @@ void hanson_harmonic(const struct hanson_rotor *r, const struct hanson_observer 
 void hanson_harmonics(const struct hanson_rotor *r, const struct hanson_observer *o, int nm,
                       const int *m, double complex *CL, double complex *CV);
 
+/* The work of hanson_harmonics at one observer for a rotor of B blades, K
+ * load harmonics and n stations, in kernel terms (hanson(1), --max-work):
+ * per station and harmonic m, its 2K + 1 load-harmonic terms, an eighth of
+ * the m B + K orders of its Bessel recurrence and 16 for the rest.  The
+ * weights are those of the measured costs: one core, 684 directions of 4
+ * rotors of 40 stations, m = 1..10, 91..100, 191..200 at K = 2 and 17, took
+ * 7.3 to 8.1 ns a term. */
+double hanson_work(int B, int K, int n, int nm, const int *m);
+
 #endif

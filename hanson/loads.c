@@ -204,3 +204,36 @@ int loads_add_row(struct waypoint *w, const struct rec_reader *r, const int *h, 
     if (k > b->K) b->K = (int)k;
     return 0;
 }
+
+void loads_shape_of(const struct waypoint *w, struct loads_shape *s)
+{
+    s->wp = w->wp, s->line = w->line, s->nrot = w->nrot;
+    for (int i = 0; i < w->nrot; i++) {
+        snprintf(s->name[i], sizeof s->name[i], "%s", w->rot[i].name);
+        s->n[i] = w->rot[i].n, s->K[i] = w->rot[i].K;
+    }
+}
+
+int loads_same_shape(const struct waypoint *w, const struct loads_shape *s, const char *file,
+                     struct err *e)
+{
+    char first[96];
+    snprintf(first, sizeof first, "waypoint %lld (line %ld)", s->wp, s->line);
+    for (int i = 0; i < s->nrot; i++) {
+        const struct rotor_block *b = NULL;
+        for (int j = 0; j < w->nrot && !b; j++)
+            if (strcmp(w->rot[j].name, s->name[i]) == 0) b = &w->rot[j];
+        if (!b)
+            return err_set(e, "%s:%ld: waypoint %lld lacks rotor '%s', which %s has", file, w->line,
+                           w->wp, s->name[i], first);
+        if (b->n != s->n[i] || b->K != s->K[i])
+            return err_set(e,
+                           "%s:%ld: waypoint %lld, rotor '%s': %d stations and %d harmonics, "
+                           "%d and %d in %s",
+                           file, b->line, w->wp, b->name, b->n, b->K, s->n[i], s->K[i], first);
+    }
+    if (w->nrot != s->nrot)
+        return err_set(e, "%s:%ld: waypoint %lld has %d rotors, %s has %d", file, w->line, w->wp,
+                       w->nrot, first, s->nrot);
+    return 0;
+}

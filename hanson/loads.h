@@ -77,4 +77,20 @@ int loads_bind(struct rec_reader *r, int *h, struct err *e);
  * out of order or repeated harmonic.  w is then not to be used. */
 int loads_add_row(struct waypoint *w, const struct rec_reader *r, const int *h, struct err *e);
 
+/* What every waypoint of a stream shares with its first: its rotors (by
+ * name), and each rotor's number of stations and of load harmonics. */
+struct loads_shape {
+    long long wp;
+    long line;
+    int nrot;
+    char name[MAX_ROTORS][64];
+    int n[MAX_ROTORS], K[MAX_ROTORS];
+};
+void loads_shape_of(const struct waypoint *w, struct loads_shape *s);
+/* 0 if w has the shape s (the first waypoint's); else -1 with e naming the
+ * file, w's line and what differs: a waypoint that lacks a rotor, a station
+ * or a harmonic is refused, not taken for whole. */
+int loads_same_shape(const struct waypoint *w, const struct loads_shape *s, const char *file,
+                     struct err *e);
+
 #endif

@@ -6,11 +6,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+static int sphere_nlon(double step_deg)
+{
+    return (int)floor(360 / step_deg - 1e-9) + 1;
+}
+
+int observers_sphere_count(double step_deg)
+{
+    return ((int)floor(180 / step_deg + 1e-9) + 1) * sphere_nlon(step_deg);
+}
+
 void observers_sphere(double Rs, double step_deg, struct observers *ob)
 {
-    int nlat = (int)floor(180 / step_deg + 1e-9) + 1;
-    int nlon = (int)floor(360 / step_deg - 1e-9) + 1;
-    ob->n = nlat * nlon;
+    int nlon = sphere_nlon(step_deg);
+    ob->n = observers_sphere_count(step_deg);
     ob->mic = err_xrealloc(NULL, sizeof *ob->mic * ob->n);
     ob->lat_deg = err_xrealloc(NULL, sizeof(double) * ob->n);
     ob->lon_deg = err_xrealloc(NULL, sizeof(double) * ob->n);

@@ -17,6 +17,9 @@ struct observers {
  * 180): the poles once per longitude, longitudes from 0 up to below 360. */
 void observers_sphere(double Rs_m, double step_deg, struct observers *ob);
 
+/* The number of directions of that grid, without making it. */
+int observers_sphere_count(double step_deg);
+
 /* A table of x_m, y_m, z_m (any schema, or plain CSV) appended to ob.
  * Returns 0, or -1 with e naming the file and line (a point at the centre
  * of gravity, no points, a bad record). */

@@ -26,6 +26,30 @@ int err_set(struct err *e, const char *fmt, ...)
     return -1;
 }
 
+int err_prefix(struct err *e, const char *fmt, ...)
+{
+    if (!e)
+        return -1;
+    /* both parts copied out first: the arguments may point into e->msg */
+    char old[sizeof e->msg], pre[sizeof e->msg];
+    memcpy(old, e->msg, sizeof old);
+    old[sizeof old - 1] = '\0';
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(pre, sizeof pre, fmt, ap);
+    va_end(ap);
+    /* pre ": " old, cut at the buffer (by hand: snprintf would warn of it) */
+    const char *part[3] = {pre, ": ", old};
+    size_t n = 0;
+    for (int i = 0; i < 3; i++) {
+        size_t k = strnlen(part[i], sizeof e->msg - 1 - n);
+        memcpy(e->msg + n, part[i], k);
+        n += k;
+    }
+    e->msg[n] = '\0';
+    return -1;
+}
+
 void err_init(const char *argv0)
 {
     if (argv0 && *argv0) {

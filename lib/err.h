@@ -21,6 +21,12 @@ struct err {
 int err_set(struct err *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 int err_vset(struct err *e, const char *fmt, va_list ap);
 
+/* Puts the formatted text and ": " before the message already in e (if e is
+ * not NULL) and returns -1: `return err_prefix(e, "%s:%ld", file, line);`.
+ * The old message is copied first, so it may be one of the arguments; never
+ * pass e->msg to err_set, whose output would overwrite its own input. */
+int err_prefix(struct err *e, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* Program-level diagnostics.  verbosity: -1 quiet (no warnings), 0 normal,
  * 1 verbose (err_info prints). */
 void err_init(const char *argv0);

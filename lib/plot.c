@@ -1,10 +1,10 @@
 /* plot: figures on cairo, PNG or SVG.  See plot.h. */
 #include "plot.h"
 
+#include "afile.h"
 #include "num.h"
 
 #include <cairo-svg.h>
-#include <errno.h>
 #include <fontconfig/fontconfig.h>
 #include <math.h>
 #include <stdint.h>
@@ -12,7 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <unistd.h>
 
 const struct plot_rgb plot_nodata = {0.5, 0.5, 0.5};
 
@@ -235,8 +234,7 @@ void plot_tick_label(double v, double step, char *buf, size_t size)
 enum { FORMAT_PNG, FORMAT_SVG };
 
 struct plot {
-    char *path;
-    FILE *fp;
+    struct afile out; /* a temporary renamed over the path by plot_close */
     int format;
     double width, height;
     cairo_surface_t *surface;
@@ -270,15 +268,11 @@ struct plot *plot_open(const char *path, double width, double height, struct err
         err_set(e, "%s: figure size %gx%g outside 16..20000", path, width, height);
         return NULL;
     }
-    FILE *fp = fopen(path, "wb");
-    if (!fp) {
-        err_set(e, "%s: %s", path, strerror(errno));
+    struct plot *p = err_xrealloc(NULL, sizeof *p);
+    if (afile_open(&p->out, path, e)) {
+        free(p);
         return NULL;
     }
-    struct plot *p = err_xrealloc(NULL, sizeof *p);
-    size_t n = strlen(path) + 1;
-    p->path = memcpy(err_xrealloc(NULL, n), path, n);
-    p->fp = fp;
     p->format = format;
     p->width = width;
     p->height = height;
@@ -286,7 +280,7 @@ struct plot *plot_open(const char *path, double width, double height, struct err
         p->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(width),
                                                 (int)ceil(height));
     else
-        p->surface = cairo_svg_surface_create_for_stream(write_fp, fp, width, height);
+        p->surface = cairo_svg_surface_create_for_stream(write_fp, p->out.fp, width, height);
     p->cr = cairo_create(p->surface);
     cairo_set_source_rgb(p->cr, 1, 1, 1);
     cairo_paint(p->cr);
@@ -304,7 +298,6 @@ static void plot_free(struct plot *p)
 {
     cairo_destroy(p->cr);
     cairo_surface_destroy(p->surface);
-    free(p->path);
     free(p);
 }
 
@@ -313,8 +306,7 @@ void plot_discard(struct plot *p)
     if (!p)
         return;
     cairo_surface_finish(p->surface);
-    fclose(p->fp);
-    unlink(p->path);
+    afile_discard(&p->out);
     plot_free(p);
 }
 
@@ -323,24 +315,19 @@ int plot_close(struct plot *p, struct err *e)
     cairo_status_t st = cairo_status(p->cr);
     if (st == CAIRO_STATUS_SUCCESS && p->format == FORMAT_PNG) {
         cairo_surface_flush(p->surface);
-        st = cairo_surface_write_to_png_stream(p->surface, write_fp, p->fp);
+        st = cairo_surface_write_to_png_stream(p->surface, write_fp, p->out.fp);
     }
     cairo_surface_finish(p->surface);
     if (st == CAIRO_STATUS_SUCCESS)
         st = cairo_surface_status(p->surface);
-    int bad = ferror(p->fp);
-    int werr = errno;
-    if (fclose(p->fp) != 0 && !bad) {
-        bad = 1;
-        werr = errno;
-    }
-    int rc = 0;
-    if (st != CAIRO_STATUS_SUCCESS)
-        rc = err_set(e, "%s: cairo: %s", p->path, cairo_status_to_string(st));
-    else if (bad)
-        rc = err_set(e, "%s: write error: %s", p->path, strerror(werr));
-    if (rc)
-        unlink(p->path);
+    int rc;
+    if (st == CAIRO_STATUS_WRITE_ERROR && ferror(p->out.fp))
+        rc = afile_close(&p->out, e); /* fails, with the reason (a full disk) */
+    else if (st != CAIRO_STATUS_SUCCESS) {
+        rc = err_set(e, "%s: cairo: %s", p->out.path, cairo_status_to_string(st));
+        afile_discard(&p->out);
+    } else
+        rc = afile_close(&p->out, e);
     plot_free(p);
     return rc;
 }

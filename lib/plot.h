@@ -87,15 +87,18 @@ struct plot;
 
 /* A white page of width x height units to be written to path: PNG if the path
  * ends in ".png", SVG if in ".svg" (any case); another ending is an error.
- * The file is created here, so that a path that cannot be written fails
- * before anything is drawn.  Returns NULL with e set on error. */
+ * The file is created here (a temporary beside path: lib/afile), so that a
+ * path that cannot be written fails before anything is drawn.  Returns NULL
+ * with e set on error. */
 struct plot *plot_open(const char *path, double width, double height, struct err *e);
 
-/* Writes the figure, closes the file and frees p.  Returns 0, or -1 with e set
- * (a drawing or write error; the file is then removed). */
+/* Writes the figure, closes the file, renames it to the path and frees p.
+ * Returns 0, or -1 with e set (a drawing or write error, a full disk: the
+ * temporary is then removed and a file already at the path left as it was). */
 int plot_close(struct plot *p, struct err *e);
 
-/* Frees p without writing, and removes the file (for error paths). */
+/* Frees p without writing, and removes the temporary (for error paths): a
+ * file already at the path is left as it was. */
 void plot_discard(struct plot *p);
 
 /* Frees the font caches cairo and fontconfig keep for the whole process; call

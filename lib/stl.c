@@ -1,6 +1,7 @@
 /* stl: STL triangle meshes, ASCII or binary. */
 #include "stl.h"
 
+#include "afile.h"
 #include "num.h"
 
 #include <errno.h>
@@ -389,19 +390,17 @@ static void solid_name(const char *header, char *out, size_t n)
 int stl_write(const char *path, const struct stl_mesh *m, int ascii, const char *header,
               struct err *e)
 {
-    FILE *fp = fopen(path, ascii ? "w" : "wb");
-    if (!fp) return err_set(e, "%s: %s", path, strerror(errno));
-    int st;
+    /* a temporary renamed over path: a full disk leaves no truncated mesh */
+    struct afile out;
+    if (afile_open(&out, path, e)) return -1;
     if (ascii) {
         char name[256];
         solid_name(header, name, sizeof name);
-        st = write_ascii(fp, m, name);
+        write_ascii(out.fp, m, name);
     } else {
-        st = write_binary(fp, m, header);
+        write_binary(out.fp, m, header);
     }
-    if (ferror(fp)) st = -1;
-    if (fclose(fp) != 0 || st != 0) return err_set(e, "%s: write error", path);
-    return 0;
+    return afile_close(&out, e); /* a failed write left the stream's error set */
 }
 
 void stl_free(struct stl_mesh *m)

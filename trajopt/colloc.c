@@ -137,6 +137,13 @@ void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int 
     *nnz_hess = P * hess + N * (3 * nz + 1);
 }
 
+double colloc_work(const struct ocp *o, int N)
+{
+    int n, m, nnz_jac, nnz_hess;
+    colloc_sizes(o, N, &n, &m, &nnz_jac, &nnz_hess);
+    return (double)n + m + nnz_jac + nnz_hess;
+}
+
 struct nlp {
     const struct ocp *o;
     struct colloc *c;

@@ -92,6 +92,12 @@ static inline double *colloc_mid(struct colloc *c, int k) { return c->z + (size_
 /* Number of NLP variables, constraints, Jacobian and Hessian nonzeros. */
 void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess);
 
+/* Bounded work: the size of the solve on N intervals, the nonzeros of the
+ * KKT matrix Ipopt factors (its diagonal, n + m, and the nonzeros of the
+ * constraint Jacobian and of the Lagrangian Hessian). */
+#define COLLOC_WORK_UNIT "KKT nonzeros"
+double colloc_work(const struct ocp *o, int N);
+
 /* Solves from the guess in c (states, controls, t_f) and leaves the
  * solution there.  Status 0 (solved) returns 0, status 1 (acceptable)
  * returns 0 with a warning; any other status fails with Ipopt's reason.

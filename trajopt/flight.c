@@ -564,6 +564,12 @@ int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, doub
                               "above --check-tol %g: give more intervals",
                            worst, nm[iw], c->N, tol);
         }
+        double work = colloc_work(o, 2 * c->N);
+        if (fl->max_work > 0 && work > fl->max_work)
+            return err_set(e, "the forward check is off by %.3g state scales with N = %d; refining "
+                              "the mesh to N = %d: about %.3g %s, above the limit of %.3g; "
+                              "--max-work=N raises it",
+                           worst, c->N, 2 * c->N, work, COLLOC_WORK_UNIT, fl->max_work);
         struct colloc fine;
         if (colloc_init(&fine, o, 2 * c->N, NULL, e))
             return -1;

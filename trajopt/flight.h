@@ -31,6 +31,9 @@ struct flight {
     /* not NULL: Ipopt's derivative checker runs at the first solve's start,
      * reporting into this file (flight_solve fails if it flags an entry) */
     const char *derivative_test_file;
+    /* > 0: a refinement of the mesh whose colloc_work is above this is
+     * refused (flight_solve fails, naming --max-work) */
+    double max_work;
     struct model m;
     struct rotor_params rp;
     double vt_mps;      /* tip speed Omega R */
@@ -85,9 +88,10 @@ double flight_map_excursion(const struct flight *fl, const struct colloc *c, dou
 
 /* Sets up o from fl, solves on N intervals from flight_guess, checks the
  * solution by forward integration and doubles the mesh (at most maxref
- * times) while the largest error exceeds tol state scales.  verbose >= 0:
- * a summary line per solve on stderr; > 0: Ipopt's iterations; > 1: its log.
- * On success c holds the solution (colloc_free it). */
+ * times, each within fl->max_work) while the largest error exceeds tol state
+ * scales.  verbose >= 0: a summary line per solve on stderr; > 0: Ipopt's
+ * iterations; > 1: its log.  On success c holds the solution (colloc_free
+ * it). */
 int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
                  int maxref, int verbose, struct err *e);
 

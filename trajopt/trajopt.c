@@ -34,9 +34,20 @@ static const struct opt_spec specs[] = {
     {0, 0, 0, 0},
 };
 
+/* Bounded work: a solve on a mesh whose KKT matrix (colloc_work) would hold
+ * more nonzeros than this is refused before Ipopt starts, and so is a
+ * refinement that would.  The largest run of tests/ and bench/ is N = 400
+ * (bench/trajopt.sh; the missions' N = 100 after two doublings): 1.2e5
+ * nonzeros, 2 s on one core.  The time grows faster than the size (MUMPS's
+ * fill and more iterations: 2.0 s, 14 s, 45 s at N = 400, 800, 1600), so
+ * the limit, 4 times that size (N = 1620 of the seed's problem), is about 20
+ * times its time; a mission of 5000 nodes (1.5e6) is refused. */
+#define TRAJOPT_WORK_LIMIT 5e5
+
 static const struct opt_prog prog = {
     "trajopt", "[options] VEHICLE -m MISSION",
-    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1, NULL, 0,
+    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1,
+    COLLOC_WORK_UNIT, TRAJOPT_WORK_LIMIT,
 };
 
 #define MAX_AT 10000
@@ -166,6 +177,23 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
     return 0;
 }
 
+/* Refuses (exit 1) a mesh of N intervals whose solve is above the limit,
+ * before anything is allocated for it; from: where N comes from (-N or the
+ * mission's nodes). */
+static void check_work(const struct opt_state *st, struct flight *fl, int N, const char *from)
+{
+    struct ocp o;
+    flight_ocp(fl, &o);
+    int n, m, nnz_jac, nnz_hess;
+    colloc_sizes(&o, N, &n, &m, &nnz_jac, &nnz_hess);
+    char what[512];
+    snprintf(what, sizeof what,
+             "%.200s %d intervals: %d collocation points x %d variables; Ipopt: %d variables, %d "
+             "constraints, %d + %d nonzeros",
+             from, N, 2 * N + 1, o.nx + o.nu, n, m, nnz_jac, nnz_hess);
+    opt_check_work(st, colloc_work(&o, N), what);
+}
+
 int main(int argc, char **argv)
 {
     struct opt_state st;
@@ -237,9 +265,13 @@ int main(int argc, char **argv)
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
     fl.derivative_test_file = op.derivative_test;
     struct ocp o;
+    int N = op.N > 0 ? op.N : mis.nodes;
+    char from[300];
+    snprintf(from, sizeof from, op.N > 0 ? "-N" : "%s: nodes =", op.mission);
+    check_work(&st, &fl, N, from);
+    fl.max_work = st.max_work;
     struct colloc col;
-    if (flight_solve(&fl, &o, &col, op.N > 0 ? op.N : mis.nodes, op.tol, op.maxref,
-                     st.verbosity, &e))
+    if (flight_solve(&fl, &o, &col, N, op.tol, op.maxref, st.verbosity, &e))
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
     double t_out, x_out[RMAP_DIM];
     if (map_path && flight_map_excursion(&fl, &col, &t_out, x_out) > 1e-9)

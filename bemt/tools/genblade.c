@@ -68,8 +68,7 @@ static int read_row(const struct rec_reader *r, const int *h, int npts, struct t
     tb->st = err_xrealloc(tb->st, (size_t)(tb->n + 1) * sizeof *tb->st);
     tb->coords = err_xrealloc(tb->coords, (size_t)(tb->n + 1) * 2 * npts * sizeof *tb->coords);
     double *xy = tb->coords + (size_t)tb->n * 2 * npts;
-    if (naca4_coords(foil, npts, xy, xy + npts, &why))
-        return err_set(e, "%s:%ld: %s", file, line, why.msg);
+    if (naca4_coords(foil, npts, xy, xy + npts, e)) return err_prefix(e, "%s:%ld", file, line);
     tb->st[tb->n++] = (struct loft_station){rm, chord, rec_num(r, h[2]) * M_PI / 180, NULL, NULL};
     return 0;
 }

@@ -81,3 +81,25 @@ bad Vsonic V_mps 339.6 all "column [0-9]+ 'V_mps': outside \\[0, c_mps\\) \\(c_m
 hanson -q -H 1 --grid 45 "$T/loads.ecsv" > "$T/ok.ecsv"
 t_true "the unedited loads: a sphere without nan" \
     "rec check -s sphere/1 $T/ok.ecsv && ! grep -v '^#' $T/ok.ecsv | grep -q nan"
+
+# --- a waypoint built from part of its rows, in a stream whose end line is
+# right: the next waypoint is checked against the first one's rotors,
+# stations and harmonics, and hanson stops without its end line, so the
+# last stage of the pipeline fails too ---
+trajopt -q --at 2.5,5 "$V" -m data/missions/approach.mission \
+    | bemt -q --polars tests/data/naca4412.csv "$V" > "$T/two.ecsv"
+n=$(awk -F, '/^#/ {next} !h {h = 1; next} $1 == 0 && c++ >= 1 {next} {r++} END {print r}' "$T/two.ecsv")
+awk -F, -v n="$n" '/^# end: / {print "# end: " n " rows"; next} /^#/ {print; next}
+    !h {h = 1; print; next} $1 == 0 && c++ >= 1 {next} {print}' "$T/two.ecsv" > "$T/onerow.ecsv"
+t_true "the cut stream's end line is right (rec check passes)" "rec check $T/onerow.ecsv"
+t_fail "a waypoint of one row: refused at the next waypoint" 1 \
+    "onerow\\.ecsv:[0-9]+: waypoint 1, rotor 'front_left': 40 stations and [0-9]+ harmonics, 1 and 0 in waypoint 0 \\(line [0-9]+\\)" \
+    sh -c "hanson -q -H 1 --grid 45 $T/onerow.ecsv | rec check"
+t_fail "... and the pipeline's last stage fails" 1 "rec: <stdin>:[0-9]+: the stream ends without its '# end: N rows' line" \
+    sh -c "hanson -q -H 1 --grid 45 $T/onerow.ecsv | rec check"
+awk -F, '/^#/ {print; next} !h {h = 1; for (i = 1; i <= NF; i++) c[$i] = i; print; next}
+    $1 == 1 && $(c["rotor"]) == "rear_right" {next} {print}' "$T/two.ecsv" | grep -v '^# end: ' > "$T/norr.ecsv"
+printf '# end: %s rows\n' "$(grep -vc '^#' "$T/norr.ecsv" | awk '{print $1 - 1}')" >> "$T/norr.ecsv"
+t_fail "a waypoint without one of the first waypoint's rotors" 1 \
+    "norr\\.ecsv:[0-9]+: waypoint 1 lacks rotor 'rear_right', which waypoint 0 \\(line [0-9]+\\) has" \
+    sh -c "hanson -q -H 1 --grid 45 $T/norr.ecsv | rec check"

@@ -270,10 +270,19 @@ static void test_figure(const char *dir)
             fclose(fp);
         CHECK(strstr(head, "<svg") != NULL, "the SVG file holds an <svg> element");
     }
+    /* a discarded figure leaves the file at its path as it was, or none */
     p = plot_open(png, 100, 100, &e);
     if (p)
         plot_discard(p);
-    CHECK(access(png, F_OK) != 0, "plot_discard removes the file");
+    loaded = image_load(png, &im) == 0;
+    CHECK(loaded && im.w == 400 && im.h == 200, "plot_discard leaves the old file as it was");
+    if (loaded)
+        image_free(&im);
+    unlink(png);
+    p = plot_open(png, 100, 100, &e);
+    if (p)
+        plot_discard(p);
+    CHECK(access(png, F_OK) != 0, "plot_discard leaves no file");
     unlink(svg);
 }
 
