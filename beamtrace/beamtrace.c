@@ -5,6 +5,7 @@
 #include "err.h"
 #include "field.h"
 #include "launch.h"
+#include "num.h"
 #include "opt.h"
 #include "profile.h"
 #include "rec.h"
@@ -35,10 +36,17 @@ static const struct opt_spec specs[] = {
     {0, 0, 0, 0},
 };
 
+/* The default --max-work, in ray steps a waypoint (field_estimate; a
+ * terrain cell counts as one): 14 times the largest run of tests/ (1.4e6,
+ * the automatic spacing at 2 km in tests/beamtrace/conv.sh), 22 times the
+ * largest of bench/ (9e5), 130 times a waypoint of the case study (1.5e5);
+ * beamtrace(1), Limits. */
+#define WORK_LIMIT 2e7
+
 static const struct opt_prog prog = {
     "beamtrace", "[options] [SPHERE]",
     "Gaussian beam tracing of noise spheres to receivers; sphere/1 in, ground/1 out.",
-    specs, 1, NULL, 0,
+    specs, 1, "ray steps", WORK_LIMIT,
 };
 
 struct options {
@@ -78,10 +86,16 @@ struct chan {
     struct sphere_grid g;
 };
 
+/* The columns that say where the source is and how it flies: one value a
+ * waypoint, on every row of it. */
+static const int source_cols[] = {C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V};
+enum { NSRC = sizeof source_cols / sizeof *source_cols };
+
 struct waypoint {
     long long wp;
     long line;
     double t, x, y, z, heading, pitch, gamma, V;
+    double first[NSRC];        /* the source_cols of its first row */
     int nch, cap;
     struct chan *ch;
 };
@@ -227,16 +241,54 @@ static void show_progress(void *ctx, long done, long total)
 }
 
 struct run {
+    const struct opt_state *st;
     const struct options *op;
     const struct scene *sc;
     const struct profile *atm;  /* NULL: uniform air from the source's height */
     const struct receiver *rx;
+    const char *rxfile;         /* where the receivers come from */
     int nrx;
     vec3 *rp;
     double rxbox[6];            /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
     struct rec_writer *w;
     int oc[11];
 };
+
+/* The source must lie near where it is heard: within SCENE_FAR_M of the
+ * scene's domain (of the receivers where the domain is unbounded); and no
+ * receiver inside the sphere the beams start on, where none reaches. */
+static void check_source(const struct run *run, const struct waypoint *w, double launch_m)
+{
+    static const char *col[3] = {"x_m", "y_m", "z_m"};
+    double box[6];
+    memcpy(box, run->rxbox, sizeof box);
+    if (run->sc) {
+        double d[6];
+        scene_domain(run->sc, d);
+        for (int k = 0; k < 6; k++)
+            if (isfinite(d[k])) box[k] = d[k];
+    }
+    const double p[3] = {w->x, w->y, w->z};
+    for (int k = 0; k < 3; k++) {
+        double out = fmax(box[2 * k] - p[k], p[k] - box[2 * k + 1]);
+        if (out > SCENE_FAR_M)
+            err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %g m: the source lies %.3g m "
+                               "outside %s (%c from %g to %g m); at most %g m",
+                    fname, w->line, w->wp, col[k], p[k], out,
+                    run->sc ? "the scene's domain" : "the receivers' box", "xyz"[k],
+                    box[2 * k], box[2 * k + 1], SCENE_FAR_M);
+    }
+    vec3 src = v3(w->x, w->y, w->z);
+    for (int i = 0; i < run->nrx; i++) {
+        vec3 d = v3_sub(run->rp[i], src);
+        if (v3_dot(d, d) <= launch_m * launch_m)
+            err_die(EXIT_DATA, "%s:%ld: the receiver (%g, %g, %g) is %.3g m from the source of "
+                               "waypoint %lld (%s:%ld), inside the sphere of %g m the beams "
+                               "start on: no beam reaches it",
+                    run->rxfile, run->rx[i].line, run->rp[i].x, run->rp[i].y, run->rp[i].z,
+                    v3_norm(d), w->wp, fname, w->line, launch_m);
+    }
+}
 
 static void write_waypoint(struct run *run, struct waypoint *w)
 {
@@ -274,6 +326,7 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     }
     struct field_source src = {v3(w->x, w->y, w->z), w->heading * M_PI / 180,
                                w->gamma * M_PI / 180, w->V, Rs, w->nch, grid, f};
+    check_source(run, w, fmin(1.0, Rs));
     struct progress pg = {op->verbose, isatty(2), w->wp, now()};
     struct medium m0;
     profile_at(atm, w->z, &m0);
@@ -312,6 +365,18 @@ static void write_waypoint(struct run *run, struct waypoint *w)
                             op->step_m,
                             op->reflections, op->incoherent,
                             20e-6 * pow(10, op->floor_dB / 20), show_progress, &pg};
+    /* bounded work: the estimate before the beams are made */
+    struct field_work wk;
+    field_estimate(run->sc, atm, run->rxbox, &src, &fo, &wk);
+    char what[400];
+    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
+                                "%g m (--step) along a mean path of %.3g m",
+             fname, w->line, w->wp, wk.beams, dtheta_deg,
+             op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
+             1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
+    opt_check_work(run->st, wk.steps, what);
+    err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
+             wk.beams, 1 + wk.path_m / wk.step_m);
     double complex *out = malloc((size_t)run->nrx * w->nch * sizeof *out);
     struct field_stats st;
     if (field_compute(run->sc, atm, run->rp, run->nrx, &src, &fo, out, &st, &e))
@@ -383,6 +448,23 @@ static void clear_waypoint(struct waypoint *w)
     w->nch = 0;
 }
 
+/* A row of a waypoint after its first: the same source (sphere/1 centres
+ * every source and harmonic of a waypoint on one point). */
+static void check_same_source(const struct waypoint *w, struct rec_reader *r, const int *h)
+{
+    for (int k = 0; k < NSRC; k++) {
+        double v = rec_num(r, h[source_cols[k]]);
+        if (v == w->first[k])
+            continue;
+        char here[NUM_BUFSIZE], there[NUM_BUFSIZE];
+        num_format_double(v, here);
+        num_format_double(w->first[k], there);
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %s here, %s on the first row of "
+                           "the waypoint (line %ld): one source position and flight a waypoint",
+                fname, rec_line(r), w->wp, incols[source_cols[k]].name, here, there, w->line);
+    }
+}
+
 static void parse_options(int argc, char **argv, struct opt_state *st, struct options *op)
 {
     op->rh_pct = 70, op->dtheta_deg = 0, op->reflections = 3, op->floor_dB = -20;
@@ -417,13 +499,21 @@ int main(int argc, char **argv)
     if (argc - optind > 1)
         opt_usage_error(&st, "at most one sphere stream");
     struct err e;
-    struct scene *sc = op.scene ? scene_load(op.scene, &e) : scene_free_space();
+    double cells = 0;
+    struct scene *sc = op.scene ? scene_load_limited(op.scene, st.max_work, &cells, &e)
+                                : scene_free_space();
+    if (!sc && cells > 0) {
+        char what[sizeof e.msg + 40];
+        snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
+        opt_check_work(&st, cells, what);
+    }
     if (!sc)
         err_die(EXIT_DATA, "%s", e.msg);
     struct profile *atm = NULL;
     if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e)))
         err_die(EXIT_DATA, "%s", e.msg);
-    struct run run = {&op, op.scene ? sc : NULL, atm, NULL, 0, NULL, {0}, NULL, {0}};
+    struct run run = {&st, &op, op.scene ? sc : NULL, atm, NULL,
+                      op.receivers ? op.receivers : op.scene, 0, NULL, {0}, NULL, {0}};
     struct receiver *own = NULL;
     if (op.receivers) {
         run.nrx = scene_read_receivers(sc, op.receivers, &own, &e);
@@ -476,6 +566,8 @@ int main(int argc, char **argv)
         }
         if (!have) {
             wp.wp = id, wp.line = rec_line(r);
+            for (int k = 0; k < NSRC; k++)
+                wp.first[k] = rec_num(r, h[source_cols[k]]);
             wp.t = rec_num(r, h[C_T]), wp.x = rec_num(r, h[C_X]), wp.y = rec_num(r, h[C_Y]);
             wp.z = rec_num(r, h[C_Z]), wp.heading = rec_num(r, h[C_HEAD]);
             wp.pitch = rec_num(r, h[C_PITCH]), wp.gamma = rec_num(r, h[C_GAMMA]);
@@ -485,6 +577,8 @@ int main(int argc, char **argv)
                                    "and speed must be finite",
                         fname, wp.line, id);
             have = 1;
+        } else {
+            check_same_source(&wp, r, h);
         }
         add_row(&wp, r, h);
     }

@@ -43,6 +43,92 @@ static void region(const double rxbox[6], const double dom[6], double roi[6])
         roi[k] = isfinite(dom[k]) ? dom[k] : rxbox[k];
 }
 
+/* The boxes of env (the domain, grown to hold the source and its launch
+ * sphere; the region of interest), the longest path and the step, for the
+ * receivers' box rxbox. */
+static void bounds(const struct scene *sc, const struct profile *atm, const double rxbox[6],
+                   const struct field_source *src, const struct field_opts *o,
+                   struct beam_env *env)
+{
+    double sp[3] = {src->pos.x, src->pos.y, src->pos.z};
+    if (sc) {
+        scene_domain(sc, env->domain);
+        for (int k = 0; k < 3; k++) {
+            double x = sp[k], m = 2 * o->launch_m + 1;
+            env->domain[2 * k] = fmin(env->domain[2 * k], x - m);
+            env->domain[2 * k + 1] = fmax(env->domain[2 * k + 1], x + m);
+        }
+    } else {
+        for (int k = 0; k < 6; k++)
+            env->domain[k] = k % 2 ? INFINITY : -INFINITY;
+    }
+    region(rxbox, env->domain, env->roi);
+    double diag = 0;
+    for (int k = 0; k < 3; k++) {
+        double lo = fmin(env->roi[2 * k], sp[k]), hi = fmax(env->roi[2 * k + 1], sp[k]);
+        diag += (hi - lo) * (hi - lo);
+    }
+    env->max_path_m = 3 * sqrt(diag) + 100;
+    env->step_m = o->step_m > 0 ? o->step_m : profile_is_homogeneous(atm) ? 40 : 20;
+}
+
+/* The straight distance a beam from p along the unit vector d runs before
+ * it leaves the box b (p inside it).  A hard face (the domain's) ends it
+ * where it crosses; a soft one (the receivers' box, where the domain is
+ * unbounded) once it is past by its window's reach R0 + kr t and moving away
+ * faster than the reach grows (beam.c, leaving). */
+static double exit_distance(const double b[6], const int soft[6], const double p[3], vec3 d,
+                            double R0, double kr)
+{
+    const double dc[3] = {d.x, d.y, d.z};
+    double t = INFINITY;
+    for (int k = 0; k < 3; k++) {
+        if (dc[k] == 0)
+            continue;
+        int f = 2 * k + (dc[k] > 0);
+        double gap = fabs(b[f] - p[k]), u = fabs(dc[k]);
+        if (!soft[f])
+            t = fmin(t, gap / u);
+        else if (u > kr)
+            t = fmin(t, (gap + R0) / (u - kr));
+    }
+    return t;
+}
+
+void field_estimate(const struct scene *sc, const struct profile *atm, const double rxbox[6],
+                    const struct field_source *src, const struct field_opts *o,
+                    struct field_work *w)
+{
+    struct beam_env env;
+    bounds(sc, atm, rxbox, src, o, &env);
+    /* the box the beams cross: the region of interest and the source; over
+     * the ground unfolded below its floor, so that a beam reflected there
+     * runs on straight (its image) */
+    double b[6], p[3] = {src->pos.x, src->pos.y, src->pos.z};
+    int soft[6];
+    for (int k = 0; k < 3; k++) {
+        b[2 * k] = fmin(env.roi[2 * k], p[k]);
+        b[2 * k + 1] = fmax(env.roi[2 * k + 1], p[k]);
+        soft[2 * k] = !isfinite(env.domain[2 * k]);
+        soft[2 * k + 1] = !isfinite(env.domain[2 * k + 1]);
+    }
+    if (sc && o->max_refl > 0 && isfinite(scene_ground_z(sc, p[0], p[1])))
+        b[4] -= b[5] - b[4];
+    /* the window reaches 4 widths, sqrt 2 dtheta per metre of path (beam.c) */
+    double kr = 4 * M_SQRT2 * o->dtheta, R0 = kr * o->launch_m;
+    /* the mean over a fixed fan of directions (the launch set at 6 deg) */
+    struct launch_dir *L;
+    int n = launch_grid(6 * M_PI / 180, 0, &L);
+    double sum = 0;
+    for (int i = 0; i < n; i++)
+        sum += fmin(exit_distance(b, soft, p, L[i].r, R0, kr), env.max_path_m);
+    free(L);
+    w->beams = launch_count(o->dtheta);
+    w->path_m = sum / n;
+    w->step_m = env.step_m;
+    w->steps = w->beams * (1 + w->path_m / w->step_m);
+}
+
 int field_compute(const struct scene *sc, const struct profile *atm, const vec3 *p, int n,
                   const struct field_source *src, const struct field_opts *o,
                   double complex *out, struct field_stats *st, struct err *e)
@@ -63,28 +149,8 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     env.ix = &ix;
     env.max_refl = o->max_refl;
     env.incoherent = o->incoherent;
-    env.step_m = o->step_m > 0 ? o->step_m : profile_is_homogeneous(atm) ? 40 : 20;
     env.floor_Pa = o->floor_Pa;
-    double sp[3] = {src->pos.x, src->pos.y, src->pos.z};
-    if (sc) {
-        /* the scene's domain, grown to hold the source and its launch sphere */
-        scene_domain(sc, env.domain);
-        for (int k = 0; k < 3; k++) {
-            double x = sp[k], m = 2 * o->launch_m + 1;
-            env.domain[2 * k] = fmin(env.domain[2 * k], x - m);
-            env.domain[2 * k + 1] = fmax(env.domain[2 * k + 1], x + m);
-        }
-    } else {
-        for (int k = 0; k < 6; k++)
-            env.domain[k] = k % 2 ? INFINITY : -INFINITY;
-    }
-    region(ix.box, env.domain, env.roi);
-    double diag = 0;
-    for (int k = 0; k < 3; k++) {
-        double lo = fmin(env.roi[2 * k], sp[k]), hi = fmax(env.roi[2 * k + 1], sp[k]);
-        diag += (hi - lo) * (hi - lo);
-    }
-    env.max_path_m = 3 * sqrt(diag) + 100;
+    bounds(sc, atm, ix.box, src, o, &env);
     double *omega = malloc((size_t)nch * sizeof *omega);
     struct absorption *abs = calloc((size_t)nch, sizeof *abs);
     int bad = 0;

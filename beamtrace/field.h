@@ -39,6 +39,25 @@ struct field_stats {
     struct beam_stats b;
 };
 
+/* The work of a waypoint, estimated before it is traced (beamtrace's
+ * --max-work): its beams, and the steps of one, from the mean straight
+ * distance a beam runs before it leaves the region the beams are kept in
+ * (the domain, or the receivers' box where it is unbounded, and the source;
+ * beams over the ground go on after a reflection, so its height counts
+ * twice), over the fan of launch directions. */
+struct field_work {
+    double beams;      /* the launch set's beams at o->dtheta */
+    double path_m;     /* the mean path of a beam [m] */
+    double step_m;     /* the ray step [m] */
+    double steps;      /* beams x (1 + path_m / step_m): the ray steps */
+};
+
+/* The work of field_compute at receivers inside the box rxbox (x0 x1 y0 y1
+ * z0 z1) for the same arguments. */
+void field_estimate(const struct scene *sc, const struct profile *atm, const double rxbox[6],
+                    const struct field_source *src, const struct field_opts *o,
+                    struct field_work *w);
+
 /* The field at the n receivers p (the scene may be NULL: free space):
  * out[i * nch + k] is the rms phasor of channel k at receiver i (coherent), or
  * its mean square in the real part (incoherent).  0, or -1 with e set. */

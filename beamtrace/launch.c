@@ -6,22 +6,34 @@
 #include <math.h>
 #include <stdlib.h>
 
+/* The rings of spacing dtheta: their count. */
+static int rings(double dtheta)
+{
+    int n1 = (int)lround(M_PI / dtheta);
+    return n1 < 2 ? 2 : n1;
+}
+
+double launch_count(double dtheta)
+{
+    int n1 = rings(dtheta);
+    double d1 = M_PI / n1, total = 0;
+    for (int i = 0; i < n1; i++) {
+        double lat = -M_PI / 2 + (i + 0.5) * d1;
+        int n2 = (int)lround(2 * M_PI * cos(lat) / d1);
+        total += n2 < 3 ? 3 : n2;
+    }
+    return total;
+}
+
 int launch_grid(double dtheta, double heading, struct launch_dir **out)
 {
     /* grid frame: e1 straight down, e2 forward along the heading, the pole
      * axis a = e1 x e2 to the vehicle's left */
     vec3 e1 = v3(0, 0, -1), e2 = frame_heading_to_earth(v3(1, 0, 0), heading);
     vec3 a = v3_cross(e1, e2);
-    int n1 = (int)lround(M_PI / dtheta);
-    if (n1 < 2)
-        n1 = 2;
+    int n1 = rings(dtheta);
     double d1 = M_PI / n1;
-    int total = 0;
-    for (int i = 0; i < n1; i++) {
-        double lat = -M_PI / 2 + (i + 0.5) * d1;
-        int n2 = (int)lround(2 * M_PI * cos(lat) / d1);
-        total += n2 < 3 ? 3 : n2;
-    }
+    int total = (int)launch_count(dtheta);
     struct launch_dir *L = err_xrealloc(NULL, (size_t)total * sizeof *L);
     int k = 0;
     for (int i = 0; i < n1; i++) {

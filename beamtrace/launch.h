@@ -33,6 +33,10 @@ struct launch_dir {
  * Returns the count; *out is malloc'ed, in a fixed order (ring by ring). */
 int launch_grid(double dtheta, double heading, struct launch_dir **out);
 
+/* The count launch_grid gives for spacing dtheta (rad), without making the
+ * grid (what the work estimate needs before the launch). */
+double launch_count(double dtheta);
+
 /* A noise sphere of one source and harmonic on its latitude-longitude grid:
  * nlat latitudes lat0 + i dlat, nlon longitudes lon0 + j dlon with
  * nlon dlon = 2 pi (radians), the rms phasor at each (row-major by latitude). */

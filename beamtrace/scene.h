@@ -40,10 +40,27 @@ double complex material_reflection(const struct material *mat, double f_Hz, doub
 
 struct scene;
 
+/* The limits of a scene (beamtrace(1), Limits): every coordinate within
+ * +-SCENE_COORD_MAX_M, terrain heights within +-SCENE_Z_MAX_M (as
+ * ground_z_m), a terrain grid's cells no smaller than SCENE_CELL_MIN_M; and
+ * no part of it (the terrain grid, a building, the receiver region) farther
+ * than SCENE_FAR_M outside domain_m, or, without domain_m, a scene no wider
+ * than SCENE_FAR_M along any axis. */
+#define SCENE_COORD_MAX_M 1e6
+#define SCENE_Z_MAX_M 1e4
+#define SCENE_CELL_MIN_M 0.01
+#define SCENE_FAR_M 1e5
+
 /* Reads a scene file (errors name the file, the line and the key); the
  * meshes and the grid it names are read relative to it.  NULL with e set on
  * any error. */
 struct scene *scene_load(const char *path, struct err *e);
+
+/* scene_load, refusing a terrain grid of more than max_cells cells before it
+ * is read: then NULL, *cells its cell count and e what it is ("FILE:LINE:
+ * NCOLS x NROWS terrain cells"); *cells is 0 after any other error. */
+struct scene *scene_load_limited(const char *path, double max_cells, double *cells,
+                                 struct err *e);
 
 /* An empty scene: free space, no surfaces, no receivers, an unbounded domain. */
 struct scene *scene_free_space(void);
@@ -81,6 +98,9 @@ struct receiver {
     vec3 n;                    /* unit normal of the surface it sits on (0 for free) */
     enum surface_kind kind;
     const struct material *mat; /* the surface's material (NULL for free) */
+    long line;                 /* where it comes from: its row of the --receivers
+                                * file, or the scene file's receiver_region_m (on a
+                                * facade: its building's) line */
 };
 
 /* The receivers of the scene's grids (receiver_spacing_m over
@@ -90,8 +110,9 @@ const struct receiver *scene_receivers(const struct scene *s, int *n);
 
 /* Reads a table of x_m, y_m, z_m points (--receivers FILE, through lib/rec);
  * each is placed on the surface it lies on within 1e-6 m (kind, normal and
- * material from it), else free.  Returns the count, or -1 with e set
- * (errors name the file, line and column); *out is malloc'ed. */
+ * material from it), else free; a point outside the scene's domain (where no
+ * beam goes) is an error.  Returns the count, or -1 with e set (errors name
+ * the file, line and column); *out is malloc'ed. */
 int scene_read_receivers(const struct scene *s, const char *path, struct receiver **out,
                          struct err *e);
 

@@ -72,9 +72,10 @@ static int word_num(const char *path, const struct words *ws, const char *what, 
 
 enum { H_NCOLS, H_NROWS, H_XLL, H_YLL, H_CELL, H_NODATA, H_N };
 
-/* The header: key value lines until the first number. */
-static int read_header(const char *path, struct words *ws, double h[H_N], int *xc, int *yc,
-                       struct err *e)
+/* The header: key value lines until the first number; line[] gets the line
+ * of each key. */
+static int read_header(const char *path, struct words *ws, double h[H_N], long line[H_N],
+                       int *xc, int *yc, struct err *e)
 {
     static const char *keys[] = {"ncols", "nrows", "xll", "yll", "cellsize", "nodata_value"};
     int seen[H_N] = {0};
@@ -110,9 +111,9 @@ static int read_header(const char *path, struct words *ws, double h[H_N], int *x
         if (k == H_YLL) *yc = centre;
         char key[16];
         snprintf(key, sizeof key, "%.*s", (int)ws->wn, ws->w);
-        long line = ws->line;
-        if (!next_word(ws) || ws->line != line)
-            return err_set(e, "%s:%ld: '%s' has no value", path, line, key);
+        line[k] = ws->line;
+        if (!next_word(ws) || ws->line != line[k])
+            return err_set(e, "%s:%ld: '%s' has no value", path, line[k], key);
         if (word_num(path, ws, key, &h[k], e)) return -1;
     }
     for (int k = 0; k < H_NODATA; k++)
@@ -123,23 +124,51 @@ static int read_header(const char *path, struct words *ws, double h[H_N], int *x
     if (!seen[H_NODATA]) h[H_NODATA] = NAN;
     for (int k = 0; k < 2; k++)
         if (!(h[k] >= 2) || h[k] != floor(h[k]) || h[k] > 1e5)
-            return err_set(e, "%s: %s %g: must be a whole number from 2 to 100000", path, keys[k],
-                           h[k]);
-    if (!(h[H_CELL] > 0)) return err_set(e, "%s: cellsize %g: must be positive", path, h[H_CELL]);
+            return err_set(e, "%s:%ld: %s %g: must be a whole number from 2 to 100000", path,
+                           line[k], keys[k], h[k]);
+    if (!(h[H_CELL] >= SCENE_CELL_MIN_M))
+        return err_set(e, "%s:%ld: cellsize %g m: below %g m (finer is no terrain)", path,
+                       line[H_CELL], h[H_CELL], SCENE_CELL_MIN_M);
     if (h[H_NCOLS] * h[H_NROWS] > 5e7)
-        return err_set(e, "%s: %g x %g values: more than 5e7", path, h[H_NCOLS], h[H_NROWS]);
+        return err_set(e, "%s:%ld: %g x %g values: more than 5e7", path, line[H_NCOLS],
+                       h[H_NCOLS], h[H_NROWS]);
+    /* the nodes, as dem_read places them, inside the limits */
+    for (int k = 0; k < 2; k++) {
+        int centre = k ? *yc : *xc;
+        double lo = h[H_XLL + k] + (centre ? 0 : 0.5 * h[H_CELL]), hi = lo + (h[k] - 1) * h[H_CELL];
+        if (!(fabs(lo) <= SCENE_COORD_MAX_M && fabs(hi) <= SCENE_COORD_MAX_M))
+            return err_set(e, "%s:%ld: %cll%s %g: the grid's %c runs from %g to %g m, beyond "
+                              "+-%g m",
+                           path, line[H_XLL + k], "xy"[k], centre ? "center" : "corner",
+                           h[H_XLL + k], "xy"[k], lo, hi, SCENE_COORD_MAX_M);
+    }
     return 0;
 }
 
 int dem_read(const char *path, struct dem *g, struct err *e)
 {
+    double cells;
+    return dem_read_limited(path, g, INFINITY, &cells, e);
+}
+
+int dem_read_limited(const char *path, struct dem *g, double max_cells, double *cells,
+                     struct err *e)
+{
     memset(g, 0, sizeof *g);
+    *cells = 0;
     char *text = scene_read_text(path, e);
     if (!text) return -1;
     struct words ws = {text, 1, NULL, 0};
     double h[H_N];
+    long line[H_N] = {0};
     int xc = 0, yc = 0;
-    if (read_header(path, &ws, h, &xc, &yc, e)) {
+    if (read_header(path, &ws, h, line, &xc, &yc, e)) {
+        free(text);
+        return -1;
+    }
+    if (h[H_NCOLS] * h[H_NROWS] > max_cells) { /* the work limit: before the grid is made */
+        *cells = h[H_NCOLS] * h[H_NROWS];
+        err_set(e, "%s:%ld: %g x %g terrain cells", path, line[H_NCOLS], h[H_NCOLS], h[H_NROWS]);
         free(text);
         return -1;
     }
@@ -168,6 +197,9 @@ int dem_read(const char *path, struct dem *g, struct err *e)
         else if (z == h[H_NODATA])
             st = err_set(e, "%s:%ld: row %d, column %d: NODATA: the terrain must be complete",
                          path, ws.line, row + 1, col + 1);
+        else if (!(fabs(z) <= SCENE_Z_MAX_M))
+            st = err_set(e, "%s:%ld: row %d, column %d: the height %g m is outside [-%g, %g]",
+                         path, ws.line, row + 1, col + 1, z, SCENE_Z_MAX_M, SCENE_Z_MAX_M);
         else g->z[(size_t)(ny - 1 - row) * (size_t)nx + (size_t)col] = z;
     }
     if (st == 0 && next_word(&ws))

@@ -47,6 +47,7 @@ struct rx_grid {
     int nx, ny;                /* 0: no grid */
     double spacing, height, region[4];
     unsigned on;               /* ON_* */
+    long line;                 /* receiver_region_m's line */
 };
 
 struct scene {
@@ -65,6 +66,7 @@ struct scene {
     int nrx;
     struct receiver *rx;
     double domain[6];
+    long domain_line;          /* domain_m's line; 0: the default domain */
     double origin[3];          /* Embree's float vertices are relative to it */
     RTCDevice dev;
     RTCScene rtc;
@@ -104,7 +106,14 @@ int rtc_first(const struct scene *s, vec3 org, vec3 dir, double tmin, double tma
 /* A whole text file, NUL-terminated (a NUL inside is an error); NULL with e
  * set. */
 char *scene_read_text(const char *path, struct err *e);
+/* The grid of an ESRI ASCII file: 0, or -1 with e set (naming the file and
+ * line); within the limits of scene.h. */
 int dem_read(const char *path, struct dem *g, struct err *e);
+/* dem_read, refusing a grid of more than max_cells cells before reading its
+ * values: -1, *cells its count and e "FILE:LINE: NCOLS x NROWS terrain
+ * cells" (*cells is 0 after any other error). */
+int dem_read_limited(const char *path, struct dem *g, double max_cells, double *cells,
+                     struct err *e);
 double dem_z(const struct dem *g, double x, double y);
 /* Adds the grid's triangles (and the aprons out to the domain, at the edge
  * heights) to s->tr, and notes where they are (dem_t0, dem_xs, ...). */
@@ -141,10 +150,22 @@ void poly_extrude(const struct building *b, int bi, struct tris *tr);
 int mesh_load(const char *path, double scale, int bi, int mat, struct tris *tr, struct err *e);
 
 /* scene_rx.c: the receiver grid keys into s->grid; then, once the geometry
- * is built, its receivers (s->rx, s->nrx). */
+ * is built, its receivers (s->rx, s->nrx): 0, or -1 with e set if one lies
+ * outside the domain. */
 struct kv;
 int rx_read_grid(struct scene *s, const struct kv *kv, struct err *e);
-void rx_build(struct scene *s);
+int rx_build(struct scene *s, struct err *e);
+/* 1 if p lies inside the domain box (its faces included). */
+int scene_in_domain(const struct scene *s, vec3 p);
+/* "domain_m on line N" or "the default domain ... give domain_m", for
+ * messages about a point outside it. */
+void scene_domain_text(const struct scene *s, char *buf, size_t size);
+
+/* scene_check.c: the limits of scene.h, once the buildings, the receiver
+ * grid and the domain are read (before anything is built): no part of the
+ * scene far away, and no building given twice.  0, or -1 with e set
+ * (naming the file and the lines). */
+int scene_check(const struct scene *s, const struct kv *kv, struct err *e);
 /* 1 if p is inside building b (strictly: a point on its surface is not). */
 int scene_inside_building(const struct scene *s, int b, vec3 p);
 

@@ -50,7 +50,8 @@ static int add_material(struct scene *s, const struct kv *kv, const char *key, i
     return s->nmat++;
 }
 
-static int read_ground(struct scene *s, const struct kv *kv, struct err *e)
+static int read_ground(struct scene *s, const struct kv *kv, double max_cells, double *cells,
+                       struct err *e)
 {
     s->has_ground = 1;
     if (kv_lines(kv, "ground_material")) { /* s->mat[0] is the terrain's */
@@ -67,7 +68,8 @@ static int read_ground(struct scene *s, const struct kv *kv, struct err *e)
         struct err ge;
         if (!kv_path(kv, "ground_dem", 0, 0, path, sizeof path))
             return key_error(kv, "ground_dem", 0, e, "the path is too long");
-        if (dem_read(path, &s->dem, &ge)) return key_error(kv, "ground_dem", 0, e, "%s", ge.msg);
+        if (dem_read_limited(path, &s->dem, max_cells, cells, &ge))
+            return key_error(kv, "ground_dem", 0, e, "%s", ge.msg);
         return 0;
     }
     s->ground_z = kv_lines(kv, "ground_z_m") ? kv_num(kv, "ground_z_m", 0, 0) : 0;
@@ -261,12 +263,14 @@ static int read_domain(struct scene *s, const struct kv *kv, struct err *e)
         if (!(s->domain[2 * j] < s->domain[2 * j + 1]))
             return key_error(kv, "domain_m", 0, e, "%c0 %g must be below %c1 %g", "xyz"[j],
                              s->domain[2 * j], "xyz"[j], s->domain[2 * j + 1]);
+    s->domain_line = kv_line(kv, "domain_m", 0);
     return 0;
 }
 
-static int load(struct scene *s, const struct kv *kv, struct err *e)
+static int load(struct scene *s, const struct kv *kv, double max_cells, double *cells,
+                struct err *e)
 {
-    if (read_ground(s, kv, e)) return -1;
+    if (read_ground(s, kv, max_cells, cells, e)) return -1;
     int bm; /* the buildings' material: rigid unless the key says otherwise */
     if (kv_lines(kv, "building_material")) {
         if ((bm = add_material(s, kv, "building_material", 0, 0, e)) < 0) return -1;
@@ -276,7 +280,7 @@ static int load(struct scene *s, const struct kv *kv, struct err *e)
     }
     if (read_boxes(s, kv, bm, e) || read_polygons(s, kv, bm, e) || read_meshes(s, kv, bm, e))
         return -1;
-    if (rx_read_grid(s, kv, e) || read_domain(s, kv, e)) return -1;
+    if (rx_read_grid(s, kv, e) || read_domain(s, kv, e) || scene_check(s, kv, e)) return -1;
     for (int b = 0; b < s->nbld; b++)
         if (s->bld[b].type != BLD_MESH) {
             s->bld[b].t0 = s->tr.nt;
@@ -285,18 +289,25 @@ static int load(struct scene *s, const struct kv *kv, struct err *e)
         }
     if (s->dem.z) dem_triangulate(s, 0);
     if (rtc_build(s, e)) return -1;
-    rx_build(s);
-    return 0;
+    return rx_build(s, e);
 }
 
 struct scene *scene_load(const char *path, struct err *e)
 {
+    double cells;
+    return scene_load_limited(path, INFINITY, &cells, e);
+}
+
+struct scene *scene_load_limited(const char *path, double max_cells, double *cells,
+                                 struct err *e)
+{
+    *cells = 0;
     struct kv *kv = kv_load(path, "scene/1", e);
     if (!kv) return NULL;
     struct scene *s = scene_new();
     s->path = err_xrealloc(NULL, strlen(path) + 1);
     strcpy(s->path, path);
-    int st = load(s, kv, e);
+    int st = load(s, kv, max_cells, cells, e);
     kv_free(kv);
     if (st) {
         scene_free(s);

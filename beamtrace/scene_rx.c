@@ -19,13 +19,32 @@
 static const double ON_SURFACE_M = 1e-6;
 
 static void add_rx(struct scene *s, int *cap, vec3 p, vec3 n, enum surface_kind kind,
-                   const struct material *mat)
+                   const struct material *mat, long line)
 {
     if (s->nrx == *cap) {
         *cap = *cap ? 2 * *cap : 1024;
         s->rx = err_xrealloc(s->rx, (size_t)*cap * sizeof *s->rx);
     }
-    s->rx[s->nrx++] = (struct receiver){p, n, kind, mat};
+    s->rx[s->nrx++] = (struct receiver){p, n, kind, mat, line};
+}
+
+int scene_in_domain(const struct scene *s, vec3 p)
+{
+    const double *D = s->domain;
+    return p.x >= D[0] && p.x <= D[1] && p.y >= D[2] && p.y <= D[3] && p.z >= D[4] && p.z <= D[5];
+}
+
+void scene_domain_text(const struct scene *s, char *buf, size_t size)
+{
+    const double *D = s->domain;
+    if (s->domain_line)
+        snprintf(buf, size, "the domain (domain_m on %s:%ld: x %g to %g, y %g to %g, z %g to %g m)",
+                 s->path, s->domain_line, D[0], D[1], D[2], D[3], D[4], D[5]);
+    else
+        snprintf(buf, size, "the scene's domain (x %g to %g, y %g to %g, z %g to %g m: the "
+                            "default, its geometry and receiver grid with a margin; domain_m in "
+                            "%s sets it)",
+                 D[0], D[1], D[2], D[3], D[4], D[5], s->path ? s->path : "the scene");
 }
 
 static int kv_err(const struct kv *kv, const char *key, struct err *e, const char *msg)
@@ -45,6 +64,7 @@ int rx_read_grid(struct scene *s, const struct kv *kv, struct err *e)
     }
     if (!kv_lines(kv, "receiver_region_m"))
         return kv_err(kv, "receiver_spacing_m", e, "needs receiver_region_m");
+    g->line = kv_line(kv, "receiver_region_m", 0);
     g->spacing = kv_num(kv, "receiver_spacing_m", 0, 0);
     if (!(g->spacing > 0) || !isfinite(g->spacing))
         return kv_err(kv, "receiver_spacing_m", e, "must be positive");
@@ -150,13 +170,13 @@ static void facade_rx(struct scene *s, int b, int *cap)
                 int inside = 0;
                 for (int o = 0; o < s->nbld && !inside; o++)
                     inside = o != b && scene_inside_building(s, o, p);
-                if (!inside) add_rx(s, cap, p, n, SURF_FACADE, &s->mat[bd->mat]);
+                if (!inside) add_rx(s, cap, p, n, SURF_FACADE, &s->mat[bd->mat], bd->line);
             }
         }
     }
 }
 
-void rx_build(struct scene *s)
+int rx_build(struct scene *s, struct err *e)
 {
     const struct rx_grid *g = &s->grid;
     int cap = 0;
@@ -172,11 +192,22 @@ void rx_build(struct scene *s)
             int inside = 0; /* raised into an overhang */
             for (int b = 0; b < s->nbld && !inside && g->height > 0; b++)
                 inside = scene_inside_building(s, b, p);
-            if (!inside) add_rx(s, &cap, p, n, kind, mat);
+            if (!inside) add_rx(s, &cap, p, n, kind, mat, g->line);
         }
     if (g->on & ON_FACADE)
         for (int b = 0; b < s->nbld; b++)
             if (s->bld[b].type != BLD_MESH) facade_rx(s, b, &cap);
+    /* a receiver where no beam goes would hear nothing */
+    for (int i = 0; i < s->nrx; i++)
+        if (!scene_in_domain(s, s->rx[i].p)) {
+            char dom[400];
+            scene_domain_text(s, dom, sizeof dom);
+            vec3 p = s->rx[i].p;
+            return err_set(e, "%s:%ld: the receiver (%g, %g, %g) on the %s lies outside %s",
+                           s->path, s->rx[i].line, p.x, p.y, p.z, surface_name(s->rx[i].kind),
+                           dom);
+        }
+    return 0;
 }
 
 int scene_inside_building(const struct scene *s, int b, vec3 p)
@@ -232,10 +263,17 @@ static double tri_distance(const struct tris *tr, int k, vec3 p)
 
 /* Places p: on the nearest surface within ON_SURFACE_M (the terrain first
  * on a tie, then the lower triangle), else free; -1 with why set if it is
- * under the terrain or inside a building. */
+ * outside the domain, under the terrain or inside a building. */
 static int place(const struct scene *s, vec3 p, struct receiver *r, char *why, size_t whysz)
 {
-    *r = (struct receiver){p, v3(0, 0, 0), SURF_FREE, NULL};
+    *r = (struct receiver){p, v3(0, 0, 0), SURF_FREE, NULL, 0};
+    if (!scene_in_domain(s, p)) {
+        char dom[400];
+        scene_domain_text(s, dom, sizeof dom);
+        snprintf(why, whysz, "the receiver (%g, %g, %g) lies outside %s: no beam goes there",
+                 p.x, p.y, p.z, dom);
+        return -1;
+    }
     double best = INFINITY;
     if (s->has_ground) {
         double zg = scene_ground_z(s, p.x, p.y);
@@ -247,7 +285,7 @@ static int place(const struct scene *s, vec3 p, struct receiver *r, char *why, s
             return -1;
         }
         if (d <= ON_SURFACE_M) {
-            *r = (struct receiver){p, n, SURF_GROUND, &s->mat[0]};
+            *r = (struct receiver){p, n, SURF_GROUND, &s->mat[0], 0};
             best = d;
         }
     }
@@ -262,7 +300,7 @@ static int place(const struct scene *s, vec3 p, struct receiver *r, char *why, s
             if (d <= ON_SURFACE_M && d < best) {
                 best = d;
                 *r = (struct receiver){p, tris_normal(&s->tr, k), (enum surface_kind)s->tr.kind[k],
-                                       &s->mat[s->tr.mat[k]]};
+                                       &s->mat[s->tr.mat[k]], 0};
             }
         }
     }
@@ -295,7 +333,7 @@ int scene_read_receivers(const struct scene *s, const char *path, struct receive
     while ((st = rec_next(r, e)) > 0) {
         vec3 p = v3(rec_num(r, h[0]), rec_num(r, h[1]), rec_num(r, h[2]));
         if (n == cap) rx = err_xrealloc(rx, (size_t)(cap = cap ? 2 * cap : 64) * sizeof *rx);
-        char why[300];
+        char why[800];
         if (!isfinite(p.x) || !isfinite(p.y) || !isfinite(p.z)) {
             st = err_set(e, "%s:%ld: a receiver must be finite", rec_filename(r), rec_line(r));
             break;
@@ -304,7 +342,7 @@ int scene_read_receivers(const struct scene *s, const char *path, struct receive
             st = err_set(e, "%s:%ld: %s", rec_filename(r), rec_line(r), why);
             break;
         }
-        n++;
+        rx[n++].line = rec_line(r);
     }
     rec_close(r);
     if (st < 0) {

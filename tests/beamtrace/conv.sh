@@ -35,7 +35,9 @@ conv() {
     _d=$(beamtrace -v "$@" --receivers "$T/$_rx" "$T/cone.ecsv" 2>&1 >"$T/def.ecsv" \
         | sed -n 's/.*launch spacing \([0-9.]*\) deg (refraction.*/\1/p')
     _f=$(echo "$_d" | awk '{print $1 / 4}')
-    beamtrace -q "$@" --receivers "$T/$_rx" --dtheta "$_f" "$T/cone.ecsv" > "$T/fine.ecsv"
+    # the reference (16 times the beams, 2e7 ray steps) is at the default
+    # --max-work: raised
+    beamtrace -q --max-work=1e8 "$@" --receivers "$T/$_rx" --dtheta "$_f" "$T/cone.ecsv" > "$T/fine.ecsv"
     rec select -c spl_dB --header=none "$T/def.ecsv" > "$T/a"
     rec select -c spl_dB --header=none "$T/fine.ecsv" | paste -d' ' "$T/a" - \
         | awk '{d = $1 - $2; if (d < 0) d = -d; k = NR <= 3 ? 1 : 2; if (d > m[k]) m[k] = d; s = s sprintf(" %.2f/%.2f", $1, $2)}

@@ -21,7 +21,7 @@ bad_scene "a grid with NODATA" "nod\.asc:8: row 2, column 1: NODATA" 'ground_dem
 put slope.asc 'ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 50\n0 10 20\n0 10 20\n'
 bad_scene "a building below the ground" "s\.scene:2: box_m: a building below the ground" \
     'ground_dem = slope.asc\nbox_m = 20 20 60 30 5\n'
-put r.csv 'x_m,y_m,z_m\n100,100,2\n5,5,3\n'
+put r.csv 'x_m,y_m,z_m\n40,40,2\n5,5,3\n'
 put s.scene 'box_m = 0 0 10 10 8\n'
 t_fail "beamtrace --receivers: a receiver inside a building" 1 "r\.csv:3: the receiver \(5, 5, 3\) is inside the building of .*s\.scene:1" \
     beamtrace -s "$T/s.scene" --receivers "$T/r.csv" /dev/null
