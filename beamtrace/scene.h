@@ -50,6 +50,10 @@ struct scene;
 #define SCENE_Z_MAX_M 1e4
 #define SCENE_CELL_MIN_M 0.01
 #define SCENE_FAR_M 1e5
+/* At most this many receivers from a scene's grids (ground, roofs and
+ * facades, counted before they are made): 250 times the benchmarks' 40 401,
+ * about 0.5 GB of receivers and their fields. */
+#define SCENE_MAX_RX 1e7
 
 /* Reads a scene file (errors name the file, the line and the key); the
  * meshes and the grid it names are read relative to it.  NULL with e set on

@@ -94,7 +94,14 @@ int rx_read_grid(struct scene *s, const struct kv *kv, struct err *e)
     /* the 1e-9 keeps a region that is a whole number of spacings whole */
     double nx = floor((g->region[1] - g->region[0]) / g->spacing + 1e-9) + 1;
     double ny = floor((g->region[3] - g->region[2]) / g->spacing + 1e-9) + 1;
-    if (nx * ny > 1e8) return kv_err(kv, "receiver_spacing_m", e, "more than 1e8 grid points");
+    if (nx * ny > SCENE_MAX_RX) {
+        char msg[200];
+        snprintf(msg, sizeof msg,
+                 "%.0f x %.0f grid points over receiver_region_m, more than %g (a larger "
+                 "spacing, a smaller region, or --receivers)",
+                 nx, ny, SCENE_MAX_RX);
+        return kv_err(kv, "receiver_spacing_m", e, msg);
+    }
     g->nx = (int)nx;
     g->ny = (int)ny;
     return 0;
@@ -176,10 +183,35 @@ static void facade_rx(struct scene *s, int b, int *cap)
     }
 }
 
+/* An upper bound of the facade receivers of extruded building b: cells of
+ * the spacing along each wall and up its full height. */
+static double facade_count(const struct scene *s, int b)
+{
+    const struct building *bd = &s->bld[b];
+    double sp = s->grid.spacing, n = 0;
+    for (int k = 0; k < bd->nfoot; k++) {
+        const double *a = bd->foot[k], *c = bd->foot[(k + 1) % bd->nfoot];
+        n += fmax(1, round(hypot(c[0] - a[0], c[1] - a[1]) / sp)) *
+             fmax(1, round((bd->z_roof - bd->z_base) / sp));
+    }
+    return n;
+}
+
 int rx_build(struct scene *s, struct err *e)
 {
     const struct rx_grid *g = &s->grid;
     int cap = 0;
+    if (g->on & ON_FACADE) {
+        double n = (double)g->nx * g->ny;
+        for (int b = 0; b < s->nbld; b++)
+            if (s->bld[b].type != BLD_MESH) n += facade_count(s, b);
+        if (n > SCENE_MAX_RX)
+            return err_set(e,
+                           "%s:%ld: receiver_spacing_m: about %.3g receivers on the ground, "
+                           "roofs and facades, more than %g (a larger spacing, fewer "
+                           "surfaces, or --receivers)",
+                           s->path, g->line, n, SCENE_MAX_RX);
+    }
     for (int j = 0; j < g->ny; j++)
         for (int i = 0; i < g->nx; i++) {
             double x = g->region[0] + i * g->spacing, y = g->region[2] + j * g->spacing, z;

@@ -129,3 +129,13 @@ bad "a mesh given twice" "twicemesh\\.scene:14: mesh: the same building as mesh 
 beamtrace -q -s $D/scene_town.scene --dtheta 4 "$T/s.ecsv" > "$T/g.ecsv"
 t_true "the town and the sphere pass: every level finite" \
     "test \$(grep -cv '^#' $T/g.ecsv) -gt 500 && ! rec select -c spl_dB --header=none $T/g.ecsv | grep -q inf"
+
+# --- receiver grids of more than 1e7 points, counted before they are made ---
+printf 'receiver_spacing_m = 0.01\nreceiver_region_m = -500 500 -500 500\n' > "$T/fine.scene"
+bad "a receiver grid of 1e10 points" \
+    "fine\\.scene:1: receiver_spacing_m: 100001 x 100001 grid points over receiver_region_m, more than 1e\\+07" \
+    beamtrace -s "$T/fine.scene" "$T/s.ecsv"
+printf 'box_m = -5e4 -5e4 5e4 5e4 1e4\nreceiver_spacing_m = 2\nreceiver_region_m = -5e4 5e4 -5e4 -4.999e4\nreceiver_surfaces = facade\n' > "$T/wall.scene"
+bad "facade receivers of a 100 km box: about 1e9, refused" \
+    "wall\\.scene:3: receiver_spacing_m: about [0-9.e+]+ receivers on the ground, roofs and facades, more than 1e\\+07" \
+    beamtrace -s "$T/wall.scene" "$T/s.ecsv"
