@@ -11,7 +11,7 @@
 /* Windows are dropped beyond a^2 + b^2 = CUT2 (4 widths: the lattice sum of
  * the rest is e^-8 = 3e-4 of the whole, 0.003 dB). */
 #define CUT2 16.0
-/* Beams whose reflection product falls below this are dropped (PHYSICS §5.6). */
+/* Beams whose reflection product falls below this are dropped (docs/physics.md §5.6). */
 #define R_KILL 1e-5
 /* How far a receiver may lie on the wrong side of a surface and still count
  * as on it [m]. */
@@ -144,7 +144,7 @@ static struct sides one_side(vec3 p, vec3 N)
  * tube vectors' components across the ray in one basis.  Over a step
  * without a caustic T stays near the identity; a line caustic turns one
  * eigenvalue negative (det Q changes sign), a point caustic both (det Q
- * keeps its sign: it counts twice, PHYSICS.md §5.5). */
+ * keeps its sign: it counts twice, docs/physics.md §5.5). */
 static int caustics(const struct bstate *a, const struct bstate *b)
 {
     vec3 t = v3_unit(a->r.s);
@@ -173,7 +173,7 @@ struct visit_ctx {
 };
 
 /* The beam between s0 and s1 at receiver i, if i crosses its transverse
- * plane in this step (PHYSICS.md §5.3). */
+ * plane in this step (docs/physics.md §5.3). */
 static void visit(void *vctx, int i)
 {
     struct visit_ctx *c = vctx;
@@ -323,7 +323,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
 /* The straight continuation of the beam from the surface hit at s (dir +1:
  * the incident beam past the surface; -1: the reflected beam backwards), for
  * the receivers on the air side, until its axis is deeper below the surface
- * than its reach (PHYSICS.md §5.7). */
+ * than its reach (docs/physics.md §5.7). */
 static void continuation(struct tracer *tr, const struct bstate *start, int dir, vec3 p, vec3 N,
                          const struct scene_hit *ground)
 {
@@ -389,7 +389,7 @@ static void set_last(struct tracer *tr, const struct scene_hit *h, double cos_in
 }
 
 /* Reflects the state on the surface of normal N (the tube mirrored,
- * PHYSICS.md §5.6) and multiplies the channels by the material's
+ * docs/physics.md §5.6) and multiplies the channels by the material's
  * coefficients; 0 when the beam is too weak to go on. */
 static int reflect(struct tracer *tr, struct bstate *s, const struct scene_hit *h)
 {
@@ -421,7 +421,7 @@ static void mirror(const struct bstate *s, vec3 p, vec3 N, struct bstate *o)
     finish(o);
 }
 
-/* The image beam in the surface below (PHYSICS.md §5.7): the step mirrored
+/* The image beam in the surface below (docs/physics.md §5.7): the step mirrored
  * in it, for the receivers on its air side.  Before the beam meets the
  * surface this is the image of the incident beam (what the reflected beam's
  * backward continuation gives in uniform air, and the exact image in a
@@ -474,7 +474,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
 
 /* The first surface the step's chord meets; a chord ending below the terrain
  * inside the domain without a hit has slipped through an edge: asked again
- * from a point moved by a micrometre, then given up (PHYSICS.md §5.8).  (A
+ * from a point moved by a micrometre, then given up (docs/physics.md §5.8).  (A
  * chord leaving the domain leaves the terrain's aprons too.) */
 static int step_hit(const struct tracer *tr, const struct bstate *s0, const struct bstate *s1,
                     struct scene_hit *h, int *escaped)

@@ -1,5 +1,5 @@
 /* beam: one geometric Gaussian beam from its launch to its end, and its
- * contributions to the receivers it passes (PHYSICS.md §5.3, 5.5-5.7).
+ * contributions to the receivers it passes (docs/physics.md §5.3, 5.5-5.7).
  *
  * The central ray and its two tube vectors are traced with fixed steps; the
  * chord of each step is tested against the scene, a step that meets a
@@ -12,7 +12,7 @@
  * with the wavefront-curvature term, the KMAH phase, the reflections and
  * the ISO 9613-1 absorption.  Receivers lying on or near a surface also see
  * the beam's straight continuation past each hit and the reflected beam's
- * straight backward continuation (image beams, PHYSICS.md §5.7). */
+ * straight backward continuation (image beams, docs/physics.md §5.7). */
 #ifndef BEAMTRACE_BEAM_H
 #define BEAMTRACE_BEAM_H
 

@@ -1,6 +1,6 @@
 /* beamtrace: the noise sphere of every waypoint carried to the receivers by
  * 3-D Gaussian beam tracing through a stratified, moving atmosphere over
- * terrain and buildings; reads sphere/1, writes ground/1 (PHYSICS.md §5). */
+ * terrain and buildings; reads sphere/1, writes ground/1 (docs/physics.md §5). */
 #include "atmos.h"
 #include "err.h"
 #include "field.h"

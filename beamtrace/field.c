@@ -14,7 +14,7 @@
 
 /* The launch ray of direction r (unit, earth frame) and its tube: the
  * wavefront of a point source at pos after tau0 seconds in the medium m0
- * there (PHYSICS.md §5.4: r is the ray direction, s from it; the tube vectors
+ * there (docs/physics.md §5.4: r is the ray direction, s from it; the tube vectors
  * by central differences of that map). */
 static struct ray launch_ray(const struct medium *m0, vec3 pos, const struct launch_dir *L,
                              double tau0)

@@ -1,5 +1,5 @@
 /* field: the sound field of one waypoint at every receiver, summed over all
- * beams of the launch set (PHYSICS.md §5.3-5.4, 5.8).
+ * beams of the launch set (docs/physics.md §5.3-5.4, 5.8).
  *
  * The beams are traced in parallel (OpenMP) in fixed blocks of launch
  * indices; each block collects its contributions in order, and the blocks are

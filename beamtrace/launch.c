@@ -28,7 +28,7 @@ double launch_count(double dtheta)
 int launch_grid(double dtheta, double heading, struct launch_dir **out)
 {
     /* grid frame: e1 straight down, e2 forward along the heading, the pole
-     * axis a = e1 x e2 to the vehicle's left */
+     * axis a = e1 x e2 to the vehicle's right */
     vec3 e1 = v3(0, 0, -1), e2 = frame_heading_to_earth(v3(1, 0, 0), heading);
     vec3 a = v3_cross(e1, e2);
     int n1 = rings(dtheta);

@@ -1,4 +1,4 @@
-/* launch: where the beams start (PHYSICS.md §5.4).
+/* launch: where the beams start (docs/physics.md §5.4).
  *
  * The launch set is a grid of rings over the sphere of directions, in a
  * frame whose pole lies horizontal (the vehicle's left-right axis), so that
@@ -8,13 +8,13 @@
  * round(360 deg cos gamma_1 / dtheta) beams evenly spaced in longitude
  * gamma_2.  Each ring is a uniform lattice in gamma_2 and the rings a uniform
  * lattice in gamma_1, so that the Gaussian windows of the beams, scaled by
- * each beam's own spacings, sum to 2 pi everywhere (PHYSICS.md §5.3).
+ * each beam's own spacings, sum to 2 pi everywhere (docs/physics.md §5.3).
  *
  * The noise sphere holds what microphones moving with the vehicle hear at the
  * visual direction d; a beam launched along the retarded direction r carries
  * the level at d = (r - M x) / |r - M x| (x the flight direction, M = V/c),
- * heard at the retarded distance r_e = R_s / |r - M x| (ARCHITECTURE.md,
- * "Frames and signs"; PHYSICS.md §4.2). */
+ * heard at the retarded distance r_e = R_s / |r - M x| (docs/physics.md
+ * §1.5, §4.2). */
 #ifndef BEAMTRACE_LAUNCH_H
 #define BEAMTRACE_LAUNCH_H
 

@@ -1,4 +1,4 @@
-/* material: locally reacting surfaces (PHYSICS.md 5.6), time convention
+/* material: locally reacting surfaces (docs/physics.md §5.6), time convention
  * e^(-i omega t): a porous ground has Re Z > 0 and Im Z > 0. */
 #include "scene_int.h"
 
@@ -10,7 +10,7 @@
 
 /* Delany & Bazley (1970) take X = rho0 f / sigma with the density of the air
  * the fit was made in; 1.2 kg/m3 is the value the published coefficients
- * (and the checks of PHYSICS.md 5.6) go with. */
+ * (and the checks of docs/physics.md §5.6) go with. */
 static const double DB_RHO0 = 1.2;
 
 double complex material_impedance(const struct material *mat, double f_Hz)

@@ -5,7 +5,7 @@
  * Between the table's rows the temperature, the wind components, the
  * humidity and the pressure are natural cubic splines (linear with two rows),
  * so that c, v and their first two derivatives, which the dynamic ray
- * equations need (PHYSICS.md §5.2), are continuous; outside the table the end
+ * equations need (docs/physics.md §5.2), are continuous; outside the table the end
  * values hold (derivatives 0). */
 #ifndef BEAMTRACE_PROFILE_H
 #define BEAMTRACE_PROFILE_H

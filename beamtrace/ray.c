@@ -10,7 +10,7 @@ vec3 ray_velocity(const struct medium *m, vec3 s)
 }
 
 /* The right-hand side of the ray and dynamic ray equations in a stratified
- * medium: only d/dz of c and v are nonzero, so (PHYSICS.md §5.2)
+ * medium: only d/dz of c and v are nonzero, so (docs/physics.md §5.2)
  *   (H_sx dx)_i = (n_i c' + v_i') dx_z,      H_ss ds = (c/|s|)(ds - n (n.ds)),
  *   (H_xx dx)_z = (|s| c'' + s.v'') dx_z,    (H_xs ds)_z = c' n.ds + v'.ds. */
 static void deriv(const struct medium *m, const struct ray *r, struct ray *d)

@@ -1,6 +1,6 @@
 /* rxindex: a uniform grid over the receivers' horizontal extent, so that a
  * beam segment visits only the receivers within its reach, not all of them
- * (PHYSICS.md §5.8).  Each cell keeps its receivers (in their index order)
+ * (docs/physics.md §5.8).  Each cell keeps its receivers (in their index order)
  * and their height range. */
 #ifndef BEAMTRACE_RXINDEX_H
 #define BEAMTRACE_RXINDEX_H

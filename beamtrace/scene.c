@@ -52,7 +52,7 @@ int scene_intersect(const struct scene *s, vec3 org, vec3 dir, double tmax,
     int k = rtc_first(s, org, dir, SELF_HIT_M, tmax, &t_tri);
     if (s->dem.z && (k < 0 || s->tr.bld[k] >= 0) && isfinite(tmax)) {
         /* Embree's float traversal can slip through an edge of the terrain
-         * (PHYSICS.md 5.8): a segment that ends below it without a terrain
+         * (docs/physics.md §5.8): a segment that ends below it without a terrain
          * hit is tested cell by cell in double. */
         vec3 end = v3_add(org, v3_scale(dir, fmin(tmax, t_tri)));
         if (end.z < dem_z(&s->dem, end.x, end.y) - SELF_HIT_M &&

@@ -20,7 +20,7 @@ enum surface_kind { SURF_GROUND, SURF_ROOF, SURF_FACADE, SURF_FREE };
 /* The name used in ground/1's `surface` column: ground, roof, facade, free. */
 const char *surface_name(enum surface_kind k);
 
-/* Locally reacting materials (PHYSICS.md §5.6). */
+/* Locally reacting materials (docs/physics.md §5.6). */
 enum material_model { MAT_RIGID, MAT_DELANY_BAZLEY, MAT_MIKI };
 
 struct material {

@@ -1,4 +1,4 @@
-/* scene_rtc: the scene's triangles in one Embree BVH (PHYSICS.md 5.8).
+/* scene_rtc: the scene's triangles in one Embree BVH (docs/physics.md §5.8).
  *
  * Embree holds float vertices relative to a scene origin; every hit it
  * reports goes through a filter that recomputes the intersection in double

@@ -1,4 +1,4 @@
-/* spacing: the launch spacing beamtrace chooses by default (PHYSICS.md §5.3,
+/* spacing: the launch spacing beamtrace chooses by default (docs/physics.md §5.3,
  * §5.9).
  *
  * Every beam extrapolates the wavefront paraxially to the receivers its

@@ -1,6 +1,6 @@
 /* disk: one rotor's blade loads by BEMT at the stations of a blade, around
  * the disk in inclined flow, with azimuthal harmonics and a collective trim
- * (PHYSICS.md §3.6-3.7). */
+ * (docs/physics.md §3.6-3.7). */
 #ifndef BEMT_DISK_H
 #define BEMT_DISK_H
 

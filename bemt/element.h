@@ -1,6 +1,6 @@
 /* element: the blade element momentum residual of one annulus element, in
  * the single-unknown form of Ning (2014) and CCBlade.jl, propeller
- * convention (PHYSICS.md §3.6), bracketed and solved by Brent's method. */
+ * convention (docs/physics.md §3.6), bracketed and solved by Brent's method. */
 #ifndef BEMT_ELEMENT_H
 #define BEMT_ELEMENT_H
 

@@ -1,5 +1,5 @@
 /* polar: polar/1 tables, their Viterna-Corrigan extension to +-180 deg and
- * their interpolation in (log Re, alpha) (PHYSICS.md §3.4-3.5). */
+ * their interpolation in (log Re, alpha) (docs/physics.md §3.4-3.5). */
 #include "polar.h"
 
 #include "afile.h"
@@ -13,7 +13,7 @@
 #define DEG (M_PI / 180)
 #define POLAR_MIN_POINTS 5
 #define CL_ADJ 0.7    /* AirfoilPrep's lift factor beyond 90 deg (asymmetry) */
-#define CD_FLOOR 1e-4 /* PHYSICS.md 3.5: the extension may give CD < 0 near +-180 */
+#define CD_FLOOR 1e-4 /* docs/physics.md §3.5: the extension may give CD < 0 near +-180 */
 #define EXT_STEP_DEG                                                                               \
     1 /* spacing of the extension's points: linear interpolation of                                \
          the sin^2 shapes is then good to ~1e-4 */
@@ -207,7 +207,7 @@ int polar_write(const char *path, const struct polar_set *s, struct err *e)
     return afile_close(&out, e);
 }
 
-/* ---- Viterna-Corrigan extension (PHYSICS.md 3.5) ---- */
+/* ---- Viterna-Corrigan extension (docs/physics.md §3.5) ---- */
 
 struct viterna {
     double cdmax;              /* CD at 90 deg */
@@ -218,7 +218,7 @@ struct viterna {
 };
 
 /* The branch a_s <= a <= 90 deg (Viterna & Corrigan 1982); a is held off 0
- * where the ramps near +-180 deg take CD from it (PHYSICS: sin a >= 1e-4). */
+ * where the ramps near +-180 deg take CD from it (docs/physics.md §3.5: sin a >= 1e-4). */
 static void vc_branch(const struct viterna *v, double a, double *cl, double *cd)
 {
     a = fmax(a, 1e-4);
@@ -250,7 +250,7 @@ static void vc_eval(const struct viterna *v, double a, double *cl, double *cd)
         vc_branch(v, -a, cl, cd);
         *cl *= -CL_ADJ;
         /* a table reaching below -a_s: fade the jump at a_lo out towards -90 deg
-         * (WISDEM leaves it; PHYSICS.md does not cover the case) */
+         * (WISDEM leaves it; docs/physics.md §3.5) */
         double w = (a + M_PI / 2) / (v->a_lo + M_PI / 2);
         *cl += w * v->dcl_lo;
         *cd += w * v->dcd_lo;

@@ -1,5 +1,5 @@
 /* polar: airfoil polars, their Viterna-Corrigan extension to +-180 deg and
- * their interpolation in (Re, alpha) (PHYSICS.md §3.4-3.5). */
+ * their interpolation in (Re, alpha) (docs/physics.md §3.4-3.5). */
 #ifndef BEMT_POLAR_H
 #define BEMT_POLAR_H
 

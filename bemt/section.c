@@ -1,5 +1,5 @@
 /* section: blade sections cut from a mesh by a cylinder, and their geometry
- * (PHYSICS.md §3.2-3.3). */
+ * (docs/physics.md §3.2-3.3). */
 #include "section.h"
 
 #include <math.h>
@@ -294,7 +294,7 @@ void section_extent(const struct stl_mesh *m, double *r_min, double *r_max)
     *r_max = hi;
 }
 
-/* --- the section's geometry (PHYSICS.md §3.3) --- */
+/* --- the section's geometry (docs/physics.md §3.3) --- */
 
 static int wrap(int j, int n)
 {

@@ -1,5 +1,5 @@
 /* section: blade sections cut from a mesh, and their geometry
- * (PHYSICS.md §3.2-3.3).
+ * (docs/physics.md §3.2-3.3).
  *
  * Blade frame: the rotation axis is +z and the thrust acts towards +z; the
  * blade spans along +y from the axis; it moves towards +x (so its leading

@@ -2,7 +2,7 @@
 bemt_CFLAGS = $(shell pkg-config --cflags gsl 2>/dev/null) -fopenmp
 bemt_LDLIBS = $(shell pkg-config --libs gsl 2>/dev/null) -fopenmp
 
-# XFOIL's floating-point traps off in batch mode (PHYSICS.md 3.4): a no-op
+# XFOIL's floating-point traps off in batch mode (docs/physics.md §3.4): a no-op
 # _gfortran_set_fpe loaded with LD_PRELOAD, next to the programs.
 BEMT_SHIM := $(BUILD)/lib/vtolnoise/xfoil_nofpe.so
 $(BEMT_SHIM): bemt/shim/nofpe.c | $(DEPSTAMP)

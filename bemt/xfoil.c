@@ -1,5 +1,5 @@
 /* xfoil: polars from XFOIL in batch, one process per (airfoil, Re, Mach),
- * several at once, cached on disk as polar/1 tables (PHYSICS.md §3.4). */
+ * several at once, cached on disk as polar/1 tables (docs/physics.md §3.4). */
 #include "xfoil.h"
 
 #include "num.h"
@@ -253,7 +253,7 @@ static int sweep_points(const struct settings *st)
 
 /* The coordinates with a name line (a labelled file; the prefix keeps a
  * numeric name such as "4412" from being read as coordinates), and the
- * verified script of PHYSICS.md 3.4, every empty line a Return. */
+ * script of docs/physics.md §3.4, every empty line a Return. */
 static int write_inputs(const char *dir, const struct settings *st, const struct xfoil_job *j,
                         int attempt, struct err *e)
 {

@@ -1,5 +1,5 @@
 /* xfoil: polars from XFOIL (Debian xfoil 6.99) in batch, cached on disk
- * (PHYSICS.md §3.4). */
+ * (docs/physics.md §3.4). */
 #ifndef BEMT_XFOIL_H
 #define BEMT_XFOIL_H
 

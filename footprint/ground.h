@@ -1,5 +1,5 @@
 /* ground: a ground/1 stream read into the energies of every receiver at
- * every waypoint, harmonics summed (PHYSICS.md 6).
+ * every waypoint, harmonics summed (docs/physics.md §6).
  *
  * Rows may come in any order.  Each (waypoint, harmonic, receiver) must
  * appear once; every waypoint must hold the same harmonics and every

@@ -1,4 +1,4 @@
-/* metric: the noise metrics of a footprint (PHYSICS.md 6) from the energies of
+/* metric: the noise metrics of a footprint (docs/physics.md §6) from the energies of
  * a receiver's levels at the waypoints of a flight.
  *
  * An energy is 10^(L/10) of a level L (lib/weight db_to_energy); the

@@ -5,7 +5,7 @@
 vec3 hub_in_heading(double pitch, double hx, double hy, double hz)
 {
     /* body axes in H: x_b = (cos th, 0, sin th), y_b = (0, -1, 0),
-     * z_b = (sin th, 0, -cos th) (ARCHITECTURE.md) */
+     * z_b = (sin th, 0, -cos th) (docs/physics.md §1.1) */
     double c = cos(pitch), s = sin(pitch);
     return v3(hx * c + hz * s, -hy, hx * s - hz * c);
 }

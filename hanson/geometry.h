@@ -1,5 +1,5 @@
 /* geometry: where an observer that moves with the vehicle hears a rotor
- * from, in Hanson's frame (PHYSICS.md §4.1-4.2). */
+ * from, in Hanson's frame (docs/physics.md §4.1-4.2). */
 #ifndef HANSON_GEOMETRY_H
 #define HANSON_GEOMETRY_H
 

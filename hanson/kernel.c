@@ -122,7 +122,7 @@ void hanson_bessel_j_all(int nmax, double x, double *J)
 #define NMAX_J 4096
 #define NSTACK 128
 
-/* Psi_L and Psi_V of k from sin(k/2) and cos(k/2) (PHYSICS.md §4.4). */
+/* Psi_L and Psi_V of k from sin(k/2) and cos(k/2) (docs/physics.md §4.4). */
 static double psi_L_sc(double k, double s)
 {
     return fabs(k) < 0.1 ? hanson_psi_L(k) : 2 / k * s;

@@ -1,6 +1,6 @@
 /* kernel: Hanson's frequency-domain tonal noise of one rotor at one
  * observer, thickness and loading at angle of attack, noncompact chordwise
- * sources, the sum over load harmonics (PHYSICS.md §4.3-4.4, 4.6). */
+ * sources, the sum over load harmonics (docs/physics.md §4.3-4.4, 4.6). */
 #ifndef HANSON_KERNEL_H
 #define HANSON_KERNEL_H
 
@@ -40,7 +40,7 @@ struct hanson_rotor {
     double cos_alpha; /* Hanson's alpha: x.a, flight direction against the axis */
     int K;            /* load harmonics supplied (k = 0..K) */
     int conj_loads;   /* 1 for spin -1: loads/1 harmonics use the right-handed psi,
-                         Hanson's azimuth turns with the blade (PHYSICS.md 4.1) */
+                         Hanson's azimuth turns with the blade (docs/physics.md §4.1) */
     int n;
     const struct hanson_station *st;
     /* chordwise shapes (shape.h); NULL: parabolic thickness, uniform loading */

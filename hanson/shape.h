@@ -1,5 +1,5 @@
 /* shape: chordwise source shapes other than the kernel's parabolic
- * thickness and uniform loading (PHYSICS.md §4.4), by their transforms
+ * thickness and uniform loading (docs/physics.md §4.4), by their transforms
  *
  *   Psi(k) = integral over the chord of f(x) e^(i k x) dx,
  *

@@ -75,7 +75,7 @@ double atmos_sound_speed(double T_K)
     if (!isfinite(T_K) || !(T_K > 0.0))
         return (double)NAN;
     /* Ideal gas, c = sqrt(gamma R T), gamma = 1.4, R = 287.05 J/(kg K)
-     * (PHYSICS.md section 1). */
+     * (docs/physics.md §1.7). */
     return sqrt(1.4 * 287.05 * T_K);
 }
 

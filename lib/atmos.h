@@ -37,7 +37,7 @@ int atmos_isa(double h_m, double dT_K, struct atmos_state *out, struct err *e);
 double atmos_isa_offset_for_ground(double T_ground_K, double h_ground_m);
 
 /* Speed of sound in dry air at temperature T_K [K], in m/s:
- * c = sqrt(1.4 * 287.05 * T) (PHYSICS.md section 1; 344.4 m/s at 22 C).
+ * c = sqrt(1.4 * 287.05 * T) (docs/physics.md §1.7; 344.4 m/s at 22 C).
  * NaN for T_K <= 0 or not finite. */
 double atmos_sound_speed(double T_K);
 

@@ -1,4 +1,4 @@
-/* frame: the frames and signs of ARCHITECTURE.md.  See frame.h. */
+/* frame: the frames and signs of docs/physics.md §1.  See frame.h. */
 #include "frame.h"
 
 #include <math.h>
@@ -26,7 +26,7 @@ static vec3 rot_z(vec3 v, double psi)
 void frame_body_axes(double pitch, double heading, vec3 *xb, vec3 *yb, vec3 *zb)
 {
     const double ct = cos(pitch), st = sin(pitch);
-    /* ARCHITECTURE.md "Frames and signs": the body axes at heading 0, then
+    /* docs/physics.md §1.1: the body axes at heading 0, then
      * rotated by the heading about +z. */
     if (xb)
         *xb = rot_z(v3(ct, 0.0, st), heading);
@@ -64,7 +64,7 @@ vec3 frame_earth_to_heading(vec3 v_e, double heading)
 
 vec3 frame_sphere_dir(double lat, double lon)
 {
-    /* ARCHITECTURE.md: d = (cos lat cos lon, cos lat sin lon, sin lat) in H. */
+    /* docs/physics.md §1.5: d = (cos lat cos lon, cos lat sin lon, sin lat) in H. */
     const double cl = cos(lat);
     return v3(cl * cos(lon), cl * sin(lon), sin(lat));
 }
@@ -86,7 +86,7 @@ void frame_dir_latlon(vec3 d, double *lat, double *lon)
 
 vec3 frame_thrust_axis(double pitch)
 {
-    /* PHYSICS.md section 1: a = -z_b = (-sin th, 0, cos th) in H. */
+    /* docs/physics.md §1.3: a = -z_b = (-sin th, 0, cos th) in H. */
     return v3(-sin(pitch), 0.0, cos(pitch));
 }
 
@@ -95,7 +95,7 @@ void frame_rotor_basis(double pitch, int spin, vec3 *a_hat, vec3 *e1, vec3 *e2)
     const double s = spin < 0 ? -1.0 : 1.0;
     const vec3 a = frame_thrust_axis(pitch);
     const vec3 left = v3(0.0, 1.0, 0.0);
-    /* PHYSICS.md section 4.1: e1 = left, e2 = s (a x e1) = s (-cos th, 0, -sin th). */
+    /* docs/physics.md §4.1: e1 = left, e2 = s (a x e1) = s (-cos th, 0, -sin th). */
     if (a_hat)
         *a_hat = a;
     if (e1)

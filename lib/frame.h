@@ -1,4 +1,4 @@
-/* frame: 3-vectors and the frames of ARCHITECTURE.md ("Frames and signs").
+/* frame: 3-vectors and the frames and signs of docs/physics.md §1.
  *
  *   E  earth:   x along the track, y left, z up.
  *   b  body:    x nose, y right, z down; pitch theta > 0 nose up.
@@ -106,7 +106,7 @@ void frame_dir_latlon(vec3 d, double *lat, double *lon);
  * a = (-sin th, 0, cos th).  Nose up tilts the thrust aft. */
 vec3 frame_thrust_axis(double pitch);
 
-/* The rotor azimuth basis in H (PHYSICS.md sections 1 and 4.1) for pitch (rad)
+/* The rotor azimuth basis in H (docs/physics.md §1.3 and §4.1) for pitch (rad)
  * and spin (+1 counter-clockwise seen from above, -1 clockwise; any negative
  * value counts as -1, anything else as +1):
  *   a_hat = thrust axis (-sin th, 0, cos th),  e1 = left (0, 1, 0),

@@ -1,4 +1,4 @@
-/* stl: STL triangle meshes, ASCII or binary: bemt's blades (PHYSICS.md
+/* stl: STL triangle meshes, ASCII or binary: bemt's blades (docs/physics.md
  * §3.1) and beamtrace's buildings. */
 #ifndef VTOL_STL_H
 #define VTOL_STL_H

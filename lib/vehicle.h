@@ -2,7 +2,7 @@
  *
  * The longitudinal model flies the rotors in two groups: the front rotors
  * (hub ahead of the centre of gravity) share one thrust coefficient, the rear
- * rotors another (symmetric flight, PHYSICS.md §2.1). */
+ * rotors another (symmetric flight, docs/physics.md §2.1). */
 #ifndef VTOL_VEHICLE_H
 #define VTOL_VEHICLE_H
 

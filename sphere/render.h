@@ -29,7 +29,7 @@ struct render_layout {
     enum plot_cmap cmap;
 };
 
-/* The disk angle of attack the title shows: pitch - gamma (ARCHITECTURE.md;
+/* The disk angle of attack the title shows: pitch - gamma (docs/physics.md §1.2;
  * sphere/1 has no alpha_disk_deg column). */
 double render_alpha_disk_deg(const struct sph_state *st);
 

@@ -6,7 +6,7 @@
 #   sh tools/sweep_parallel.sh -j2                          here, two at once
 #   sh tools/sweep_parallel.sh VEHICLE=my/hexa.vehicle AREAS=45,55 -j2
 #   sh tools/sweep_parallel.sh --sshloginfile hosts \
-#       --workdir /shared/vtolnoise -j1                     over ssh hosts
+#       --workdir /scratch/vtolnoise -j1                     over ssh hosts
 #
 # The settings are sweep.mk's (VEHICLE, MISSION, SCENE, AREAS, PITCH, SPEED,
 # OUTDIR, NAME, ROTORMAP, BUILD, POLARS, SWEEP_*), from the environment or

@@ -1,6 +1,6 @@
 /* colloc: Hermite-Simpson direct collocation (separated form) with free final
  * time, solved by Ipopt with exact sparse first and second derivatives
- * (PHYSICS.md §2.4-2.6).
+ * (docs/physics.md §2.4-2.6).
  *
  * The problem is stated in physical units through callbacks; the mesh lives
  * on normalised time tau = t / t_f in [0, 1].  NLP variables are the states

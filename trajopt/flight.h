@@ -1,10 +1,10 @@
 /* flight: the quadrotor's optimal-control problem (seed Section II.A and
- * III.B; PHYSICS.md §2) stated for colloc.
+ * III.B; docs/physics.md §2) stated for colloc.
  *
  * States are the model's (model.h); controls are the two thrust-coefficient
  * rates and, as algebraic controls, the two groups' induced velocities w_in,
  * tied to the thrust coefficients by Glauert's equation as an equality path
- * constraint (PHYSICS.md §2.6).  The power is then explicit and the
+ * constraint (docs/physics.md §2.6).  The power is then explicit and the
  * power-available path constraint and the energy cost have exact second
  * derivatives.
  *

@@ -1,6 +1,6 @@
 /* model: the longitudinal point-mass + pitch model of the quadrotor
- * (seed paper Eqs. 1-10 in body axes; PHYSICS.md §2.1), its derivatives and
- * its trim (seed Eq. 26; PHYSICS.md §2.3).
+ * (seed paper Eqs. 1-10 in body axes; docs/physics.md §2.1), its derivatives and
+ * its trim (seed Eq. 26; docs/physics.md §2.3).
  *
  * States x = (u, w, q, x_E, h, theta, C_T,front, C_T,rear) [m/s, m/s, rad/s,
  * m, m, rad, -, -]; controls (dC_T,front/dt, dC_T,rear/dt) [1/s].  Each group's
@@ -52,7 +52,7 @@ int model_trim(const struct model *p, double V_mps, double altitude_m, double x[
  *     gamma = atan2(hdot, xdot + V_h b(V)),  b = (1 - (V/V_h)^2)^2 for V < V_h, else 0,
  * so gamma = atan2(hdot, xdot) exactly at V >= V_h, gamma = 0 at V = 0, and
  * gamma is C1 in (xdot, hdot) along forward flight (xdot > -V_h b).
- * alpha_disk = theta - gamma is then theta at hover (PHYSICS.md 2.1). */
+ * alpha_disk = theta - gamma is then theta at hover (docs/physics.md §2.1). */
 double model_path_angle(double xdot_mps, double hdot_mps);
 
 #endif

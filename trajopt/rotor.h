@@ -1,7 +1,7 @@
-/* rotor: the momentum/blade-element relations of one rotor (PHYSICS.md 2.2,
+/* rotor: the momentum/blade-element relations of one rotor (docs/physics.md §2.2,
  * seed Eqs. 9, 11-14 with the corrections listed there).
  *
- * Axes are the body axes of PHYSICS.md 2.1: u is the body-x (in-plane, nose)
+ * Axes are the body axes of docs/physics.md §2.1: u is the body-x (in-plane, nose)
  * velocity component and w the body-z component, positive DOWN.  The thrust
  * acts along a = -z_b (up), so the free stream crosses the disk along +a
  * (upwards) at speed w, and the through-flow in the wake direction (down
@@ -34,7 +34,7 @@ struct rotor_params {
  * once when a vehicle is loaded. */
 int rotor_params_check(const struct rotor_params *p, struct err *e);
 
-/* Induced velocity from Glauert's formula (PHYSICS.md 2.2, seed Eq. 11 with
+/* Induced velocity from Glauert's formula (docs/physics.md §2.2, seed Eq. 11 with
  * the sign of w corrected to the body axes):
  *
  *     C_T = 2 lambda_i sqrt( mu^2 + (lambda_i - lambda_w)^2 ).
@@ -93,7 +93,7 @@ int rotor_inflow(const struct rotor_params *p, double ct, double u_mps, double w
 int rotor_inflow_grad(const struct rotor_params *p, double ct, double u, double w, double w_in,
                       double *d_dct, double *d_du, double *d_dw);
 
-/* Power coefficient of one rotor (PHYSICS.md 2.2, replacing seed Eqs. 12-13):
+/* Power coefficient of one rotor (docs/physics.md §2.2, replacing seed Eqs. 12-13):
  *     C_P = C_T (kappa w_in - w)/(Omega R) + (sigma C_d0/8)(1 + 4.65 mu^2).
  * The -C_T w/(Omega R) term is the propulsive/climb power (-T w = D V in level
  * trim), so no separate D V term is to be added.  Hover:
@@ -111,7 +111,7 @@ double rotor_power_W(const struct rotor_params *p, double cp);
 double rotor_thrust_N(const struct rotor_params *p, double ct);
 
 /* Collective pitch at 75 % radius theta_.75 [rad] for constant chord, linear
- * twist and uniform inflow (PHYSICS.md 2.2, seed Eq. 14 rewritten from the root
+ * twist and uniform inflow (docs/physics.md §2.2, seed Eq. 14 rewritten from the root
  * pitch theta_0 = theta_.75 - 3/4 theta_tw and with the sign of w corrected):
  *     C_T = (sigma a/2) [ (theta_.75/3)(1 + 1.5 mu^2) - theta_tw mu^2/8 - lambda/2 ],
  *     lambda = (w_in - w)/(Omega R),

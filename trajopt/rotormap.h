@@ -1,6 +1,6 @@
 /* rotormap: a C2 interpolant of a rotor map, the trimmed rotor's power and
  * collective tabulated over an evenly spaced grid of (u, w, C_T), for
- * trajopt --rotor-map (PHYSICS.md 2.2 replaced by the map; the stream is
+ * trajopt --rotor-map (docs/physics.md §2.2: the momentum model replaced by the map; the stream is
  * rotormap/1, read by mapfile.h).
  *
  * Method: the tensor-product uniform cubic B-spline interpolant (de Boor,

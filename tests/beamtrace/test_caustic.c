@@ -1,4 +1,4 @@
-/* Caustics (PHYSICS.md §5.5): one beam focused in uniform air, read on its
+/* Caustics (docs/physics.md §5.5): one beam focused in uniform air, read on its
  * axis before and after the focus.  Past a line focus the phase falls
  * behind by pi/2, past a point focus by pi (e^(-i omega t): the Gouy phase
  * of a focused wave); the amplitude follows the tube's area, 1/|J|^(1/2). */

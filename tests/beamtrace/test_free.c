@@ -1,5 +1,5 @@
 /* Free field: the beam sum follows spherical spreading and the sphere's
- * directivity (PHYSICS.md §5.9), and does not depend on the thread count. */
+ * directivity (docs/physics.md §5.9), and does not depend on the thread count. */
 #include "beamcase.h"
 
 #include "atmos.h"

@@ -1,5 +1,5 @@
 /* Flat ground: a receiver on rigid ground reads +6.02 dB re free field at
- * any beam density (the image continuations of PHYSICS.md §5.7); elevated
+ * any beam density (the image continuations of docs/physics.md §5.7); elevated
  * receivers against the exact two-ray field; impedance ground against the
  * plane-wave two-ray field and the Weyl-van der Pol solution (computed here,
  * with a Faddeeva function of our own); reciprocity; threads. */
@@ -31,7 +31,7 @@ static double complex faddeeva(double complex z)
     return s * h / 3 / sqrt(M_PI);
 }
 
-/* Weyl-van der Pol (PHYSICS.md §5.6): the field of a unit point source
+/* Weyl-van der Pol (docs/physics.md §5.6): the field of a unit point source
  * (p = e^(ikR)/R) at height hs over a locally reacting plane of normalised
  * impedance Z, at a receiver at height hr and distance d.  plane != 0 gives
  * the plane-wave two-ray field (Q = R_p). */
@@ -145,7 +145,7 @@ int main(void)
             CHECK(worst < 0.1, what);
         }
     }
-    /* 2. elevated receiver over rigid ground: the two-ray field; PHYSICS.md
+    /* 2. elevated receiver over rigid ground: the two-ray field; docs/physics.md
      * §5.9 gives 2.40, 5.86, 5.98, 6.02, 6.02 dB (hs 5 m, hr 1 m, 100 Hz,
      * c = 343 m/s); here c is that of 20 C air */
     {
@@ -164,7 +164,7 @@ int main(void)
             worst = fmax(worst, fabs(got - exact));
             worst_pub = fmax(worst_pub, fabs(exact - pub[i]));
         }
-        CHECK(worst_pub < 0.02, "the two-ray reference reproduces PHYSICS.md's values");
+        CHECK(worst_pub < 0.02, "the two-ray reference reproduces docs/physics.md 5.9");
         char what[160];
         snprintf(what, sizeof what,
                  "rigid ground, hs 5 m, hr 1 m, 100 Hz, 10 m to 1 km: the exact two-ray excess "

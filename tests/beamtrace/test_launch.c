@@ -1,6 +1,6 @@
-/* Launching from the noise sphere (PHYSICS.md §4.2, §5.4): the launch grid,
+/* Launching from the noise sphere (docs/physics.md §4.2, §5.4): the launch grid,
  * the sphere's interpolation, the retarded geometry of a moving source
- * against PHYSICS.md's closed form, and the field of a moving source. */
+ * against the closed form of docs/physics.md §4.2, and the field of a moving source. */
 #include "beamcase.h"
 
 #include "atmos.h"
@@ -12,7 +12,7 @@ static double complex smooth(vec3 d, void *ctx)
 }
 
 /* A moving source's sphere as hanson writes it: the amplitude times the
- * phase e^(i k r_e) of the retarded distance (PHYSICS.md §4.2, 4.3). */
+ * phase e^(i k r_e) of the retarded distance (docs/physics.md §4.2, 4.3). */
 struct moving {
     double k, M, gamma, Rs;
 };
@@ -62,7 +62,7 @@ int main(void)
         CHECK(cabs(sphere_grid_at(&g, pole) - smooth(pole, NULL)) < 1e-12, "straight down is the pole node");
         free(g.p);
     }
-    /* the retarded geometry against PHYSICS.md §4.2:
+    /* the retarded geometry against docs/physics.md §4.2:
      * cos(theta) = M sin^2(theta_v) + cos(theta_v) sqrt(1 - M^2 sin^2(theta_v)),
      * r_e = S / (sqrt(1 - M^2 sin^2 theta_v) - M cos theta_v) */
     {
@@ -79,10 +79,10 @@ int main(void)
             double re_x = Rs / (sqrt(1 - M * M * sv2) - M * cv);
             worst = fmax(worst, fabs(v3_dot(r, xh) - ct) + fabs(re - re_x) / Rs);
         }
-        CHECK(worst < 1e-12, "visual direction and retarded distance follow PHYSICS.md 4.2");
+        CHECK(worst < 1e-12, "visual direction and retarded distance follow docs/physics.md 4.2");
     }
     /* a moving source: the beam along r carries the sphere's level at the
-     * visual direction d, heard at r_e (ARCHITECTURE.md, frames) */
+     * visual direction d, heard at r_e (docs/physics.md §1.5) */
     {
         const double T = 293.15, pa = 101325, rh = 70;
         struct profile *air = profile_uniform(T, pa, rh);

@@ -1,5 +1,5 @@
 /* Materials: Delany-Bazley and Miki against the published values of
- * PHYSICS.md 5.6 and against the models' original (cgs) coefficients, the
+ * docs/physics.md §5.6 and against the models' original (cgs) coefficients, the
  * sign of the time convention, the limits of the reflection coefficient,
  * and the parser's messages. */
 #include "check.h"
@@ -11,7 +11,7 @@
 static void published(void)
 {
     struct material db = {MAT_DELANY_BAZLEY, 200e3}, mk = {MAT_MIKI, 200e3};
-    /* PHYSICS.md 5.6 gives these to 3 decimals: tolerance half a unit of the last digit
+    /* docs/physics.md §5.6 gives these to 3 decimals: tolerance half a unit of the last digit
      * plus the rounding of the coefficients (0.0571, ...) carried through: 2e-3. */
     double complex z = material_impedance(&db, 100);
     CHECK_NEAR(creal(z), 16.343, 2e-3, "Delany-Bazley, sigma 200 kPa s/m2, 100 Hz: Re Z 16.343");

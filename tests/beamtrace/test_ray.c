@@ -1,4 +1,4 @@
-/* Rays and dynamic ray tracing (PHYSICS.md §5.1-5.2): the landing points
+/* Rays and dynamic ray tracing (docs/physics.md §5.1-5.2): the landing points
  * and travel times of rays in a linear sound-speed gradient against the
  * exact circular arcs, the tube vectors against finite differences of
  * neighbouring rays in a sheared wind, the invariants H = 0 and s.dx = 0,

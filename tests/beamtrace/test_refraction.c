@@ -1,6 +1,6 @@
 /* Refraction over the ground: the shadow zone of an upward-refracting
  * (linear) sound-speed profile begins where the limiting ray, the circle
- * through the source that grazes the ground, touches it (PHYSICS.md §5.9):
+ * through the source that grazes the ground, touches it (docs/physics.md §5.9):
  * x_g = sqrt(2 R h_s - h_s^2), R = c0 / |g|. */
 #include "beamcase.h"
 

@@ -1,4 +1,4 @@
-# Uniform wind along x at M = 0.3, free field (PHYSICS.md 5.9): the
+# Uniform wind along x at M = 0.3, free field (docs/physics.md §5.9): the
 # convected Green's function |G| = 1 / (4 pi R_M), R_M = sqrt(x^2 + beta^2
 # (y^2 + z^2)), is homogeneous of degree -1 along every ray from the source,
 # so the level falls by 20 lg 2 from 200 m to 400 m in every direction, up,

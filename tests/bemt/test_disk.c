@@ -1,5 +1,5 @@
 /* BEMT: the element residual and the rotor, against momentum theory, the
- * ideal-twist rotor of PHYSICS.md 3.8, an independent blade-element
+ * ideal-twist rotor of docs/physics.md §3.8, an independent blade-element
  * integration (Leishman's closed-form inflow), and the harmonic convention. */
 #include "check.h"
 #include "disk.h"

@@ -1,5 +1,5 @@
 /* polar: reading polar/1 tables, the Viterna-Corrigan extension against
- * the formulas of PHYSICS.md 3.5 written out by hand, interpolation. */
+ * the formulas of docs/physics.md §3.5 written out by hand, interpolation. */
 #include "airtab.h"
 #include "check.h"
 #include "polar.h"

@@ -1,5 +1,5 @@
 /* Sections cut from meshes: analytic outlines, round trips through the
- * blade generator's loft (PHYSICS.md §3.8), copies of one mesh in every STL
+ * blade generator's loft (docs/physics.md §3.8), copies of one mesh in every STL
  * form, a hole in the mesh, cuts that miss, and the quad1 blade. */
 #include "check.h"
 #include "loft.h"

@@ -1,4 +1,4 @@
-/* xfoil: NACA 4412 against XFOIL's published-by-PHYSICS.md values, two jobs
+/* xfoil: NACA 4412 against XFOIL's own values (docs/physics.md §3.8), two jobs
  * in parallel, the disk cache, the failures (garbage contour, CPU-time
  * limit, missing program), and the retry with relaxed settings on the real
  * XFOIL.  Uses a private cache under $TMPDIR; the shim is found
@@ -102,7 +102,7 @@ static void test_naca4412(const char *cache, const double *x, const double *y, s
     if (rc) return;
     printf("# first call: %d XFOIL runs in %.2f s (parallel)\n", runs, t1 - t0);
     CHECK(runs == 2 && !j[0].cache_hit && !j[1].cache_hit, "two XFOIL processes, no cache hit");
-    /* PHYSICS.md 3.8: XFOIL's own NACA 4412 (open trailing edge, thickness
+    /* docs/physics.md §3.8: XFOIL's own NACA 4412 (open trailing edge, thickness
      * added vertically); ours closes the TE and offsets normal to the camber
      * line, which costs 4-8 % of CL.  XFOIL's 4412 with its TE closed (GDES,
      * TGAP 0 0.8; measured with Debian's 6.99, same script) is nearer. */

@@ -1,4 +1,4 @@
-/* test_metric: the flight metrics of PHYSICS.md 6 against closed forms.
+/* test_metric: the flight metrics of docs/physics.md §6 against closed forms.
  *
  * Tolerances: sums of a few hundred doubles and one log10 are exact to about
  * 1e-13 dB; 1e-9 dB leaves room and still fails any wrong weight (a missing

@@ -4,7 +4,7 @@
  *
  * The air is at rest; the hub flies at V along xhat and sits at the origin
  * at t = 0.  Blade j turns about the thrust axis: its azimuth (right-handed
- * about the axis from e1, ARCHITECTURE.md) is psi_j(tau) = spin Omega tau +
+ * about the axis from e1, docs/physics.md §1.3) is psi_j(tau) = spin Omega tau +
  * 2 pi j / B, so it turns right-handed for spin +1 and left-handed for -1.
  * A blade station is a set of point sources on the helix the section
  * traces through the air (angle zeta = atan(V xhat.a / (Omega r)) with the

@@ -1,4 +1,4 @@
-/* The retarded geometry of PHYSICS.md 4.1-4.2 and the spin mirror. */
+/* The retarded geometry of docs/physics.md §4.1-4.2 and the spin mirror. */
 #include "check.h"
 #include "geometry.h"
 
@@ -41,7 +41,8 @@ static void test_moving(void)
     vec3 src = v3_sub(v3(0, 0, 0), v3_scale(x, M * o.r_e_m)); /* the hub then, relative */
     CHECK_NEAR(v3_norm(v3_sub(S, src)), o.r_e_m, 1e-9, "the hub r_e / c0 ago was r_e from the mic");
     double cv = S.x / v3_norm(S), sv2 = 1 - cv * cv;
-    CHECK_NEAR(o.cos_theta, M * sv2 + cv * sqrt(1 - M * M * sv2), 1e-12, "cos theta (PHYSICS 4.2)");
+    CHECK_NEAR(o.cos_theta, M * sv2 + cv * sqrt(1 - M * M * sv2), 1e-12,
+               "cos theta (docs/physics.md 4.2)");
     CHECK_NEAR(ca, -sin(pitch), 1e-15, "cos alpha = x.a = -sin alpha_d");
     struct flight_state sup = {0, 0, 400, 340};
     CHECK(observe(&sup, hub, 1, mic, &o, &ca) < 0, "M >= 1 is refused");
@@ -49,7 +50,7 @@ static void test_moving(void)
 }
 
 /* Spin -1 at (x, -y, z) heard at (d_x, -d_y, d_z) equals spin +1 at
- * (x, y, z) heard at d, up to (-1)^(mB), with conj(F_k) (PHYSICS 4.1).  The
+ * (x, y, z) heard at d, up to (-1)^(mB), with conj(F_k) (docs/physics.md §4.1).  The
  * mirrored rotor's loads are what bemt gives it: its psi is the other's
  * pi - psi, so F_k(-) = (-1)^k conj(F_k(+)). */
 static void test_mirror(void)

@@ -1,5 +1,5 @@
 /* Hanson's kernel against the closed forms and worked examples of
- * PHYSICS.md §4.8: source functions, Bessel orders, Gutin's loading and
+ * docs/physics.md §4.8: source functions, Bessel orders, Gutin's loading and
  * Deming's thickness noise, and the identities of the formulation. */
 #include "check.h"
 #include "kernel.h"
@@ -24,7 +24,7 @@ static void test_psi_and_bessel(void)
     CHECK_NEAR(hanson_psi_L(a), hanson_psi_L(b), 1e-10, "Psi_L: series = closed form at 0.1");
     double x = 2 * (4000 * 2 * M_PI / 60) * 0.4 * sin(M_PI / 3) / 340; /* 0.85359 */
     CHECK_NEAR(hanson_bessel_j(2, x), 8.5664e-2, 1e-6,
-               "J_2(0.8536) of Gutin's theta = 60 (PHYSICS 4.8)");
+               "J_2(0.8536) of Gutin's theta = 60 (docs/physics.md 4.8)");
     CHECK_NEAR(hanson_bessel_j(-3, 1.7), -hanson_bessel_j(3, 1.7), 1e-15, "J_-3 = -J_3");
     CHECK_NEAR(hanson_bessel_j(-4, 1.7), hanson_bessel_j(4, 1.7), 1e-15, "J_-4 = J_4");
     CHECK(hanson_bessel_j(60, 1e-4) == 0, "J_60(1e-4) underflows to 0, no abort");

@@ -59,7 +59,7 @@ struct flight {
     int K;
 };
 
-/* alpha_disk = pitch - gamma (ARCHITECTURE.md); axial flight: V along the
+/* alpha_disk = pitch - gamma (docs/physics.md §1.2); axial flight: V along the
  * thrust axis, gamma = 90 at zero pitch */
 static const struct flight cases[] = {
     {"hover", 0, 0, 0, 0},
@@ -168,7 +168,7 @@ static vec3 shifted(vec3 x, int a, double d)
     return v3(x.x + (a == 0) * d, x.y + (a == 1) * d, x.z + (a == 2) * d);
 }
 
-/* The oracle's own geometry (ARCHITECTURE.md "Frames and signs"): at
+/* The oracle's own geometry (docs/physics.md §1.3): at
  * psi = 0 (left) a spin +1 blade moves aft (-x_b), a spin -1 blade
  * forward; in a vertical climb the leading half of the chord is ahead
  * along the motion and above the trailing half, at zeta = atan(V / Omega r). */
@@ -187,8 +187,8 @@ static void test_kinematics(void)
         vec3 w = v3_sub(s.v, v3_scale(r.xhat, r.V_mps)), chord = v3_sub(s2.y, s1.y);
         double zeta = atan2(r.V_mps, OMEGA * ost[NS - 1].r_m);
         char what[120];
-        snprintf(what, sizeof what, "oracle: spin %+d at psi = 0 moves %s (ARCHITECTURE.md)", spin,
-                 spin > 0 ? "aft" : "forward");
+        snprintf(what, sizeof what, "oracle: spin %+d at psi = 0 moves %s (docs/physics.md 1.3)",
+                 spin, spin > 0 ? "aft" : "forward");
         CHECK(fabs(w.x + spin * OMEGA * ost[NS - 1].r_m) < 1e-9 && fabs(w.y) + fabs(w.z) < 1e-9,
               what);
         snprintf(what, sizeof what,
@@ -281,7 +281,7 @@ static void test_source_time(void)
     CHECK(!bad && worst <= 1e-6, what);
 }
 
-/* Gutin's compact loading and Deming's compact thickness (PHYSICS.md 4.8's
+/* Gutin's compact loading and Deming's compact thickness (docs/physics.md §4.8's
  * rotor: B = 2, R = 0.5 m, 4000 rpm, T = 100 N, Q = 6 N m at 0.4 m; blade
  * 0.1-0.5 m of area 2.0e-4 m^2) from their closed forms, at 500 m. */
 static void test_closed_forms(void)

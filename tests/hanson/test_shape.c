@@ -18,7 +18,7 @@ static double cdiff(double complex a, double complex b)
 }
 
 /* The exact piecewise-linear transform and the tables of the named shapes
- * against PHYSICS 4.4's closed forms; 801 edge-clustered points give an
+ * against the closed forms of docs/physics.md §4.4; 801 edge-clustered points give an
  * O(h^2) error below 1e-6, the table's linear interpolation (dk = 0.01)
  * below dk^2/8 max|Psi''| < 1e-5. */
 static void test_named(void)

@@ -3,7 +3,7 @@
  * relaxation theory.
  *
  * Tolerances: where a reference is a published, rounded value the tolerance is
- * half a unit of its last digit (or the tolerance PHYSICS.md states, if wider),
+ * half a unit of its last digit (or a wider tolerance where one is stated),
  * so the check asserts agreement to the precision the reference has. */
 #include "atmos.h"
 #include "check.h"
@@ -76,7 +76,7 @@ static void test_isa(void)
     CHECK_NEAR(s.rho_kgpm3, 1.2250, 5e-5, "isa 0 m: rho");
     CHECK_NEAR(s.c_mps, 340.29, 0.005, "isa 0 m: c (ISO 2533 340.29 m/s)");
 
-    /* PHYSICS.md section 1: h = 200 m: 286.85 K, 98.95 kPa, 1.2017 kg/m^3;
+    /* docs/physics.md §1.7: h = 200 m: 286.85 K, 98.95 kPa, 1.2017 kg/m^3;
      * tolerances as the brief gives them (0.01 kPa, 1e-4 kg/m^3). */
     CHECK(atmos_isa(200.0, 0.0, &s, &e) == 0, "isa 200 m: ok");
     CHECK_NEAR(s.T_K, 286.85, 1e-9, "isa 200 m: T");
@@ -180,7 +180,7 @@ static void test_isa_errors(void)
 
 static void test_air(void)
 {
-    /* PHYSICS.md section 1: 344.4 m/s at 22 C (published to 0.1 m/s). */
+    /* docs/physics.md §1.7: 344.4 m/s at 22 C (published to 0.1 m/s). */
     CHECK_NEAR(atmos_sound_speed(295.15), 344.4, 0.05, "sound speed 22 C");
     CHECK_NEAR(atmos_sound_speed(295.15), sqrt(1.4 * 287.05 * 295.15), 1e-12,
                "sound speed formula");
@@ -219,9 +219,9 @@ static void test_humidity(void)
 
 static void test_absorption(void)
 {
-    /* PHYSICS.md section 5.9: 20 C, 70 % RH, 101.325 kPa, exact octave midbands
+    /* docs/physics.md §5.9: 20 C, 70 % RH, 101.325 kPa, exact octave midbands
      * 1000 * 10^(3n/10), n = -4..3 (63 Hz..8 kHz), in dB/km, published to two
-     * decimals.  PHYSICS.md allows 0.05 dB/km; the exact formula reproduces the
+     * decimals.  0.05 dB/km would be a common tolerance; the exact formula reproduces the
      * rounded values, so half a unit of the last decimal (0.005) is used. */
     const double want_dBpkm[] = {0.09, 0.34, 1.13, 2.80, 4.98, 9.02, 22.91, 76.62};
     for (int n = -4; n <= 3; n++) {

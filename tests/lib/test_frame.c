@@ -1,5 +1,5 @@
-/* test_frame: the signs of ARCHITECTURE.md "Frames and signs" and PHYSICS.md
- * section 1, and the round trips between frames.
+/* test_frame: the signs of docs/physics.md §1 (frames and signs), and the
+ * round trips between frames.
  *
  * Tolerance: the functions are a few sines, cosines and products of unit-size
  * numbers, so results are exact to a few ulps (~1e-16); TOL = 1e-12 leaves
@@ -52,7 +52,7 @@ static void test_body_axes(void)
     vec3 xb, yb, zb;
     const double th = deg(15.0);
 
-    /* ARCHITECTURE.md at heading 0. */
+    /* docs/physics.md §1.1 at heading 0. */
     frame_body_axes(th, 0.0, &xb, &yb, &zb);
     check_vec(xb, v3(cos(th), 0, sin(th)), "heading 0: x_b = (cos th, 0, sin th)");
     check_vec(yb, v3(0, -1, 0), "heading 0: y_b = (0, -1, 0) (right)");

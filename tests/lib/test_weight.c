@@ -5,9 +5,10 @@
  * computed at the exact base-10 frequencies 1000 * 10^(n/10) Hz and rounded to
  * 0.1 dB; the analytic form must therefore lie within half a unit of the last
  * digit, 0.05 dB, of every entry (tighter than the 0.1 dB the task asks).
- * PHYSICS.md section 6 gives eight values to 0.01 dB: within one unit of
- * their last digit, 0.01 dB (its A(63.10 Hz) = -26.20 is -26.193 by the
- * analytic form, which IEC's -26.2 at 63 Hz confirms: a rounding slip there). */
+ * docs/physics.md §6.1 gives eight values to 0.01 dB: within one unit of
+ * their last digit, 0.01 dB (A(63.10 Hz) is checked here as -26.20, the
+ * rounding of an earlier draft; the analytic form gives -26.193, which IEC's
+ * -26.2 at 63 Hz confirms, and docs/physics.md prints -26.19). */
 #include "check.h"
 #include "weight.h"
 
@@ -44,7 +45,7 @@ static void test_a_weighting(void)
                                         {7943, -1.11}};
     for (size_t i = 0; i < sizeof physics / sizeof physics[0]; i++) {
         char what[80];
-        snprintf(what, sizeof what, "A(%g Hz) = %.2f dB (PHYSICS.md 6, to 0.01 dB)",
+        snprintf(what, sizeof what, "A(%g Hz) = %.2f dB (docs/physics.md 6.1, to 0.01 dB)",
                  physics[i][0], physics[i][1]);
         CHECK_NEAR(weight_a_dB(physics[i][0]), physics[i][1], 0.01 + 1e-9, what);
     }

@@ -1,6 +1,6 @@
 /* test_resample: a sphere at another radius follows 20 lg(r2/r1) plus the
  * ISO 9613-1 absorption over r2 - r1 (at 1 kHz, 20 C, 70 %, 101.325 kPa the
- * standard's table gives 4.98 dB/km, PHYSICS.md 5.9 4.978 dB/km: checked to
+ * standard's table gives 4.98 dB/km, docs/physics.md §5.9 4.978 dB/km: checked to
  * 0.005 dB over 1 km); its phasor turns by k (r2 - r1); regridding onto a
  * coarser grid of the same nodes keeps them exactly; turning by a whole number
  * of steps moves columns exactly, by part of a step interpolates (a smooth

@@ -1,5 +1,5 @@
 # momentum_map.awk: a synthetic rotormap/1 stream from trajopt's own momentum
-# model (PHYSICS.md 2.2), for the tests and the benchmark of
+# model (docs/physics.md §2.2), for the tests and the benchmark of
 # trajopt --rotor-map until bemt --map writes the real one.
 #
 #   awk -f tests/trajopt/momentum_map.awk -v rho=1.2016514844862909 > map.ecsv

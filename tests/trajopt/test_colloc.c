@@ -1,5 +1,5 @@
 /* Hermite-Simpson collocation on Ipopt against problems with known optima
- * (PHYSICS.md §2.7) and the NLP's derivatives against central differences. */
+ * (docs/physics.md §2.7) and the NLP's derivatives against central differences. */
 #include "check.h"
 #include "colloc.h"
 
@@ -119,8 +119,8 @@ static void test_bang_bang(void)
         struct colloc c;
         double tf = solve_tf(&o, Ns[i], 25, &c);
         char what[128];
-        snprintf(what, sizeof what, "BangBang N = %d: t_f - 30 = %.3g (PHYSICS: %.2g)", Ns[i],
-                 tf - 30, want[i]);
+        snprintf(what, sizeof what, "BangBang N = %d: t_f - 30 = %.3g (docs/physics.md 2.7: %.2g)",
+                 Ns[i], tf - 30, want[i]);
         /* the switch at t = 20 is off the nodes: O(h^2), within 30 % of the
          * published sequence */
         CHECK(tf > 30 && fabs(tf - 30 - want[i]) < 0.3 * want[i], what);

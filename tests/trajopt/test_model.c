@@ -1,6 +1,6 @@
 /* Unit tests of trajopt's model (dynamics, derivatives, trim) and vehicle
  * file: the derivatives against central differences of model_f, the trim
- * against the closed forms and published numbers of PHYSICS.md §2.3. */
+ * against the closed forms and published numbers of docs/physics.md §2.3. */
 #include "check.h"
 #include "model.h"
 #include "vehicle.h"
@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The seed's quadrotor at ISA 200 m (PHYSICS.md §2.3): m = 455 kg, hubs at
+/* The seed's quadrotor at ISA 200 m (docs/physics.md §2.3): m = 455 kg, hubs at
  * x = 2.39 and -2.79 m, A_eq = 0.32 m^2, rho = 1.2017 kg/m^3. */
 static struct model seed_model(void)
 {
@@ -94,7 +94,7 @@ static void test_trim(void)
         res = fmax(res, fabs(f[i]));
     CHECK(res < 1e-9, "hover trim: all rates zero to 1e-9");
     double tf = 2 * p.kT_N * x[X_CTF], tr = 2 * p.kT_N * x[X_CTR];
-    CHECK_NEAR(tf, 2403.29, 0.005, "hover: front pair thrust 2403.29 N (PHYSICS 2.3)");
+    CHECK_NEAR(tf, 2403.29, 0.005, "hover: front pair thrust 2403.29 N (docs/physics.md 2.3)");
     CHECK_NEAR(tr, 2058.73, 0.005, "hover: rear pair thrust 2058.73 N");
     CHECK_NEAR(tf + tr, W, 1e-9 * W, "hover: thrusts carry the weight");
     CHECK_NEAR(tf / tr, 2.79 / 2.39, 1e-12, "front/rear split = -x_rear/x_front");
@@ -108,7 +108,8 @@ static void test_trim(void)
             res = fmax(res, fabs(f[i]));
     CHECK(res < 1e-9, "cruise trim: rates zero to 1e-9");
     CHECK_NEAR(f[X_XE], 30, 1e-12, "cruise trim: dx/dt = V");
-    /* PHYSICS.md prints -2.2208 deg; atan(-173.0448/4462.0258) is -2.22091 deg */
+    /* an earlier draft printed -2.2208 deg; atan(-173.0448/4462.0258) is
+     * -2.22091 deg (docs/physics.md §2.3) */
     CHECK_NEAR(x[X_TH] * 180 / M_PI, -2.2208, 2e-4, "cruise: pitch -2.2208 deg (to its print)");
     CHECK_NEAR(x[X_TH], atan(-0.5 * 1.2017 * 900 * 0.32 / W), 1e-15, "cruise: pitch atan(-D/W)");
     tf = 2 * p.kT_N * x[X_CTF];

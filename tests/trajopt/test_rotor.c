@@ -1,6 +1,6 @@
 /* Unit tests of trajopt/rotor: Glauert inflow (root, choice of root,
- * derivatives), power and collective (PHYSICS.md 2.2), against closed forms,
- * the momentum numbers of PHYSICS.md 2.3, the roots of the quartic that
+ * derivatives), power and collective (docs/physics.md §2.2), against closed forms,
+ * the momentum numbers of docs/physics.md §2.3, the roots of the quartic that
  * Glauert's equation squares to (GSL), and central finite differences.
  *
  * Precision.  The solver stops within ~2 ulps of lambda_i; the closed forms
@@ -18,7 +18,7 @@
 #include <string.h>
 
 /* A rotor of the seed's vehicle size: R = 1.92 m (seed Table 1), tip speed
- * 150 m/s (our choice; Table 2 is missing), ISA 200 m density (PHYSICS.md 1),
+ * 150 m/s (our choice; Table 2 is missing), ISA 200 m density (docs/physics.md §1.7),
  * and textbook blade values (kappa 1.15, a = 5.73/rad, -12 deg twist). */
 static struct rotor_params rotor(void)
 {
@@ -75,7 +75,7 @@ static void test_hover(void)
     CHECK(ok, "hover: w_in = Omega R sqrt(C_T/2) to 1e-12 for C_T from 1e-8 to 0.2");
 }
 
-/* PHYSICS.md 2.3: hover of the m = 455 kg vehicle at ISA 200 m. */
+/* docs/physics.md §2.3: hover of the m = 455 kg vehicle at ISA 200 m. */
 static void test_momentum(void)
 {
     struct rotor_params p = rotor();
@@ -85,8 +85,8 @@ static void test_momentum(void)
     /* The pair totals quoted in 2.3 follow from trim (seed Eq. 26) with
      * theta = D = 0; quoted to 0.01 N, so +-0.005 N rounding. */
     double T_fr_pair = W / (1.0 - x_fr / x_re), T_re_pair = -T_fr_pair * x_fr / x_re;
-    CHECK_NEAR(T_fr_pair, 2403.29, 0.005, "PHYSICS 2.3: hover front pair thrust 2403.29 N");
-    CHECK_NEAR(T_re_pair, 2058.73, 0.005, "PHYSICS 2.3: hover rear pair thrust 2058.73 N");
+    CHECK_NEAR(T_fr_pair, 2403.29, 0.005, "docs/physics.md 2.3: hover front pair thrust 2403.29 N");
+    CHECK_NEAR(T_re_pair, 2058.73, 0.005, "docs/physics.md 2.3: hover rear pair thrust 2058.73 N");
 
     const double T_f = 2403.29 / 2, T_r = 2058.73 / 2; /* per rotor, as the brief gives them */
     double vt = p.omega_radps * p.R_m;
@@ -443,7 +443,7 @@ static void test_power_collective(void)
               p.rho_kgpm3 * M_PI * pow(p.omega_radps, 3) * pow(p.R_m, 5) * 1e-4) <= 1e-14,
           "rotor_power_W = rho pi Omega^3 R^5 C_P");
 
-    /* Forward flight: theta_.75 put back into PHYSICS 2.2's C_T line, and
+    /* Forward flight: theta_.75 put back into the C_T line of docs/physics.md §2.2, and
      * into the seed's root-pitch form with theta_0 = theta_.75 - 3/4 theta_tw:
      * (sigma a/2)[theta_0/3 (1 + 1.5 mu^2) + theta_tw/4 (1 + mu^2) - lambda/2].
      * The bracket cancels by a factor < 10 here: 1e-12. */
@@ -465,7 +465,7 @@ static void test_power_collective(void)
     CHECK(ok_seed, "collective: equals the seed's root-pitch form of Eq. 14 (theta_0 = theta_.75 - "
                    "3/4 theta_tw)");
 
-    /* Level trim at V = 30 m/s (PHYSICS 2.3): the -C_T w/(Omega R) term alone
+    /* Level trim at V = 30 m/s (docs/physics.md §2.3): the -C_T w/(Omega R) term alone
      * (kappa = 0, C_d0 = 0) summed over the 4 rotors is the propulsive power
      * D V, so no separate D V is to be added.  Trim is closed form, the sum a
      * few operations: 1e-12. */
@@ -473,13 +473,17 @@ static void test_power_collective(void)
     const double x_fr = 2.39, x_re = -2.79;
     double D = 0.5 * rho * V * V * A_eq, th = atan(-D / W);
     double T_fr = (W * cos(th) - D * sin(th)) / (1 - x_fr / x_re), T_re = -T_fr * x_fr / x_re;
-    CHECK_NEAR(D, 173.04, 0.005, "PHYSICS 2.3: D = 173.04 N at 30 m/s");
-    /* atan(-173.0448/4462.0258) = -2.22091 deg: PHYSICS's -2.2208 is truncated
-     * (or slightly off), so the check allows 1.5e-4 deg. */
-    CHECK_NEAR(th * 180 / M_PI, -2.2208, 1.5e-4, "PHYSICS 2.3: trim pitch -2.2208 deg at 30 m/s");
+    CHECK_NEAR(D, 173.04, 0.005, "docs/physics.md 2.3: D = 173.04 N at 30 m/s");
+    /* atan(-173.0448/4462.0258) = -2.22091 deg (docs/physics.md §2.3): the
+     * -2.2208 of an earlier draft is that truncated, so the check allows
+     * 1.5e-4 deg. */
+    CHECK_NEAR(th * 180 / M_PI, -2.2208, 1.5e-4,
+               "docs/physics.md 2.3: trim pitch -2.2208 deg at 30 m/s");
     CHECK_NEAR(th * 180 / M_PI, -2.22091, 5e-6, "trim pitch at 30 m/s is -2.22091 deg");
-    CHECK_NEAR(T_fr + T_re, 4465.38, 0.005, "PHYSICS 2.3: T_fr + T_re = 4465.38 N at 30 m/s");
-    CHECK(rel(T_fr + T_re, hypot(W, D)) <= 1e-14, "PHYSICS 2.3: T_fr + T_re = sqrt(W^2 + D^2)");
+    CHECK_NEAR(T_fr + T_re, 4465.38, 0.005,
+               "docs/physics.md 2.3: T_fr + T_re = 4465.38 N at 30 m/s");
+    CHECK(rel(T_fr + T_re, hypot(W, D)) <= 1e-14,
+          "docs/physics.md 2.3: T_fr + T_re = sqrt(W^2 + D^2)");
     struct rotor_params q = p;
     q.k_induced = 0;
     q.cd0 = 0;
