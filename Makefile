@@ -6,7 +6,7 @@
 #   make bench      benchmarks (bench/)
 #   make demo       the paper's case study (out/)
 #   make install    PREFIX=/usr/local DESTDIR=
-#   make fuzz       build the libFuzzer target for the record reader (clang)
+#   make fuzz       every libFuzzer target (tests/fuzz) for FUZZ_TIME seconds each (clang)
 #
 # A stage is a top-level folder <stage>/ with <stage>/<stage>.c holding main;
 # it may add <stage>/stage.mk (extra libraries: <stage>_LDLIBS, <stage>_CFLAGS,
@@ -129,11 +129,8 @@ demo: all
 sweep: all
 	@$(MAKE) --no-print-directory -f tools/sweep.mk -j$$(nproc) BUILD=$(BUILD)
 
-fuzz: $(LIBA)
-	@mkdir -p $(BUILD)/fuzz
-	clang $(CPPFLAGS) $(lib_CFLAGS) -g -O1 -fsanitize=fuzzer,address,undefined -o $(BUILD)/fuzz/fuzz_rec \
-	    tests/fuzz/fuzz_rec.c $(LIB_SRCS) $(BUILD)/gen/schema_table.c $(lib_LDLIBS) -lcsv -lm -lpthread
-	@echo "run: $(BUILD)/fuzz/fuzz_rec tests/fuzz/corpus -max_total_time=60"
+# the fuzz targets: their corpus replays (make check) and make fuzz
+include tests/fuzz/fuzz.mk
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/vtolnoise/schemas

@@ -1,6 +1,8 @@
 /* replay: runs the fuzz target over every file of the corpus directories
- * given, one "ok" line per file (a crash fails the test run). */
+ * given: an "ok" line at the end, a "not ok" line for each finding of the
+ * target (tests/fuzz/fuzz.h); a crash fails the test run. */
 #include "err.h"
+#include "fuzz.h"
 
 #include <dirent.h>
 #include <stdint.h>
@@ -9,6 +11,9 @@
 #include <string.h>
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+const char *fuzz_replay_input;
+int fuzz_replay_findings;
 
 static int cmp(const void *a, const void *b)
 {
@@ -54,6 +59,7 @@ int main(int argc, char **argv)
                 len += k;
             }
             fclose(f);
+            fuzz_replay_input = path;
             LLVMFuzzerTestOneInput(buf, len);
             free(buf);
             free(names[i]);
@@ -61,6 +67,7 @@ int main(int argc, char **argv)
         }
         free(names);
     }
-    printf("ok - %d corpus files replayed without a crash\n", files);
-    return files > 0 ? 0 : 1;
+    if (fuzz_replay_findings == 0)
+        printf("ok - %d corpus files replayed without a crash or a finding\n", files);
+    return files > 0 && fuzz_replay_findings == 0 ? 0 : 1;
 }
