@@ -59,7 +59,7 @@ static char scratch[4096];
 static pid_t scratch_owner;
 static char path_buf[4096 + 256];
 
-static void setup_error(const char *what, const char *path)
+static _Noreturn void setup_error(const char *what, const char *path)
 {
     /* the fuzzer cannot run: not a finding */
     fprintf(stderr, "fuzz: %s %s: %s\n", what, path, strerror(errno));
@@ -130,6 +130,7 @@ const char *fuzz_names_row(const char *schema)
     if (!sc) {
         errno = EINVAL;
         setup_error("no schema", schema);
+        return NULL; /* not reached; for the static checker */
     }
     size_t n = 0;
     row[0] = '\0';
