@@ -5,30 +5,18 @@
 #include "check.h"
 #include "err.h"
 #include "kv.h"
+#include "memsrc.h"
 #include "rec.h"
 #include "schema.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <unistd.h>
-
-struct src {
-    const char *s;
-    size_t len, pos;
-};
-
-static ssize_t read_src(void *ctx, char *buf, size_t n)
-{
-    struct src *src = ctx;
-    size_t k = src->len - src->pos < n ? src->len - src->pos : n;
-    memcpy(buf, src->s + src->pos, k);
-    src->pos += k;
-    return (ssize_t)k;
-}
 
 /* Rows read from s as `schema`, or -1 with e set. */
 static long read_as(const char *s, const char *schema, struct err *e)
 {
-    struct src src = {s, strlen(s), 0};
+    struct src src = {s, strlen(s), 0, SIZE_MAX};
     struct rec_reader *r = rec_open_fn(read_src, &src, "t.csv", schema, 0, e);
     if (!r)
         return -1;

@@ -1,30 +1,12 @@
 /* Unit tests of lib/rec through its C interface: chunked input, binding by
  * name, the forms of CSV and ECSV it must read, the writer, and flat memory. */
 #include "check.h"
+#include "memsrc.h"
 #include "rec.h"
 
 #include <malloc.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* A read function over a string, `chunk` bytes at a time. */
-struct src {
-    const char *s;
-    size_t len, pos, chunk;
-};
-
-static ssize_t read_src(void *ctx, char *buf, size_t n)
-{
-    struct src *src = ctx;
-    size_t k = src->len - src->pos;
-    if (k > src->chunk)
-        k = src->chunk;
-    if (k > n)
-        k = n;
-    memcpy(buf, src->s + src->pos, k);
-    src->pos += k;
-    return (ssize_t)k;
-}
 
 static struct rec_reader *open_str(struct src *src, const char *s, size_t chunk,
                                    const char *schema, struct err *e)
