@@ -1028,6 +1028,26 @@ static int bad_field(struct rec_reader *r, int col, const char *why, struct err 
                    len > 40 ? "..." : "");
 }
 
+int rec_bind_field(struct rec_reader *r, const char *name, unsigned flags, int *handle,
+                   struct err *e)
+{
+    *handle = -1;
+    const struct schema_field *f = r->expect ? schema_field_find(r->expect, name) : NULL;
+    if (!f)
+        return err_set(e, "%s: column '%s' is not in schema '%s'", r->filename, name,
+                       r->expect ? r->expect->name : "(none)");
+    return rec_bind(r, name, r->plain ? "" : f->unit, type_of(f->datatype), flags, handle, e);
+}
+
+int rec_bind_fields(struct rec_reader *r, const char *const *names, int n, unsigned flags,
+                    int *handle, struct err *e)
+{
+    for (int k = 0; k < n; k++)
+        if (rec_bind_field(r, names[k], flags, &handle[k], e) < 0)
+            return -1;
+    return 0;
+}
+
 int rec_next(struct rec_reader *r, struct err *e)
 {
     int st = read_record(r, e);

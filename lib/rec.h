@@ -75,6 +75,17 @@ const char *rec_history(const struct rec_reader *r, int i);
 int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_type type,
              unsigned flags, int *handle, struct err *e);
 
+/* Binds column `name` of the schema the reader was opened with (or that the
+ * stream declared, with REC_CHECK_DECLARED), its unit and type looked up in
+ * that schema, so that a program names its columns and nothing else; flags
+ * and *handle as for rec_bind.  A name the schema does not have is an error
+ * of the program, reported in e. */
+int rec_bind_field(struct rec_reader *r, const char *name, unsigned flags, int *handle,
+                   struct err *e);
+/* rec_bind_field for each of names[0..n-1] into handle[0..n-1]. */
+int rec_bind_fields(struct rec_reader *r, const char *const *names, int n, unsigned flags,
+                    int *handle, struct err *e);
+
 /* Reads the next row: 1, 0 at the end of the stream, -1 with e set. */
 int rec_next(struct rec_reader *r, struct err *e);
 long rec_line(const struct rec_reader *r); /* line number of the current row */

@@ -132,6 +132,23 @@ static void test_forms(void)
     CHECK(r && rec_bind(r, "surface", "", REC_INT64, 0, &h, &e) < 0, "a string is not an integer");
     rec_close(r);
 
+    /* binding by name, the unit and type from the schema */
+    r = open_str(&src, ground, 1000, "ground/1", &e);
+    int hs[3];
+    static const char *const names[] = {"rx_m", "m", "surface"};
+    CHECK(r && rec_bind_fields(r, names, 3, REC_REQUIRED, hs, &e) == 0 && rec_next(r, &e) == 1 &&
+              rec_num(r, hs[0]) == -100 && rec_int(r, hs[1]) == 1 &&
+              strcmp(rec_str(r, hs[2]), "ground") == 0,
+          "columns bound by name read as their schema types");
+    CHECK(r && rec_bind_field(r, "nope_m", 0, &h, &e) < 0 &&
+              strstr(e.msg, "column 'nope_m' is not in schema 'ground/1'"),
+          "a name outside the schema is an error");
+    rec_close(r);
+    r = open_str(&src, ground, 1000, NULL, &e);
+    CHECK(r && rec_bind_field(r, "rx_m", 0, &h, &e) < 0 && strstr(e.msg, "not in schema"),
+          "binding by name needs a schema");
+    rec_close(r);
+
     r = open_str(&src, ground, 1000, "sphere/1", &e);
     CHECK(!r && strstr(e.msg, "wrong schema: the stream is 'ground/1', expected 'sphere/1'"),
           "the wrong schema is refused");
