@@ -13,6 +13,8 @@
 # set with = so that pkg-config runs after tools/deps.sh has installed them)
 # and <stage>/deps.txt (Debian packages).  Its tests are tests/<stage>/test_*.c
 # (linked with the stage's objects but its main) and tests/<stage>/*.sh.
+# The utility rec(1) is built the same way from rec/; tools/ holds the build
+# and case-study scripts.
 
 VERSION := 0.1.0
 PREFIX ?= /usr/local
@@ -44,9 +46,8 @@ LIB_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(LIB_SRCS)) $(BUILD)/gen/schema_table.o
 LIBA := $(BUILD)/libvtol.a
 SCHEMAS := $(sort $(wildcard schemas/*.schema))
 
-TOOLS := rec
 # A stage folder whose main is not written yet builds its tests only.
-BINS := $(addprefix $(BUILD)/bin/,$(TOOLS) $(foreach s,$(STAGES),$(if $(wildcard $(s)/$(s).c),$(s))))
+BINS := $(addprefix $(BUILD)/bin/,$(foreach s,$(STAGES),$(if $(wildcard $(s)/$(s).c),$(s))))
 
 LIB_TESTS := $(patsubst tests/lib/%.c,$(BUILD)/tests/lib/%,$(wildcard tests/lib/test_*.c))
 FUZZ_REPLAY := $(BUILD)/tests/fuzz/replay_rec
@@ -71,12 +72,6 @@ $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
 $(LIBA): $(LIB_OBJS)
 	@rm -f $@
 	ar rcs $@ $^
-
-# rec plot draws with lib/plot.
-tools_CFLAGS = $(lib_CFLAGS)
-$(BUILD)/bin/rec: $(BUILD)/tools/rec.o $(BUILD)/tools/recplot.o $(LIBA)
-	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) -o $@ $^ $(lib_LDLIBS) $(LDLIBS)
 
 # Stages and their unit tests.
 -include $(wildcard */stage.mk)

@@ -1,4 +1,4 @@
-/* test_recplot: `rec plot` (tools/recplot.c on lib/plot) run on real trajopt
+/* test_recplot: `rec plot` (rec/recplot.c on lib/plot) run on real trajopt
  * output and on small tables, its PNG read back through cairo pixel by pixel:
  * the page size, one frame per -y panel (found as rows of frame pixels), the
  * lines in the colours of Okabe and Ito's palette (their published hex values,
