@@ -4,6 +4,10 @@
 # from the repository root with $BUILD/bin first on PATH; $T is a scratch
 # directory of the case file.
 
+# tests/bin (recawk, setcol: streams edited by column name) comes first on PATH.
+PATH=$ROOT/tests/bin:$PATH
+export PATH
+
 _out=$T/.out
 _err=$T/.err
 

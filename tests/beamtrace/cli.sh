@@ -17,7 +17,7 @@ t_same "1 and 2 threads: the same output, byte for byte" "$T/g1.ecsv" "$T/g2.ecs
 
 beamtrace -q -s $D/scene_town.scene --dtheta 2 "$T/s.ecsv" > "$T/g2deg.ecsv"
 t_true "convergence: halving --dtheta (4 -> 2 deg) moves the town's first harmonic by under 0.5 dB (median over receivers)" \
-    "paste -d, $T/g.ecsv $T/g2deg.ecsv | grep -v '^#' | awk -F, 'NR > 1 && \$3 == 1 {d = \$9 - \$20; print d < 0 ? -d : d}' | sort -g | awk '{v[NR] = \$1} END {exit !(NR == 1180 && v[int((NR + 1) / 2)] < 0.5)}'"
+    "rec select -c m,spl_dB --header=none $T/g.ecsv > $T/g4.txt && rec select -c spl_dB --header=none $T/g2deg.ecsv | paste -d, $T/g4.txt - | awk -F, '\$1 == 1 {d = \$2 - \$3; print d < 0 ? -d : d}' | sort -g | awk '{v[NR] = \$1} END {exit !(NR == 1180 && v[int((NR + 1) / 2)] < 0.5)}'"
 
 # free field at explicit receivers: spherical spreading from the sphere
 printf 'x_m,y_m,z_m\n-186,0,100\n-186,0,0\n' > "$T/rx.csv"
@@ -33,7 +33,7 @@ t_sh "-v reports beams and receivers on stderr" \
     "beamtrace -v --dtheta 6 --receivers $T/rx.csv $T/s.ecsv 2>&1 >/dev/null | grep -q 'beams, .* receivers hit'"
 
 # --- bad input ---
-awk -F, '!/^#/ && $14 == -40 && $15 == 120 {next} {print}' "$T/s.ecsv" > "$T/hole.ecsv"
+recawk '!(ROW && v("lat_deg") == -40 && v("lon_deg") == 120)' "$T/s.ecsv" > "$T/hole.ecsv"
 t_fail "a sphere with a hole" 1 "hole.ecsv:[0-9]+: waypoint 0, source 'all', harmonic 1: the sphere has a hole at lat -40, lon 120" \
     beamtrace --receivers "$T/rx.csv" "$T/hole.ecsv"
 printf 'z_m,T_K,wind_x_mps,wind_y_mps,rh_pct\n0,295,0,0,70\n100,294,1,0,70\n' > "$T/low.csv"

@@ -67,10 +67,10 @@ sed -i 's/^receiver_region_m = .*/receiver_region_m = 999000 999100 0 100/' "$T/
 bad "a receiver region far from everything" \
     "farrx\\.scene:11: receiver_region_m: x from 999000 to 999100 m: the scene spans 9\\.99e\\+05 m along x with it" \
     beamtrace -s "$T/farrx.scene" "$T/s.ecsv"
-awk -F, 'BEGIN {OFS = ","} /^#/ {print; next} !n {n = 1; print; next} {$3 = "-1e300"; print}' "$T/s.ecsv" > "$T/src300.ecsv"
+setcol x_m=-1e300 "$T/s.ecsv" > "$T/src300.ecsv"
 bad "a sphere centred at x = -1e300" "src300\\.ecsv:$first: .*x_m.*(outside|-1e\\+300)" \
     beamtrace -s $D/scene_town.scene "$T/src300.ecsv"
-awk -F, 'BEGIN {OFS = ","} /^#/ {print; next} !n {n = 1; print; next} {$3 = "-900000"; print}' "$T/s.ecsv" > "$T/src9.ecsv"
+setcol x_m=-900000 "$T/s.ecsv" > "$T/src9.ecsv"
 bad "a sphere centred 900 km from the town" \
     "src9\\.ecsv:$first: waypoint 0: column x_m = -900000 m: the source lies 9e\\+05 m outside the scene's domain" \
     beamtrace -s $D/scene_town.scene "$T/src9.ecsv"
@@ -80,9 +80,7 @@ bad "a sphere centred 900 km from the receivers (free space)" \
 
 # --- one source position a waypoint ---
 moved() { # NAME COLUMN VALUE: $T/NAME.ecsv, the sphere with COLUMN = VALUE on its 40th row
-    awk -F, -v col="$2" -v val="$3" 'BEGIN {OFS = ","} /^#/ {print; next}
-        !names {names = 1; for (i = 1; i <= NF; i++) c[$i] = i; print; next}
-        ++r == 40 {$(c[col]) = val} {print}' "$T/s.ecsv" > "$T/$1.ecsv"
+    recawk -v col="$2" -v val="$3" 'ROW && ++r == 40 {$c(col) = val} {print}' "$T/s.ecsv" > "$T/$1.ecsv"
 }
 row40=$(grep -vn '^#' "$T/s.ecsv" | sed -n 41p | cut -d: -f1)
 moved movedz z_m 201

@@ -10,10 +10,8 @@ L=$(grep -vn '^#' "$T/wp.ecsv" | sed -n 4p | cut -d: -f1)
 # bad_case NAME COLUMN VALUE RANGE: column COLUMN = VALUE on line L, refused
 # by the schema's range RANGE (a regex) with the column's number and name
 bad_case() {
-    awk -F, -v col="$2" -v val="$3" -v line="$L" 'BEGIN {OFS = ","}
-        /^#/ {print; next}
-        !names {names = 1; for (i = 1; i <= NF; i++) c[$i] = i; print; next}
-        NR == line {$(c[col]) = val} {print}' "$T/wp.ecsv" > "$T/$1.ecsv"
+    recawk -v col="$2" -v val="$3" -v line="$L" 'ROW && NR == line {$c(col) = val} {print}' \
+        "$T/wp.ecsv" > "$T/$1.ecsv"
     t_fail "$2 = $3" 1 "$1\\.ecsv:$L: column [0-9]+ '$2': outside $4: '$3'" \
         bemt --polars "$P" "$V" "$T/$1.ecsv"
 }

@@ -37,7 +37,7 @@ t_true "with trajopt's hover split too (front and rear rotors)" \
 
 # -10 deg is the optimum of the linear twist: -5 and -15 deg give less
 for s in 0.5 1.5; do
-    awk -F, -v s=$s 'BEGIN {OFS = ","} /^#/ || /^r_m/ {print; next} {$3 = sprintf("%.4f", $3 * s); print}' \
+    recawk -v s=$s 'ROW {$c("twist_deg") = sprintf("%.4f", v("twist_deg") * s)} {print}' \
         "$B2" > "$T/tw$s.blade"
     sed "s|^blade_file = .*|blade_file = $T/tw$s.blade|" "$V2" > "$T/tw$s.vehicle"
     fm "$T/fm_tw$s" "$T/tw$s.vehicle"

@@ -55,13 +55,13 @@ t_true "mirrored rotors (spin +1 and -1 side by side) carry the same thrust to 1
 # --- bad input ---
 sed 's/front_left/nose_left/' "$T/wp.ecsv" > "$T/badrotor.ecsv"
 t_fail "a rotor the vehicle file lacks" 1 "badrotor.ecsv:[0-9]+: rotor 'nose_left' is not in" bemt --polars "$P" "$V" "$T/badrotor.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$20 = 0; print}' "$T/wp.ecsv" > "$T/omega0.ecsv"
+setcol omega_radps=0 "$T/wp.ecsv" > "$T/omega0.ecsv"
 t_fail "Omega = 0" 1 "omega0.ecsv:[0-9]+: column 20 'omega_radps': outside \(0, 1e4\]: '0'" bemt --polars "$P" "$V" "$T/omega0.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$9 = "nan"; print}' "$T/wp.ecsv" > "$T/nan.ecsv"
+setcol V_mps=nan "$T/wp.ecsv" > "$T/nan.ecsv"
 t_fail "a nan speed" 1 "nan.ecsv:[0-9]+: column 9 'V_mps': nan is not allowed" bemt --polars "$P" "$V" "$T/nan.ecsv"
 rec select -c wp,t_s,rotor "$T/wp.ecsv" > "$T/cols.ecsv" 2>/dev/null
 t_fail "a stream without the waypoint columns" 1 "cols.ecsv:[0-9]+: (wrong schema|missing required column)" bemt --polars "$P" "$V" "$T/cols.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$15 = 2.5; print}' "$T/wp.ecsv" > "$T/radius.ecsv"
+setcol R_m=2.5 "$T/wp.ecsv" > "$T/radius.ecsv"
 t_fail "a rotor radius that disagrees with the vehicle file" 1 "radius.ecsv:[0-9]+: rotor 'front_left' has R = 2.5 m" bemt --polars "$P" "$V" "$T/radius.ecsv"
 grep -v '^blade_file' "$V" > "$T/noblade.vehicle"
 t_fail "a vehicle without a blade" 1 "noblade.vehicle: no blade_file" bemt --polars "$P" "$T/noblade.vehicle" "$T/wp.ecsv"
@@ -72,7 +72,7 @@ printf 're,alpha_deg,cl,cd\n1e5,0,0.4,x\n' > "$T/badpolar.csv"
 t_fail "a bad polar table" 1 "badpolar.csv:2" bemt --polars "$T/badpolar.csv" "$V" "$T/wp.ecsv"
 t_fail "an empty stream" 1 "empty stream|no waypoints" sh -c "bemt --polars $P $V < /dev/null"
 t_fail "-K too large for the azimuths" 2 "harmonics need more than" bemt -K 20 --polars "$P" "$V" "$T/wp.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ {print; next} /^wp/ {for (i = 1; i <= NF; i++) if ($i == "ct") c = i; print; next} NR > 1 && !done && $13 == "rear_left" {$c = 0.08; done = 1} {print}' "$T/wp.ecsv" > "$T/ctbig.ecsv"
+setcol -w '!set && v("rotor") == "rear_left"' ct=0.08 "$T/wp.ecsv" > "$T/ctbig.ecsv"
 t_fail "a thrust beyond the rotor's capability: the waypoint, rotor and line named" 1 \
     "ctbig.ecsv:[0-9]+: wp 0, rotor 'rear_left': ct 0.08 .* cannot be trimmed at V 36 m/s.*beyond the rotor's capability, or stalled" \
     bemt --polars "$P" "$V" "$T/ctbig.ecsv"

@@ -9,8 +9,8 @@ P=tests/data/naca4412.csv
 # (rows appended by hand: the stream no longer declares its '# end' line)
 trajopt -q --at 2.5,13 "$V" -m data/missions/approach.mission \
     | sed '/^# end: /d; /^#   trailer: true$/d' > "$T/abcd.ecsv"
-trajopt -q --at 2.5,15 "$V" -m data/missions/departure.mission --header=none \
-    | awk -F, 'BEGIN {OFS = ","} {$1 += 2; print}' >> "$T/abcd.ecsv"
+trajopt -q --at 2.5,15 "$V" -m data/missions/departure.mission \
+    | recawk 'ROW {$c("wp") += 2; print}' >> "$T/abcd.ecsv"
 t_true "the four cases in one waypoints/1 stream, 16 rotor rows" "rec check -s waypoints/1 $T/abcd.ecsv && test \$(rec select -c wp --header=none $T/abcd.ecsv | wc -l) = 16"
 bemt -q --polars "$P" "$V" "$T/abcd.ecsv" > "$T/l36.ecsv"
 t_true "by default k = 0..17 at every station of every rotor" \

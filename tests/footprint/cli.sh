@@ -33,9 +33,9 @@ t_near "--period 3600: LAeq = L + 10 lg(17 / 3600)" \
     "$(col "$T/hour.fp" laeq_dBA | head -1)" "$(awk 'BEGIN {printf "%.17g", 63.7 + 10 * log(17 / 3600) / log(10)}')" 1e-9
 # uneven waypoints (t = 0, 1, 4, 9 s): SEL by the midpoint cells 0.5, 2, 4, 2.5 s, against awk's sum
 $GEN -v field=radial -v L0=80 -v nwp=4 -v vx=10 -v nx=6 -v ny=3 |
-    awk -F, 'BEGIN {OFS = ","} /^[0-9]/ {$2 = $1 * $1} {print}' > "$T/uneven.ecsv"
+    setcol 't_s:=v("wp") * v("wp")' > "$T/uneven.ecsv"
 footprint -m sel "$T/uneven.ecsv" > "$T/uneven.fp"
-awk -F, '/^[0-9]/ {d[0] = 0.5; d[1] = 2; d[2] = 4; d[3] = 2.5; k = $5 "," $6; s[k] += 10 ^ ($9 / 10) * d[$1]; if (!(k in o)) o[k] = ++n}
+recawk 'ROW {d[0] = 0.5; d[1] = 2; d[2] = 4; d[3] = 2.5; k = v("rx_m") "," v("ry_m"); s[k] += 10 ^ (v("spl_dB") / 10) * d[v("wp")]; if (!(k in o)) o[k] = ++n}
     END {for (k in s) printf "%d %.17g\n", o[k], 10 * log(s[k]) / log(10)}' "$T/uneven.ecsv" | sort -n > "$T/uneven.want"
 t_true "SEL of uneven waypoints: the midpoint cells (t[i+1] - t[i-1]) / 2, half steps at the ends (1e-9 dB)" \
     "col() { rec select -c \$2 --header=none \$1; }; col $T/uneven.fp sel_dBA | paste -d' ' $T/uneven.want - | awk '{d = \$2 - \$3; if (d < 0) d = -d; if (d > 1e-9) bad = 1} END {exit bad || NR != 18}'"
@@ -60,7 +60,7 @@ t_true "LAmax equals the largest of the five instantaneous A-weighted levels (1e
 
 # --- ESRI grid: a grid with a hole, read back and against the table ---
 $GEN -v field=radial -v L0=90 -v r0=2 -v nx=41 -v ny=31 -v d=5 -v x0=-100 -v y0=-75 -v nwp=2 |
-    awk -F, '!/^[0-9]/ || !($5 > 20 && $5 < 50 && $6 > -20 && $6 < 10)' > "$T/hole.ecsv"
+    recawk '!(ROW && v("rx_m") > 20 && v("rx_m") < 50 && v("ry_m") > -20 && v("ry_m") < 10)' > "$T/hole.ecsv"
 footprint -m lmax,sel "$T/hole.ecsv" --asc "$T/hole.asc" > "$T/hole.fp"
 t_true "the grid's header: 41 x 31 cells of 5 m from the corner (-102.5, -77.5)" \
     "head -6 $T/hole.asc | tr '\n' ' ' | grep -qx 'ncols 41 nrows 31 xllcorner -102.5 yllcorner -77.5 cellsize 5 NODATA_value -9999 '"
@@ -79,7 +79,7 @@ t_ok "GeoJSON valid (closed rings, orientation), areas = the cells' within one c
     $PY tests/footprint/check_geojson.py "$T/disc.geojson" "$T/disc.sum" 2 1 90
 # a ridge: the region above a level is an annulus, a polygon with a hole
 $GEN -v field=gauss -v L0=40 -v A=30 -v sigma=20 -v nx=81 -v ny=81 -v d=2.5 -v x0=-100 -v y0=-100 |
-    awk -F, 'BEGIN {OFS = ","} /^[0-9]/ {r = sqrt($5 * $5 + $6 * $6); $9 = 40 + 30 * exp(-(r - 50) ^ 2 / 200)} {print}' > "$T/ridge.ecsv"
+    recawk 'ROW {x = v("rx_m"); y = v("ry_m"); r = sqrt(x * x + y * y); $c("spl_dB") = 40 + 30 * exp(-(r - 50) ^ 2 / 200)} {print}' > "$T/ridge.ecsv"
 footprint -m lmax --contours 60 --geojson "$T/ridge.geojson" --summary "$T/ridge.ecsv" > "$T/ridge.sum"
 t_ok "a ridge's annulus: a polygon with a hole, valid, its area = the cells'" \
     $PY tests/footprint/check_geojson.py "$T/ridge.geojson" "$T/ridge.sum" 2.5
@@ -94,10 +94,10 @@ t_true "the whole map: 101 x 101 receivers of 4 m2" \
 t_true "region near: 11 x 11 receivers, 484 m2" \
     "rec select -c stat,value -w region=near --header=none $T/reg.sum | tr '\n' ' ' | grep -q 'receivers,121 area,484 '"
 # energy mean of region far by hand: 10 lg(mean of 10^(L/10)) over its 21 x 21 receivers
-want=$(awk -F, '/^[0-9]/ && $5 >= 60 && $5 <= 100 && $6 >= 60 && $6 <= 100 {s += 10 ^ ($9 / 10); n++} END {printf "%.12f", 10 * log(s / n) / log(10)}' "$T/disc.ecsv")
+want=$(recawk 'ROW && v("rx_m") >= 60 && v("rx_m") <= 100 && v("ry_m") >= 60 && v("ry_m") <= 100 {s += 10 ^ (v("spl_dB") / 10); n++} END {printf "%.12f", 10 * log(s / n) / log(10)}' "$T/disc.ecsv")
 t_near "region far: the energy mean of its levels" "$(stat "$T/reg.sum" far energy_mean)" "$want" 1e-9
 t_true "areas >= 60 dB counted from the cells: 4 m2 x receivers at 60 dB or more" \
-    "test \$(rec select -c value -w region=all -w stat=area_ge --header=none $T/reg.sum) = \$(awk -F, '/^[0-9]/ && \$9 >= 60 {n++} END {print 4 * n}' $T/disc.ecsv)"
+    "test \$(rec select -c value -w region=all -w stat=area_ge --header=none $T/reg.sum) = \$(recawk 'ROW && v(\"spl_dB\") >= 60 {n++} END {print 4 * n}' $T/disc.ecsv)"
 
 # --- pictures ---
 footprint -m lmax --png "$T/map.png" --size 640x480 --contours 50,60 "$T/disc.ecsv" > /dev/null
@@ -120,7 +120,7 @@ $GEN -v field=ramp -v layout=roofs -v bx0=0 -v bx1=30 -v by0=-20 -v by1=0 -v bz=
 footprint -m lmax --asc "$T/roofs.asc" "$T/roofs.ecsv" > "$T/roofs.fp"
 t_ok "roof receivers sit in the grid at their nodes" $PY tests/footprint/check_asc.py "$T/roofs.asc" "$T/roofs.fp" lmax_dB
 # a ground receiver under a roof one, at the same plan position: the roof is drawn
-awk -F, 'BEGIN {OFS = ","} {print} /^[0-9]/ && $8 == "roof" {$7 = 0; $8 = "ground"; $9 = 0; print}' "$T/roofs.ecsv" > "$T/under.ecsv"
+recawk '{print} ROW && v("surface") == "roof" {$c("rz_m") = 0; $c("surface") = "ground"; $c("spl_dB") = 0; print}' "$T/roofs.ecsv" > "$T/under.ecsv"
 footprint -m lmax --asc "$T/under.asc" "$T/under.ecsv" > /dev/null
 t_same "a ground receiver under a roof receiver: the roof's value is drawn" "$T/roofs.asc" "$T/under.asc"
 
@@ -131,7 +131,7 @@ t_true "scattered receivers: all 500 drawn, their cells cover the 200 x 100 m re
     "test $(stat "$T/scatter.sum" all receivers) = 500 && awk 'BEGIN {exit !($(stat "$T/scatter.sum" all area) > 20000 && $(stat "$T/scatter.sum" all area) < 27000)}'"
 
 # --- differences ---
-awk -F, 'BEGIN {OFS = ","; CONVFMT = "%.17g"} /^[0-9]/ {$9 += 3} {print}' "$T/gauss.ecsv" > "$T/plus3.ecsv"
+setcol 'spl_dB:=v("spl_dB") + 3' "$T/gauss.ecsv" > "$T/plus3.ecsv"
 footprint diff "$T/gauss.ecsv" "$T/plus3.ecsv" --png "$T/diff.png" > "$T/diff.fp"
 t_ok "diff: a valid footprint/1 table" rec check -s footprint/1 "$T/diff.fp"
 t_true "diff of a run and itself + 3 dB: every d_ column is 3 (1e-9)" \
@@ -141,7 +141,8 @@ footprint --wp 1 -H 1 "$T/gauss.ecsv" > "$T/a.fp"
 footprint --wp 3 -H 1 "$T/gauss.ecsv" > "$T/b.fp"
 footprint diff "$T/a.fp" "$T/b.fp" -m spl --summary --region X:0:60:-20:20 > "$T/ab.sum"
 t_near "diff of two tables: the mean change in a region against awk's" "$(stat "$T/ab.sum" X mean)" \
-    "$(paste -d, "$T/a.fp" "$T/b.fp" | awk -F, '/^[-0-9]/ && $1 >= 0 && $1 <= 60 && $2 >= -20 && $2 <= 20 {s += $11 - $5; n++} END {printf "%.15g", s / n}')" 1e-9
+    "$(rec select -c spl_dB --header=none "$T/b.fp" > "$T/b.txt"; rec select -c rx_m,ry_m,spl_dB --header=none "$T/a.fp" |
+        paste -d, - "$T/b.txt" | awk -F, '$1 >= 0 && $1 <= 60 && $2 >= -20 && $2 <= 20 {s += $4 - $3; n++} END {printf "%.15g", s / n}')" 1e-9
 # (a hand-cut stream: rows removed, so its end line and trailer key go too)
 grep -v -e '^-100,' -e '^# end:' -e '^#   trailer: true' "$T/b.fp" > "$T/b_cut.fp"
 footprint diff "$T/a.fp" "$T/b_cut.fp" > "$T/cut.fp" 2> "$T/cut.err"
@@ -149,7 +150,7 @@ t_true "receivers only in A are left out, with a warning" \
     "grep -q '11 receivers of .* are not in' $T/cut.err && test \$(rec select -c rx_m --header=none $T/cut.fp | wc -l) = 220"
 
 # --- nan levels ---
-awk -F, 'BEGIN {OFS = ","} /^[0-9]/ && ++n == 40 {$9 = "nan"} {print}' "$T/hole.ecsv" > "$T/nan.ecsv"
+setcol -w 'n == 40' spl_dB=nan "$T/hole.ecsv" > "$T/nan.ecsv"
 line=$(grep -n ',nan$' "$T/nan.ecsv" | cut -d: -f1)
 t_fail "a nan level: an error naming the file, line and column" 1 "nan.ecsv:$line: column 9 'spl_dB': the level is nan" footprint "$T/nan.ecsv"
 footprint --allow-nan -m lmax --asc "$T/nan.asc" "$T/nan.ecsv" > "$T/nan.fp" 2> "$T/nan.err"
@@ -160,7 +161,7 @@ t_true "... and NODATA in the grid, not a level (26 NODATA: the hole and it)" "t
 # --- bad input and usage ---
 $GEN -v field=const -v nh=3 -v nwp=2 > "$T/h3.ecsv"
 t_fail "--wp on mixed harmonics without -H" 1 "waypoint 1 holds harmonics 1-3: an instantaneous map shows the harmonics chosen with -H" footprint --wp 1 "$T/h3.ecsv"
-awk -F, '!/^[0-9]/ || !($1 == 1 && $3 == 3)' "$T/h3.ecsv" > "$T/mixed.ecsv"
+recawk '!(ROW && v("wp") == 1 && v("m") == 3)' "$T/h3.ecsv" > "$T/mixed.ecsv"
 t_fail "waypoints with different harmonics" 1 "mixed.ecsv:[0-9]+: waypoint 1 has no harmonic 3" footprint "$T/mixed.ecsv"
 t_ok "... -H 1,2 takes the ones they share" footprint -H 1,2 "$T/mixed.ecsv"
 head -20 "$T/const.ecsv" | grep -v '^[0-9]' > "$T/empty.ecsv"

@@ -9,11 +9,9 @@ trajopt -q --at 2.5 "$V" -m data/missions/approach.mission \
 # on every row (WHERE "all") or on the row of WHERE = "rotor,station,k";
 # $T/NAME.line gets the line of the first row changed.
 edit() {
-    awk -F, -v col="$2" -v val="$3" -v where="$4" -v out="$T/$1.line" 'BEGIN {OFS = ","}
-        /^#/ {print; next}
-        !names {names = 1; for (i = 1; i <= NF; i++) c[$i] = i; print; next}
-        where == "all" || $(c["rotor"]) "," $(c["station"]) "," $(c["k"]) == where {
-            $(c[col]) = val; if (!done) {print NR > out; done = 1}}
+    recawk -v col="$2" -v val="$3" -v where="$4" -v out="$T/$1.line" \
+        'ROW && (where == "all" || v("rotor") "," v("station") "," v("k") == where) {
+            $c(col) = val; if (!done) {print NR > out; done = 1}}
         {print}' "$T/loads.ecsv" > "$T/$1.ecsv"
 }
 # bad NAME COLUMN VALUE WHERE REGEX: hanson on the edited loads fails with
@@ -88,17 +86,16 @@ t_true "the unedited loads: a sphere without nan" \
 # last stage of the pipeline fails too ---
 trajopt -q --at 2.5,5 "$V" -m data/missions/approach.mission \
     | bemt -q --polars tests/data/naca4412.csv "$V" > "$T/two.ecsv"
-n=$(awk -F, '/^#/ {next} !h {h = 1; next} $1 == 0 && c++ >= 1 {next} {r++} END {print r}' "$T/two.ecsv")
-awk -F, -v n="$n" '/^# end: / {print "# end: " n " rows"; next} /^#/ {print; next}
-    !h {h = 1; print; next} $1 == 0 && c++ >= 1 {next} {print}' "$T/two.ecsv" > "$T/onerow.ecsv"
+n=$(recawk 'ROW && !(v("wp") == 0 && k++ >= 1) {r++} END {print r}' "$T/two.ecsv")
+recawk -v n="$n" '/^# end: / {print "# end: " n " rows"; next} ROW && v("wp") == 0 && k++ >= 1 {next} {print}' \
+    "$T/two.ecsv" > "$T/onerow.ecsv"
 t_true "the cut stream's end line is right (rec check passes)" "rec check $T/onerow.ecsv"
 t_fail "a waypoint of one row: refused at the next waypoint" 1 \
     "onerow\\.ecsv:[0-9]+: waypoint 1, rotor 'front_left': 40 stations and [0-9]+ harmonics, 1 and 0 in waypoint 0 \\(line [0-9]+\\)" \
     sh -c "hanson -q -H 1 --grid 45 $T/onerow.ecsv | rec check"
 t_fail "... and the pipeline's last stage fails" 1 "rec: <stdin>:[0-9]+: the stream ends without its '# end: N rows' line" \
     sh -c "hanson -q -H 1 --grid 45 $T/onerow.ecsv | rec check"
-awk -F, '/^#/ {print; next} !h {h = 1; for (i = 1; i <= NF; i++) c[$i] = i; print; next}
-    $1 == 1 && $(c["rotor"]) == "rear_right" {next} {print}' "$T/two.ecsv" | grep -v '^# end: ' > "$T/norr.ecsv"
+recawk '!(ROW && v("wp") == 1 && v("rotor") == "rear_right")' "$T/two.ecsv" | grep -v '^# end: ' > "$T/norr.ecsv"
 printf '# end: %s rows\n' "$(grep -vc '^#' "$T/norr.ecsv" | awk '{print $1 - 1}')" >> "$T/norr.ecsv"
 t_fail "a waypoint without one of the first waypoint's rotors" 1 \
     "norr\\.ecsv:[0-9]+: waypoint 1 lacks rotor 'rear_right', which waypoint 0 \\(line [0-9]+\\) has" \

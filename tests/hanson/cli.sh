@@ -21,13 +21,13 @@ t_true "hover (wp 1): the BPF level is the same at every longitude of a latitude
 # --- bad input ---
 rec select -c wp,t_s,rotor "$T/loads.ecsv" > "$T/cols.ecsv" 2>/dev/null
 t_fail "a stream without the load columns" 1 "cols.ecsv:[0-9]+: (wrong schema|missing required column)" hanson "$T/cols.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} $25 == 5 && $31 == 0 {$28 = -0.1} {print}' "$T/loads.ecsv" > "$T/chord.ecsv"
+setcol -w 'v("station") == 5 && v("k") == 0' chord_m=-0.1 "$T/loads.ecsv" > "$T/chord.ecsv"
 t_fail "a negative chord" 1 "chord.ecsv:142: column 28 'chord_m': outside \(0, R_m\] \(R_m = 1.92\): '-0.1'" hanson -H 1 --grid 45 "$T/chord.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} !($25 == 3 && $31 == 0) {print}' "$T/loads.ecsv" > "$T/nok0.ecsv"
+recawk '!(ROW && v("station") == 3 && v("k") == 0)' "$T/loads.ecsv" > "$T/nok0.ecsv"
 t_fail "a harmonic without its k = 0 row" 1 "nok0.ecsv:[0-9]+: rotor 'front_left', station (3|4): " hanson -H 1 --grid 45 "$T/nok0.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} {$12 = 100; print}' "$T/loads.ecsv" > "$T/mach.ecsv"
+setcol c_mps=100 "$T/loads.ecsv" > "$T/mach.ecsv"
 t_fail "Mach >= 1 at the tip" 1 "tip Mach number .* >= 1" hanson -H 1 --grid 45 "$T/mach.ecsv"
-awk -F, 'BEGIN{OFS=","} /^#/ || /^wp/ {print; next} $25 == 7 && $31 == 0 {$26 = 0.1} {print}' "$T/loads.ecsv" > "$T/order.ecsv"
+setcol -w 'v("station") == 7 && v("k") == 0' r_m=0.1 "$T/loads.ecsv" > "$T/order.ecsv"
 t_fail "stations out of radial order" 1 "order.ecsv:[0-9]+: rotor 'front_left', station 7: column r_m = 0.1 m: r must increase" hanson -H 1 --grid 45 "$T/order.ecsv"
 t_fail "-H 0" 2 "harmonic 0 is not in" hanson -H 0 "$T/loads.ecsv"
 

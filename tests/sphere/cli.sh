@@ -57,7 +57,7 @@ sphere resample --radius 1100 "$T/r100.ecsv" > "$T/r1100.ecsv"
 t_within "resample 100 m -> 1100 m at 1 kHz: -20 lg 11 - 4.978 dB (ISO 9613-1 over 1 km, to 0.005)" "$T/r100.ecsv" spl_dB "$T/r1100.ecsv" spl_dB -25.80674 0.005
 t_true "resample states the air in the history" "grep -q 'still air: T = 293.15 K, rh = 70 %, p = 101325 Pa' '$T/r1100.ecsv'"
 t_true "resample --step 30 --rotate 90 --heading 45: a 7 x 12 grid, heading 45" \
-    "test \$(sphere resample --step 30 --rotate 90 --heading 45 --header=none '$T/s.ecsv' | awk -F, '\$6 == 45' | wc -l) = 336"
+    "test \$(sphere resample --step 30 --rotate 90 --heading 45 '$T/s.ecsv' | recawk 'ROW && v(\"heading_deg\") == 45' | wc -l) = 336"
 t_true "rotating by 90 moves the level at lon 0 to lon 90" \
     "a=\$(rec select -w wp=0 -w m=1 -w lat_deg=0 -w lon_deg=0 -c spl_dB --header=none '$T/s.ecsv'); b=\$(sphere resample --rotate 90 '$T/s.ecsv' | rec select -w wp=0 -w m=1 -w lat_deg=0 -w lon_deg=90 -c spl_dB --header=none); test \"\$a\" = \"\$b\""
 

@@ -110,31 +110,31 @@ t_sh "-q: and silenced" "trajopt -q --at 1 --rotor-map $T/narrow.ecsv $V -m $A 2
 # --- bad maps: file and line, exit 1 ---
 H=$(grep -v '^# end: ' "$M" | grep -c '^#')    # header lines (not the end line); the names row is H + 1, data from H + 2
 D=$((H + 2))
-bad() { # name, then an awk program over the map's comma-separated fields
-    awk -F, -v OFS=, -v D="$D" "$2" "$M" > "$T/$1.ecsv"
+bad() { # name, then a tests/bin/recawk program over the map (D its first data line)
+    recawk -v D="$D" "$2" "$M" > "$T/$1.ecsv"
 }
-bad nocol '/^#/ { if ($0 !~ /name: power_W/) print; next } { $12 = "\001"; s = $0; sub(/,\001/, "", s); print s }'
+bad nocol '/^#/ { if ($0 !~ /name: power_W/) print; next } { $c("power_W") = "\001"; s = $0; sub(/,\001/, "", s); print s }'
 t_fail "a map without power_W" 1 "trajopt: $T/nocol.ecsv:$((H + 0)): missing required column 'power_W'" trajopt --rotor-map "$T/nocol.ecsv" "$V" -m "$A"
-bad text 'NR == D + 99 { $12 = "12kW" } { print }'
+bad text 'NR == D + 99 { $c("power_W") = "12kW" } { print }'
 t_fail "a non-numeric power" 1 "trajopt: $T/text.ecsv:$((D + 99)): column 12 'power_W': not a number: '12kW'" trajopt --rotor-map "$T/text.ecsv" "$V" -m "$A"
-bad omega 'NR == D + 5 { $10 = 75 } { print }'
+bad omega 'NR == D + 5 { $c("omega_radps") = 75 } { print }'
 t_fail "a map at another rotor speed" 1 "trajopt: $T/omega.ecsv:$((D + 5)): omega_radps 75 is not the vehicle's 70 rad/s" trajopt --rotor-map "$T/omega.ecsv" "$V" -m "$A"
-bad radius 'NR == D + 6 { $9 = 2 } { print }'
+bad radius 'NR == D + 6 { $c("R_m") = 2 } { print }'
 t_fail "a map of another radius" 1 "trajopt: $T/radius.ecsv:$((D + 6)): R_m 2 is not the vehicle's 1.92 m" trajopt --rotor-map "$T/radius.ecsv" "$V" -m "$A"
-bad blades 'NR == D + 7 { $8 = 4 } { print }'
+bad blades 'NR == D + 7 { $c("blades") = 4 } { print }'
 t_fail "a map of a four-bladed rotor" 1 "trajopt: $T/blades.ecsv:$((D + 7)): blades 4 is not the vehicle's 3" trajopt --rotor-map "$T/blades.ecsv" "$V" -m "$A"
-bad rho 'NR == D + 8 { $6 = 1.225 } { print }'
+bad rho 'NR == D + 8 { $c("rho_kgpm3") = 1.225 } { print }'
 t_fail "a map of sea-level air" 1 "trajopt: $T/rho.ecsv:$((D + 8)): rho_kgpm3 1.225 is not the air trajopt flies in, 1.20165148 kg/m3 \(ISA \+0 K at the mission's 200 m\)" trajopt --rotor-map "$T/rho.ecsv" "$V" -m "$A"
-bad uneven '!/^#/ && NR >= D && $2 == "10" { $2 = 11.5 } { print }'
+bad uneven 'ROW && v("w_mps") == "10" { $c("w_mps") = 11.5 } { print }'
 t_fail "an uneven w grid (10 moved to 11.5)" 1 "trajopt: $T/uneven.ecsv:$((D + 252)): w_mps 11.5 is off the evenly spaced grid of w_mps \(from -10 in steps of 1.66667\)" trajopt --rotor-map "$T/uneven.ecsv" "$V" -m "$A"
 bad missing 'NR != D + 200 { print }'
 t_fail "a missing grid point" 1 "trajopt: $T/missing.ecsv:$((D + 4366)): the map ends without the grid point \(u_mps, w_mps, ct\) = \(0, 5, 0.0064\): 4367 rows for a grid of 16 x 13 x 21" trajopt --rotor-map "$T/missing.ecsv" "$V" -m "$A"
 bad twice 'NR == D + 200 { print prev; next } { prev = $0; print }'
 t_fail "a grid point twice" 1 "trajopt: $T/twice.ecsv:$((D + 200)): the grid point .* appears twice \(also on line $((D + 199))\)" trajopt --rotor-map "$T/twice.ecsv" "$V" -m "$A"
-bad negu 'NR == D + 300 { $1 = -1 } { print }'
+bad negu 'NR == D + 300 { $c("u_mps") = -1 } { print }'
 t_fail "a negative u" 1 "trajopt: $T/negu.ecsv:$((D + 300)): u_mps -1 is negative" trajopt --rotor-map "$T/negu.ecsv" "$V" -m "$A"
-bad shifted 'NR >= D { $1 = sprintf("%.17g", $1 + 1) } { print }'
+bad shifted 'ROW { $c("u_mps") = sprintf("%.17g", v("u_mps") + 1) } { print }'
 t_fail "a u grid from 1 m/s (not 0 or half a step)" 1 "trajopt: $T/shifted.ecsv:$D: the u_mps grid starts at 1 m/s, step 2.66667: it must start at 0 or at half a step" trajopt --rotor-map "$T/shifted.ecsv" "$V" -m "$A"
-bad flat 'NR >= D && $3 != "0.002" && $3 != "0.0024000000000000002" && $3 != "0.0028" { next } { print }'
+bad flat 'ROW && v("ct") != "0.002" && v("ct") != "0.0024000000000000002" && v("ct") != "0.0028" { next } { print }'
 t_fail "three values of ct" 1 "trajopt: $T/flat.ecsv:$D: ct takes 3 values: a map needs at least 4" trajopt --rotor-map "$T/flat.ecsv" "$V" -m "$A"
 t_fail "a mission file given as the map" 1 "trajopt: $A:[0-9]+: missing required column 'u_mps' \(rotormap/1\)" trajopt --rotor-map "$A" "$V" -m "$A"
