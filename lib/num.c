@@ -58,106 +58,115 @@ static enum num_status parse_special(const char *s, size_t len, double *out)
     return NUM_SYNTAX;
 }
 
-enum num_status num_parse_double(const char *s, size_t len, double *out)
-{
-    if (len == 0)
-        return NUM_EMPTY;
-    /* Validate the syntax ourselves (strtod accepts hex, leading spaces, ...),
-     * collecting the decimal significand for Clinger's fast path. */
-    size_t i = 0;
-    int neg = 0;
-    if (s[i] == '+' || s[i] == '-') {
-        neg = s[i] == '-';
-        i++;
-    }
-    uint64_t mant = 0;
-    int ndigits = 0, exp10 = 0, seen_digit = 0;
-    while (i < len && is_digit(s[i])) {
-        seen_digit = 1;
-        if (mant == 0 && s[i] == '0') {
-            i++;
-            continue;
-        }
-        if (ndigits < 19) {
-            mant = mant * 10 + (uint64_t)(s[i] - '0');
-        } else {
-            exp10++;
-        }
-        ndigits++;
-        i++;
-    }
-    if (i < len && s[i] == '.') {
-        i++;
-        while (i < len && is_digit(s[i])) {
-            seen_digit = 1;
-            if (!(mant == 0 && s[i] == '0') && ndigits < 19) {
-                mant = mant * 10 + (uint64_t)(s[i] - '0');
-                ndigits++;
-            } else if (mant != 0) {
-                ndigits++;
-            }
-            if (ndigits <= 19)
-                exp10--;
-            i++;
-        }
-    }
-    if (!seen_digit)
-        return parse_special(s, len, out);
-    if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-        i++;
-        int eneg = 0, e = 0, edigits = 0;
-        if (i < len && (s[i] == '+' || s[i] == '-')) {
-            eneg = s[i] == '-';
-            i++;
-        }
-        while (i < len && is_digit(s[i])) {
-            if (e < 100000)
-                e = e * 10 + (s[i] - '0');
-            edigits++;
-            i++;
-        }
-        if (edigits == 0)
-            return NUM_SYNTAX;
-        exp10 += eneg ? -e : e;
-    }
-    if (i != len)
-        return NUM_SYNTAX;
+/* A decimal number's parts: the first 19 significant digits, how many
+ * digits there were, and the power of ten that scales them. */
+struct decimal {
+    uint64_t mant;
+    int ndigits, exp10, neg;
+};
 
+/* The digits of s[*i..len) before and after the point into d; whether
+ * there was one. */
+static inline int scan_significand(const char *s, size_t len, size_t *i, struct decimal *d)
+{
+    int seen_digit = 0;
+    while (*i < len && is_digit(s[*i])) {
+        seen_digit = 1;
+        if (!(d->mant == 0 && s[*i] == '0')) {
+            if (d->ndigits < 19)
+                d->mant = d->mant * 10 + (uint64_t)(s[*i] - '0');
+            else
+                d->exp10++;
+            d->ndigits++;
+        }
+        (*i)++;
+    }
+    if (*i < len && s[*i] == '.') {
+        (*i)++;
+        while (*i < len && is_digit(s[*i])) {
+            seen_digit = 1;
+            if (!(d->mant == 0 && s[*i] == '0') && d->ndigits < 19) {
+                d->mant = d->mant * 10 + (uint64_t)(s[*i] - '0');
+                d->ndigits++;
+            } else if (d->mant != 0) {
+                d->ndigits++;
+            }
+            if (d->ndigits <= 19)
+                d->exp10--;
+            (*i)++;
+        }
+    }
+    return seen_digit;
+}
+
+/* An exponent part at s[*i] ("e-5"), added to d->exp10; -1 if it has no
+ * digits. */
+static inline int scan_exponent(const char *s, size_t len, size_t *i, struct decimal *d)
+{
+    if (*i >= len || (s[*i] != 'e' && s[*i] != 'E'))
+        return 0;
+    (*i)++;
+    int eneg = 0, e = 0, edigits = 0;
+    if (*i < len && (s[*i] == '+' || s[*i] == '-')) {
+        eneg = s[*i] == '-';
+        (*i)++;
+    }
+    while (*i < len && is_digit(s[*i])) {
+        if (e < 100000)
+            e = e * 10 + (s[*i] - '0');
+        edigits++;
+        (*i)++;
+    }
+    if (edigits == 0)
+        return -1;
+    d->exp10 += eneg ? -e : e;
+    return 0;
+}
+
+/* The double nearest d when one rounding makes it exactly; 0 if that
+ * cannot be shown, and the caller falls back on strtod. */
+static inline int fast_decimal(const struct decimal *d, double *out)
+{
     /* Clinger's fast path: an exact significand times an exact power of ten
      * is one correctly rounded operation. */
-    if (ndigits <= 19 && mant <= (UINT64_C(1) << 53) && exp10 >= -22 && exp10 <= 22) {
-        double v = (double)mant;
-        v = exp10 < 0 ? v / pow10_exact[-exp10] : v * pow10_exact[exp10];
-        *out = neg ? -v : v;
-        return NUM_OK;
+    if (d->ndigits <= 19 && d->mant <= (UINT64_C(1) << 53) && d->exp10 >= -22 &&
+        d->exp10 <= 22) {
+        double v = (double)d->mant;
+        v = d->exp10 < 0 ? v / pow10_exact[-d->exp10] : v * pow10_exact[d->exp10];
+        *out = d->neg ? -v : v;
+        return 1;
     }
-
 #if LDBL_MANT_DIG == 64
     /* x87 extended precision: a significand below 10^19 < 2^64 and 10^|e| for
      * |e| <= 27 are exact, so one extended operation rounds once to 64 bits
      * (error <= 1/2 ulp).  Rounding that to 53 bits gives the correctly
      * rounded double unless the 64-bit value lies on (or next to) a 53-bit
      * halfway point, which the 11 dropped bits show; those rare cases, and
-     * results near the subnormal range, go to strtod below. */
-    if (ndigits <= 19 && exp10 >= -27 && exp10 <= 27 && mant != 0) {
-        long double v = (long double)mant;
+     * results near the subnormal range, go to strtod. */
+    if (d->ndigits <= 19 && d->exp10 >= -27 && d->exp10 <= 27 && d->mant != 0) {
+        long double v = (long double)d->mant;
         long double p10 = 1.0L;
-        for (int k = exp10 < 0 ? -exp10 : exp10; k > 0; k--)
+        for (int k = d->exp10 < 0 ? -d->exp10 : d->exp10; k > 0; k--)
             p10 *= 10.0L;
-        v = exp10 < 0 ? v / p10 : v * p10;
+        v = d->exp10 < 0 ? v / p10 : v * p10;
         int bexp;
         long double frac = frexpl(v, &bexp);
         uint64_t bits = (uint64_t)ldexpl(frac, 64);
         unsigned low = (unsigned)(bits & 0x7ff);
         if (low < 0x3ff || low > 0x401) {
-            double d = (double)v;
-            *out = neg ? -d : d;
-            return NUM_OK;
+            double x = (double)v;
+            *out = d->neg ? -x : x;
+            return 1;
         }
     }
 #endif
+    return 0;
+}
 
-    /* Everything else: the C library's correctly rounded conversion. */
+/* The C library's correctly rounded conversion of s[0..len), whose syntax
+ * is already checked. */
+static enum num_status slow_decimal(const char *s, size_t len, double *out)
+{
     char stackbuf[128];
     char *buf = len < sizeof stackbuf ? stackbuf : malloc(len + 1);
     if (!buf)
@@ -177,6 +186,27 @@ enum num_status num_parse_double(const char *s, size_t len, double *out)
         return NUM_RANGE;
     *out = v;
     return NUM_OK;
+}
+
+enum num_status num_parse_double(const char *s, size_t len, double *out)
+{
+    if (len == 0)
+        return NUM_EMPTY;
+    /* Validate the syntax ourselves (strtod accepts hex, leading spaces, ...),
+     * collecting the decimal significand for the fast paths. */
+    size_t i = 0;
+    struct decimal d = {0, 0, 0, 0};
+    if (s[i] == '+' || s[i] == '-') {
+        d.neg = s[i] == '-';
+        i++;
+    }
+    if (!scan_significand(s, len, &i, &d))
+        return parse_special(s, len, out);
+    if (scan_exponent(s, len, &i, &d) < 0 || i != len)
+        return NUM_SYNTAX;
+    if (fast_decimal(&d, out))
+        return NUM_OK;
+    return slow_decimal(s, len, out);
 }
 
 enum num_status num_parse_int(const char *s, size_t len, long long *out)
