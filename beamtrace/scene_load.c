@@ -11,6 +11,7 @@
 
 #include "kv.h"
 #include "num.h"
+#include "shapes.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -89,11 +90,10 @@ static struct building *new_building(struct scene *s, enum building_type type, l
     return b;
 }
 
-/* Base and roof of an extruded building of height h on the terrain. */
+/* Base and roof of an extruded building of height h (> 0) on the terrain. */
 static int stand(struct scene *s, struct building *b, double h, const struct kv *kv,
                  const char *key, int n, struct err *e)
 {
-    if (!(h > 0) || !isfinite(h)) return key_error(kv, key, n, e, "the height %g must be positive", h);
     double lo = s->ground_z, hi = s->ground_z;
     if (s->dem.z) dem_range_over(&s->dem, (const double(*)[2])b->foot, b->nfoot, &lo, &hi);
     b->z_base = lo;
@@ -115,49 +115,28 @@ static int stand(struct scene *s, struct building *b, double h, const struct kv 
     return 0;
 }
 
-static int read_boxes(struct scene *s, const struct kv *kv, int mat, struct err *e)
+/* A box or polygon building of shape sh (checked as a shape by lib/shapes),
+ * which hands it its corners, stood on the terrain. */
+static int add_shape(struct scene *s, struct shape *sh, enum building_type type,
+                     const struct kv *kv, const char *key, int n, int mat, struct err *e)
 {
-    for (int n = 0; n < kv_lines(kv, "box_m"); n++) {
-        double v[5];
-        for (int j = 0; j < 5; j++)
-            if (!isfinite(v[j] = kv_num(kv, "box_m", n, j)))
-                return key_error(kv, "box_m", n, e, "values must be finite");
-        if (!(v[0] < v[2]) || !(v[1] < v[3]))
-            return key_error(kv, "box_m", n, e, "wants x0 y0 x1 y1 height with x0 < x1 and y0 < y1");
-        struct building *b = new_building(s, BLD_BOX, kv_line(kv, "box_m", n), mat);
-        b->nfoot = 4;
-        b->foot = err_xrealloc(NULL, 4 * sizeof *b->foot);
-        const double c[4][2] = {{v[0], v[1]}, {v[2], v[1]}, {v[2], v[3]}, {v[0], v[3]}};
-        memcpy(b->foot, c, sizeof c);
-        if (stand(s, b, v[4], kv, "box_m", n, e)) return -1;
-    }
-    return 0;
+    struct building *b = new_building(s, type, sh->line, mat);
+    b->nfoot = sh->n;
+    b->foot = sh->xy;
+    sh->xy = NULL;
+    return stand(s, b, sh->height_m, kv, key, n, e);
 }
 
-static int read_polygons(struct scene *s, const struct kv *kv, int mat, struct err *e)
+static int read_shapes(struct scene *s, const struct kv *kv, int mat, struct err *e)
 {
-    for (int n = 0; n < kv_lines(kv, "polygon_m"); n++) {
-        int nv = kv_count(kv, "polygon_m", n);
-        if (nv < 7 || nv % 2 == 0)
-            return key_error(kv, "polygon_m", n, e,
-                             "wants a height, then x y of 3 corners or more (an odd count of "
-                             "values, not %d)", nv);
-        struct building *b = new_building(s, BLD_POLYGON, kv_line(kv, "polygon_m", n), mat);
-        b->nfoot = (nv - 1) / 2;
-        b->foot = err_xrealloc(NULL, (size_t)b->nfoot * sizeof *b->foot);
-        for (int k = 0; k < b->nfoot; k++)
-            for (int j = 0; j < 2; j++)
-                if (!isfinite(b->foot[k][j] = kv_num(kv, "polygon_m", n, 1 + 2 * k + j)))
-                    return key_error(kv, "polygon_m", n, e, "values must be finite");
-        char why[256];
-        if (poly_check(b->foot, &b->nfoot, why, sizeof why))
-            return key_error(kv, "polygon_m", n, e, "%s", why);
-        int(*tri)[3] = err_xrealloc(NULL, (size_t)b->nfoot * sizeof *tri);
-        int nt = poly_triangulate((const double(*)[2])b->foot, b->nfoot, tri);
-        free(tri);
-        if (nt < 1) return key_error(kv, "polygon_m", n, e, "the roof cannot be triangulated");
-        if (stand(s, b, kv_num(kv, "polygon_m", n, 0), kv, "polygon_m", n, e)) return -1;
-    }
+    struct shape sh;
+    for (int n = 0; n < kv_lines(kv, "box_m"); n++)
+        if (shape_read_box(kv, n, &sh, e) || add_shape(s, &sh, BLD_BOX, kv, "box_m", n, mat, e))
+            return -1;
+    for (int n = 0; n < kv_lines(kv, "polygon_m"); n++)
+        if (shape_read_polygon(kv, n, &sh, e) ||
+            add_shape(s, &sh, BLD_POLYGON, kv, "polygon_m", n, mat, e))
+            return -1;
     return 0;
 }
 
@@ -278,8 +257,7 @@ static int load(struct scene *s, const struct kv *kv, double max_cells, double *
         s->mat = err_xrealloc(s->mat, (size_t)(s->nmat + 1) * sizeof *s->mat);
         s->mat[bm = s->nmat++] = (struct material){MAT_RIGID, 0};
     }
-    if (read_boxes(s, kv, bm, e) || read_polygons(s, kv, bm, e) || read_meshes(s, kv, bm, e))
-        return -1;
+    if (read_shapes(s, kv, bm, e) || read_meshes(s, kv, bm, e)) return -1;
     if (rx_read_grid(s, kv, e) || read_domain(s, kv, e) || scene_check(s, kv, e)) return -1;
     for (int b = 0; b < s->nbld; b++)
         if (s->bld[b].type != BLD_MESH) {
