@@ -21,8 +21,10 @@ struct scene_outlines {
     long mesh_line; /* the first of them */
 };
 
-/* Reads the scene file path (checked against scene/1).  Returns 0, or -1 with
- * e set ("file:line: key: ..."). */
+/* Reads the scene file path (checked against scene/1), its boxes and
+ * polygons checked as beamtrace checks them (lib/shapes.h): a polygon's
+ * corners counter-clockwise.  Returns 0, or -1 with e set ("file:line: key:
+ * ..."). */
 int outline_load(const char *path, struct scene_outlines *s, struct err *e);
 
 /* 1 if (x, y) is inside the outline (even-odd rule). */
