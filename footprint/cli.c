@@ -26,20 +26,6 @@ int cli_levels(const char *s, double *out, int max)
     return numbers(s, ',', out, max);
 }
 
-int cli_size(const char *s, int *w, int *h)
-{
-    long long a, b = 0;
-    const char *x = strchr(s, 'x');
-    if (num_parse_int(s, x ? (size_t)(x - s) : strlen(s), &a) != NUM_OK ||
-        (x && num_parse_int(x + 1, strlen(x + 1), &b) != NUM_OK))
-        return -1;
-    if (a < 100 || a > 20000 || (x && (b < 100 || b > 20000)))
-        return -1;
-    *w = (int)a;
-    *h = (int)b;
-    return 0;
-}
-
 int cli_window(const char *s, double v[4])
 {
     if (numbers(s, ':', v, 4) != 4 || !(v[0] < v[1]) || !(v[2] < v[3]))

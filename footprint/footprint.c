@@ -153,10 +153,13 @@ static void parse_options(struct opt_state *st, struct options *op)
         case OPT_TRACK: op->track = arg; break;
         case OPT_PNG: op->png = arg; break;
         case OPT_SVG: op->svg = arg; break;
-        case OPT_SIZE:
-            if (cli_size(arg, &op->width, &op->height))
+        case OPT_SIZE: {
+            double w, h;
+            if (opt_parse_size(arg, 100, 20000, OPT_SIZE_WHOLE | OPT_SIZE_W_ALONE, &w, &h))
                 opt_usage_error(st, "--size: '%s' is not W or WxH in pixels (100 to 20000)", arg);
+            op->width = (int)w, op->height = (int)h;
             break;
+        }
         case OPT_RANGE:
             if (plot_range_parse(arg, &op->range, &e))
                 opt_usage_error(st, "--range: %s", e.msg);

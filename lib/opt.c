@@ -248,6 +248,35 @@ long long opt_int(const struct opt_state *st, const char *opt, const char *arg, 
     return v;
 }
 
+/* One side of a size: s[0..len), a number (a whole one if how says so) in
+ * [lo, hi]. */
+static int size_side(const char *s, size_t len, double lo, double hi, unsigned how, double *v)
+{
+    long long k;
+    if (how & OPT_SIZE_WHOLE) {
+        if (num_parse_int(s, len, &k) != NUM_OK)
+            return -1;
+        *v = (double)k;
+    } else if (num_parse_double(s, len, v) != NUM_OK) {
+        return -1;
+    }
+    return *v >= lo && *v <= hi ? 0 : -1;
+}
+
+int opt_parse_size(const char *arg, double lo, double hi, unsigned how, double *w, double *h)
+{
+    const char *x = strchr(arg, 'x');
+    double a, b = 0;
+    if (!x && !(how & OPT_SIZE_W_ALONE))
+        return -1;
+    if (size_side(arg, x ? (size_t)(x - arg) : strlen(arg), lo, hi, how, &a) ||
+        (x && size_side(x + 1, strlen(x + 1), lo, hi, how, &b)))
+        return -1;
+    *w = a;
+    *h = b;
+    return 0;
+}
+
 void opt_check_work(const struct opt_state *st, double est, const char *what)
 {
     if (est <= st->max_work)

@@ -66,6 +66,13 @@ double opt_double(const struct opt_state *st, const char *opt, const char *arg, 
 long long opt_int(const struct opt_state *st, const char *opt, const char *arg, long long lo,
                   long long hi);
 
+/* A size "WxH" (figure pages in pixels or points), W and H each within
+ * [lo, hi]; with OPT_SIZE_WHOLE whole numbers only, with OPT_SIZE_W_ALONE
+ * "W" alone too (*h is then 0).  0, or -1 leaving *w and *h alone: the
+ * program's usage error then names its option and the form it takes. */
+enum { OPT_SIZE_WHOLE = 1, OPT_SIZE_W_ALONE = 2 };
+int opt_parse_size(const char *arg, double lo, double hi, unsigned how, double *w, double *h);
+
 /* Bounded work: est is the work of the run in the program's work_unit,
  * estimated from its inputs and options before it starts (what says from
  * what: "--grid 0.1: 6.5e6 directions x 4 harmonics").  Above the limit (or

@@ -6,7 +6,6 @@
 #include "recplot.h"
 
 #include "err.h"
-#include "num.h"
 #include "plot.h"
 #include "rec.h"
 
@@ -481,11 +480,7 @@ static void report(const struct recplot_opts *o, const struct panel *pn, struct 
 
 int recplot_parse_size(const char *s, double *width, double *height)
 {
-    const char *x = strchr(s, 'x');
-    if (!x || num_parse_double(s, (size_t)(x - s), width) != NUM_OK ||
-        num_parse_double(x + 1, strlen(x + 1), height) != NUM_OK)
-        return -1;
-    return *width >= 16 && *width <= 20000 && *height >= 16 && *height <= 20000 ? 0 : -1;
+    return opt_parse_size(s, 16, 20000, 0, width, height);
 }
 
 /* The -y lists: the distinct columns in t->y, and each panel's indexes into

@@ -23,7 +23,8 @@ struct recplot_opts {
     int markers;          /* --markers */
 };
 
-/* Parses --size "WxH" (numbers, 16 to 20000 each).  Returns 0, or -1. */
+/* Parses --size "WxH" (numbers, 16 to 20000 each: opt_parse_size).  Returns
+ * 0, or -1. */
 int recplot_parse_size(const char *s, double *width, double *height);
 
 /* Reads the stream `file` ("-" for the standard input) whole, then draws the

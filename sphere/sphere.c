@@ -226,17 +226,10 @@ static void take_option(struct opt_state *st, struct options *o, int key, const 
         break;
     case O_GRID: o->grid = 1; break;
     case O_COLS: o->cols = (int)opt_int(st, "--cols", arg, 1, 16); break;
-    case O_SIZE: {
-        double wh[2];
-        const char *x = strchr(arg, 'x');
-        if (!x || num_parse_double(arg, (size_t)(x - arg), &wh[0]) != NUM_OK ||
-            num_parse_double(x + 1, strlen(x + 1), &wh[1]) != NUM_OK || !(wh[0] >= 100) ||
-            !(wh[1] >= 100) || wh[0] > 10000 || wh[1] > 10000)
+    case O_SIZE:
+        if (opt_parse_size(arg, 100, 10000, 0, &o->width, &o->height))
             opt_usage_error(st, "--size: WxH, each 100 to 10000, not '%s'", arg);
-        o->width = wh[0];
-        o->height = wh[1];
         break;
-    }
     case O_TITLE: o->title = arg; break;
     case O_FORMAT:
         if (strcmp(arg, "noisemodelling") == 0)
