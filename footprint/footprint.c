@@ -232,10 +232,11 @@ static int write_table(FILE *fp, const char *name, const struct run *run,
                        const struct opt_state *st, const char *history, struct err *e)
 {
     struct rec_writer *w = rec_writer_new(fp, name, "footprint/1", st->header_mode);
-    static const char *pos[4] = {"rx_m", "ry_m", "rz_m", "surface"};
-    int c[4 + MET_COUNT];
-    for (int k = 0; k < 4 + run->nm; k++) {
-        const struct metric_info *mi = k >= 4 ? &metric_info[run->met[k - 4]] : NULL;
+    enum { T_X, T_Y, T_Z, T_SURF, NPOS }; /* then the metrics */
+    static const char *pos[NPOS] = {"rx_m", "ry_m", "rz_m", "surface"};
+    int c[NPOS + MET_COUNT];
+    for (int k = 0; k < NPOS + run->nm; k++) {
+        const struct metric_info *mi = k >= NPOS ? &metric_info[run->met[k - NPOS]] : NULL;
         if ((c[k] = rec_w_schema_col(w, mi ? (run->diff ? mi->diff : mi->column) : pos[k], e)) <
             0)
             return -1;
@@ -244,12 +245,12 @@ static int write_table(FILE *fp, const char *name, const struct run *run,
     if (rec_w_begin(w, e))
         return -1;
     for (int i = 0; i < run->rx.n; i++) {
-        rec_w_num(w, c[0], run->rx.x[i]);
-        rec_w_num(w, c[1], run->rx.y[i]);
-        rec_w_num(w, c[2], run->rx.z[i]);
-        rec_w_str(w, c[3], surface_names[run->rx.surf[i]]);
+        rec_w_num(w, c[T_X], run->rx.x[i]);
+        rec_w_num(w, c[T_Y], run->rx.y[i]);
+        rec_w_num(w, c[T_Z], run->rx.z[i]);
+        rec_w_str(w, c[T_SURF], surface_names[run->rx.surf[i]]);
         for (int k = 0; k < run->nm; k++)
-            rec_w_num(w, c[4 + k], run->v[k][i]);
+            rec_w_num(w, c[NPOS + k], run->v[k][i]);
         if (rec_w_row(w, e))
             return -1;
     }

@@ -1,6 +1,7 @@
 /* ground: ground/1 into waypoint energies.  See ground.h. */
 #include "ground.h"
 
+#include "columns.h"
 #include "weight.h"
 
 #include <math.h>
@@ -9,15 +10,8 @@
 #include <string.h>
 
 enum { C_WP, C_T, C_M, C_F, C_X, C_Y, C_Z, C_SURF, C_SPL, C_FRX, NCOL };
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-} cols[NCOL] = {
-    {"wp", "", REC_INT64},      {"t_s", "s", REC_FLOAT64},    {"m", "", REC_INT64},
-    {"f_Hz", "Hz", REC_FLOAT64}, {"rx_m", "m", REC_FLOAT64},   {"ry_m", "m", REC_FLOAT64},
-    {"rz_m", "m", REC_FLOAT64},  {"surface", "", REC_STRING},  {"spl_dB", "dB", REC_FLOAT64},
-    {"f_rx_Hz", "Hz", REC_FLOAT64},
-};
+static const char *const names[NCOL] = {"wp",   "t_s",     "m",      "f_Hz",  "rx_m",
+                                        "ry_m", "rz_m",    "surface", "spl_dB", "f_rx_Hz"};
 
 struct reading {
     struct rec_reader *r;
@@ -163,12 +157,11 @@ int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground
     struct reading rd = {r, rec_filename(r), {0}, {0}};
     size_t fl = strlen(rd.file) + 1;
     g->file = memcpy(err_xrealloc(NULL, fl), rd.file, fl);
-    for (int k = 0; k < NCOL; k++) {
-        if (rec_bind(r, cols[k].name, cols[k].unit, cols[k].type, k == C_FRX ? 0 : REC_REQUIRED,
-                     &rd.h[k], e))
-            return -1;
-        rd.colno[k] = rec_find(r, cols[k].name) + 1;
-    }
+    if (columns_bind(r, "ground/1", names, C_FRX, REC_REQUIRED, rd.h, e) ||
+        columns_bind(r, "ground/1", &names[C_FRX], 1, 0, &rd.h[C_FRX], e))
+        return -1;
+    for (int k = 0; k < NCOL; k++)
+        rd.colno[k] = rec_find(r, names[k]) + 1;
     int cw = -1, last = -1, st;
     while ((st = rec_next(r, e)) > 0) {
         long line = rec_line(r);

@@ -1,6 +1,8 @@
 /* run: metrics per receiver.  See run.h. */
 #include "run.h"
 
+#include "columns.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -129,17 +131,16 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
         return err_set(e, "%s: --wp and -H choose among the rows of a ground/1 stream; this is a "
                           "footprint/1 table",
                        file);
-    int hx, hy, hz, hs, h[MET_COUNT];
-    if (rec_bind(r, "rx_m", "m", REC_FLOAT64, REC_REQUIRED, &hx, e) ||
-        rec_bind(r, "ry_m", "m", REC_FLOAT64, REC_REQUIRED, &hy, e) ||
-        rec_bind(r, "rz_m", "m", REC_FLOAT64, REC_REQUIRED, &hz, e) ||
-        rec_bind(r, "surface", "", REC_STRING, REC_REQUIRED, &hs, e))
+    enum { P_X, P_Y, P_Z, P_SURF, NPOS };
+    static const char *const pos[NPOS] = {"rx_m", "ry_m", "rz_m", "surface"};
+    int hp[NPOS], h[MET_COUNT];
+    if (columns_bind(r, "footprint/1", pos, NPOS, REC_REQUIRED, hp, e))
         return -1;
     run->nm = 0;
     for (int k = 0; k < (o->explicit_metrics ? o->nm : MET_COUNT); k++) {
         int m = o->explicit_metrics ? o->met[k] : k;
-        if (rec_bind(r, metric_info[m].column, "dB", REC_FLOAT64,
-                     (o->explicit_metrics ? REC_REQUIRED : 0) | REC_NAN_OK, &h[run->nm], e))
+        if (columns_bind(r, "footprint/1", &metric_info[m].column, 1,
+                         (o->explicit_metrics ? REC_REQUIRED : 0) | REC_NAN_OK, &h[run->nm], e))
             return -1;
         if (h[run->nm] >= 0)
             run->met[run->nm++] = m;
@@ -149,12 +150,12 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
                        metric_info[1].column);
     int cap = 0, st;
     while ((st = rec_next(r, e)) > 0) {
-        double x = rec_num(r, hx), y = rec_num(r, hy), z = rec_num(r, hz);
-        int s = surface_parse(rec_str(r, hs));
+        double x = rec_num(r, hp[P_X]), y = rec_num(r, hp[P_Y]), z = rec_num(r, hp[P_Z]);
+        int s = surface_parse(rec_str(r, hp[P_SURF]));
         if (s < 0)
             return err_set(e, "%s:%ld: column %d 'surface': unknown surface '%.40s' (ground, "
                               "roof, facade or free)",
-                           file, rec_line(r), rec_find(r, "surface") + 1, rec_str(r, hs));
+                           file, rec_line(r), rec_find(r, "surface") + 1, rec_str(r, hp[P_SURF]));
         if (!(o->g.surfaces & 1u << s))
             continue;
         if (!isfinite(x) || !isfinite(y) || !isfinite(z))

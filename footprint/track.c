@@ -1,6 +1,7 @@
 /* track: waypoint positions.  See track.h. */
 #include "track.h"
 
+#include "columns.h"
 #include "rec.h"
 
 #include <math.h>
@@ -37,11 +38,9 @@ int track_load(const char *path, struct track *t, struct err *e)
         return -1;
     size_t fl = strlen(rec_filename(r)) + 1;
     t->file = memcpy(err_xrealloc(NULL, fl), rec_filename(r), fl);
-    static const char *names[5] = {"wp", "t_s", "x_m", "y_m", "z_m"};
-    int h[5], rc = 0, st = 0, last = -1;
-    for (int k = 0; k < 5 && !rc; k++)
-        rc = rec_bind(r, names[k], k == 0 ? "" : k == 1 ? "s" : "m",
-                      k == 0 ? REC_INT64 : REC_FLOAT64, REC_REQUIRED, &h[k], e);
+    static const char *const names[5] = {"wp", "t_s", "x_m", "y_m", "z_m"};
+    int h[5], st = 0, last = -1;
+    int rc = columns_bind(r, "waypoints/1", names, 5, REC_REQUIRED, h, e);
     while (!rc && (st = rec_next(r, e)) > 0) {
         long long wp = rec_int(r, h[0]);
         double v[4];
