@@ -5,27 +5,24 @@
 
 #include "grid.h"
 #include "rec.h"
+#include "schema.h"
 
 enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RADIUS, C_SOURCE, C_M, C_F,
        C_LAT, C_LON, C_P, C_SPL, C_PRE, C_PIM, C_SPLA, C_DELTA, NCOL };
 
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-    int required;
-} cols[NCOL] = {
-    {"wp", "", REC_INT64, 1},          {"t_s", "s", REC_FLOAT64, 1},
-    {"x_m", "m", REC_FLOAT64, 1},      {"y_m", "m", REC_FLOAT64, 1},
-    {"z_m", "m", REC_FLOAT64, 1},      {"heading_deg", "deg", REC_FLOAT64, 1},
-    {"pitch_deg", "deg", REC_FLOAT64, 1}, {"gamma_deg", "deg", REC_FLOAT64, 1},
-    {"V_mps", "m/s", REC_FLOAT64, 1},  {"radius_m", "m", REC_FLOAT64, 1},
-    {"source", "", REC_STRING, 1},     {"m", "", REC_INT64, 1},
-    {"f_Hz", "Hz", REC_FLOAT64, 1},    {"lat_deg", "deg", REC_FLOAT64, 1},
-    {"lon_deg", "deg", REC_FLOAT64, 1}, {"p_rms_Pa", "Pa", REC_FLOAT64, 1},
-    {"spl_dB", "dB", REC_FLOAT64, 1},  {"p_re_Pa", "Pa", REC_FLOAT64, 0},
-    {"p_im_Pa", "Pa", REC_FLOAT64, 0}, {"spla_dBA", "dB", REC_FLOAT64, 0},
-    {"delta_dB", "dB", REC_FLOAT64, 0},
+/* Their names; their units, types and which are required are sphere/1's
+ * (schemas/sphere-1.schema), looked up, not written again here. */
+static const char *const col_names[NCOL] = {
+    "wp",       "t_s",     "x_m",     "y_m",      "z_m",      "heading_deg", "pitch_deg",
+    "gamma_deg", "V_mps",  "radius_m", "source",  "m",        "f_Hz",        "lat_deg",
+    "lon_deg",  "p_rms_Pa", "spl_dB", "p_re_Pa",  "p_im_Pa",  "spla_dBA",    "delta_dB",
 };
+
+/* The schema's entry of column c. */
+static inline const struct schema_field *col_field(int c)
+{
+    return schema_field_find(schema_find("sphere/1"), col_names[c]);
+}
 
 static const int state_cols[] = {C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V};
 

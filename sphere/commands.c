@@ -305,10 +305,12 @@ static void run_stats(const struct options *o, const char *file)
     struct err e;
     struct rec_writer *w = rec_writer_new(stdout, "standard output", "spherestats/1",
                                           (enum rec_header)o->header_mode);
-    static const char *names[] = {"wp", "t_s", "source", "m", "f_Hz", "radius_m", "value",
-                                  "lmin_dB", "lmin_lat_deg", "lmin_lon_deg", "lmax_dB",
-                                  "lmax_lat_deg", "lmax_lon_deg", "lmean_dB", "lw_dB", "di_dB"};
-    enum { NSTAT = sizeof names / sizeof names[0] };
+    enum { S_WP, S_T, S_SOURCE, S_M, S_F, S_RADIUS, S_VALUE, S_LMIN, S_LMIN_LAT, S_LMIN_LON,
+           S_LMAX, S_LMAX_LAT, S_LMAX_LON, S_LMEAN, S_LW, S_DI, NSTAT }; /* then the regions */
+    static const char *names[NSTAT] = {"wp", "t_s", "source", "m", "f_Hz", "radius_m", "value",
+                                       "lmin_dB", "lmin_lat_deg", "lmin_lon_deg", "lmax_dB",
+                                       "lmax_lat_deg", "lmax_lon_deg", "lmean_dB", "lw_dB",
+                                       "di_dB"};
     int c[NSTAT + MAX_REGIONS];
     for (int k = 0; k < NSTAT; k++)
         die_if((c[k] = rec_w_schema_col(w, names[k], &e)) < 0, &e);
@@ -341,17 +343,22 @@ static void run_stats(const struct options *o, const char *file)
                              &r, &e))
                 err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: %s",
                         s->file, s->line, set.st.wp, s->source, s->m, e.msg);
-            double v[] = {r.lmin, r.lmin_lat, r.lmin_lon, r.lmax, r.lmax_lat,
-                          r.lmax_lon, r.lmean, r.lw, r.di};
-            rec_w_int(w, c[0], set.st.wp);
-            rec_w_num(w, c[1], set.st.t_s);
-            rec_w_str(w, c[2], s->source);
-            rec_w_int(w, c[3], s->m);
-            rec_w_num(w, c[4], s->f_Hz);
-            rec_w_num(w, c[5], s->radius_m);
-            rec_w_str(w, c[6], sph_value_name(o->value));
-            for (int k = 0; k < 9; k++)
-                rec_w_num(w, c[7 + k], v[k]);
+            rec_w_int(w, c[S_WP], set.st.wp);
+            rec_w_num(w, c[S_T], set.st.t_s);
+            rec_w_str(w, c[S_SOURCE], s->source);
+            rec_w_int(w, c[S_M], s->m);
+            rec_w_num(w, c[S_F], s->f_Hz);
+            rec_w_num(w, c[S_RADIUS], s->radius_m);
+            rec_w_str(w, c[S_VALUE], sph_value_name(o->value));
+            rec_w_num(w, c[S_LMIN], r.lmin);
+            rec_w_num(w, c[S_LMIN_LAT], r.lmin_lat);
+            rec_w_num(w, c[S_LMIN_LON], r.lmin_lon);
+            rec_w_num(w, c[S_LMAX], r.lmax);
+            rec_w_num(w, c[S_LMAX_LAT], r.lmax_lat);
+            rec_w_num(w, c[S_LMAX_LON], r.lmax_lon);
+            rec_w_num(w, c[S_LMEAN], r.lmean);
+            rec_w_num(w, c[S_LW], r.lw);
+            rec_w_num(w, c[S_DI], r.di);
             for (int q = 0; q < nrg; q++)
                 rec_w_num(w, c[NSTAT + q], r.region[q]);
             die_if(rec_w_row(w, &e), &e);

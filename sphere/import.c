@@ -3,16 +3,19 @@
 
 #include "io.h"
 #include "rec.h"
+#include "schema.h"
 #include "weight.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* Binds a column whose unit, when the file declares one, must be `unit`. */
-static int bind_col(struct rec_reader *r, const char *name, const char *unit, int *h,
+/* Binds column name, standing for sphere/1's column `as`: its unit, when
+ * the file declares one, must be that of `as`. */
+static int bind_col(struct rec_reader *r, const char *name, const char *as, int *h,
                     struct err *e)
 {
+    const char *unit = schema_field_find(schema_find("sphere/1"), as)->unit;
     int c = rec_find(r, name);
     const char *declared = c >= 0 ? rec_col(r, c)->unit : "";
     if (c >= 0 && *declared && strcmp(declared, unit) != 0)
@@ -29,8 +32,9 @@ int import_table(const char *path, const struct import_opts *o, struct sph *s,
     if (!r)
         return -1;
     int hlat, hlon, hlev;
-    if (bind_col(r, o->lat_col, "deg", &hlat, e) || bind_col(r, o->lon_col, "deg", &hlon, e) ||
-        bind_col(r, o->level_col, "dB", &hlev, e))
+    if (bind_col(r, o->lat_col, "lat_deg", &hlat, e) ||
+        bind_col(r, o->lon_col, "lon_deg", &hlon, e) ||
+        bind_col(r, o->level_col, "spl_dB", &hlev, e))
         return -1;
     size_t n = 0, cap = 1024;
     struct row *rows = err_xrealloc(NULL, cap * sizeof *rows);

@@ -64,10 +64,10 @@ static int cached_value(struct sph_reader *rd, int c, int as_int, double *d, lon
         enum num_status ns = as_int ? num_parse_int(t, len, &k->i) : num_parse_double(t, len, &k->d);
         if (ns == NUM_OK && !as_int && isnan(k->d))
             return err_set(e, "%s:%ld: column %d '%s': nan is not allowed here", rd->file,
-                           rec_line(rd->r), rd->ci[c] + 1, cols[c].name);
+                           rec_line(rd->r), rd->ci[c] + 1, col_names[c]);
         if (ns != NUM_OK)
             return err_set(e, "%s:%ld: column %d '%s': %s: '%.*s'", rd->file, rec_line(rd->r),
-                           rd->ci[c] + 1, cols[c].name,
+                           rd->ci[c] + 1, col_names[c],
                            as_int && ns == NUM_SYNTAX ? "not an integer" : num_status_str(ns),
                            (int)(len > 40 ? 40 : len), t);
         k->valid = len < sizeof k->text;
@@ -94,12 +94,12 @@ struct sph_reader *sphr_open(const char *path, struct err *e)
     rd->file = rec_filename(r);
     /* rec_open has checked the schema's columns, units and types */
     for (int c = 0; c < NCOL; c++) {
-        rd->ci[c] = rec_find(r, cols[c].name);
+        rd->ci[c] = rec_find(r, col_names[c]);
         rd->h[c] = -1;
         if (is_cached(c))
             continue;
-        if (rec_bind(r, cols[c].name, cols[c].unit, cols[c].type,
-                     cols[c].required ? REC_REQUIRED : 0, &rd->h[c], e)) {
+        if (rec_bind_field(r, col_names[c], col_field(c)->required ? REC_REQUIRED : 0, &rd->h[c],
+                           e)) {
             sphr_close(rd);
             return NULL;
         }
@@ -293,7 +293,7 @@ static int take_row(struct sph_reader *rd, const struct sel *sel, struct sph_sta
             if (a[c] != b[c] && !(isnan(a[c]) && isnan(b[c])))
                 return err_set(e, "%s:%ld: column '%s': %.17g, where waypoint %lld has %.17g "
                                   "(line %ld): the waypoint columns are constant within a "
-                                  "waypoint", rd->file, line, cols[state_cols[c]].name, b[c],
+                                  "waypoint", rd->file, line, col_names[state_cols[c]], b[c],
                                now.wp, a[c], *first_line);
     }
     (*nrows)++;

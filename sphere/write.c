@@ -37,9 +37,9 @@ struct sph_writer *sphw_open(FILE *fp, int header_mode, unsigned flags,
     sw->flags = flags;
     for (int c = 0; c < NCOL; c++) {
         sw->c[c] = -1;
-        int want = cols[c].required || ((c == C_PRE || c == C_PIM) && (flags & W_PHASOR)) ||
+        int want = col_field(c)->required || ((c == C_PRE || c == C_PIM) && (flags & W_PHASOR)) ||
                    (c == C_SPLA && (flags & W_SPLA)) || (c == C_DELTA && (flags & W_DELTA));
-        if (want && (sw->c[c] = rec_w_schema_col(sw->w, cols[c].name, e)) < 0)
+        if (want && (sw->c[c] = rec_w_schema_col(sw->w, col_names[c], e)) < 0)
             goto fail;
     }
     history_of(sw->w, inputs, ninputs, history);
