@@ -126,6 +126,8 @@ static unsigned parse_surfaces(const struct opt_state *st, const char *arg)
     return s;
 }
 
+static void check_options(const struct opt_state *st, struct options *op);
+
 static void parse_options(struct opt_state *st, struct options *op)
 {
     const char *arg;
@@ -201,6 +203,12 @@ static void parse_options(struct opt_state *st, struct options *op)
         case OPT_CELL_RADIUS: op->cell_radius = opt_double(st, "--cell-radius", arg, 1e-6, 1e7); break;
         }
     }
+    check_options(st, op);
+}
+
+/* The options together, and the defaults that follow from them. */
+static void check_options(const struct opt_state *st, struct options *op)
+{
     struct run_opts *ro = &op->run;
     if (!ro->nm) {
         static const int flight[] = {MET_LAMAX, MET_LMAX, MET_SEL, MET_LAEQ},
@@ -349,6 +357,79 @@ static char *diff_history(const char *command)
     return s;
 }
 
+/* The run of the ground stream (or table) operand, or with diff the
+ * difference B - A of the two (runs[0] A, runs[1] B). */
+static void read_runs(const struct opt_state *st, const struct options *op, int diff,
+                      struct run runs[2], struct run *out)
+{
+    struct err e;
+    for (int k = 0; k < (diff ? 2 : 1); k++) {
+        const char *path = optind + k < st->argc ? st->argv[optind + k] : "-";
+        if (run_read(path, &op->run, &runs[k], &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+        err_info("%s: %d receivers, %s", runs[k].file, runs[k].rx.n, runs[k].what);
+    }
+    if (diff) {
+        long only_a, only_b;
+        if (run_diff(&runs[0], &runs[1], out, &only_a, &only_b, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+        if (only_a || only_b)
+            err_warn("%ld receivers of %s are not in %s and %ld of %s not in %s: left out",
+                     only_a, runs[0].file, runs[1].file, only_b, runs[1].file, runs[0].file);
+        out->r = runs[0].r; /* A's history goes on */
+    } else {
+        *out = runs[0];
+    }
+}
+
+/* The map's layout of the receivers off the facades into L, and its
+ * figures and grids. */
+static void map(const struct run *out, const struct options *op,
+                const struct scene_outlines *scene, const struct track *trk, struct layout *L)
+{
+    struct err e;
+    unsigned char *use = err_xrealloc(NULL, (size_t)out->rx.n + 1);
+    for (int i = 0; i < out->rx.n; i++)
+        use[i] = out->rx.surf[i] != SURF_FACADE;
+    struct layout_opts lo = {op->cell_radius, scene};
+    if (layout_build(&out->rx, use, &lo, L, &e))
+        err_die(EXIT_DATA, "%s: %s", out->file, e.msg);
+    free(use);
+    if (L->lattice)
+        err_info("a regular grid of %d x %d nodes, %g x %g m", L->nx, L->ny, L->dx, L->dy);
+    else
+        err_info("scattered receivers (median spacing %g m): a raster of %d x %d cells of "
+                 "%g m, cells within %g m of their receiver",
+                 L->spacing, L->nx, L->ny, L->dx, L->radius);
+    draw(out, L, op, scene, trk);
+}
+
+/* The table (to --table FILE or standard output) and the summary. */
+static void write_outputs(const struct run *out, const struct layout *L,
+                          const struct options *op, const struct opt_state *st,
+                          const char *hist)
+{
+    struct err e;
+    if (op->table && strcmp(op->table, "-") != 0) {
+        /* a temporary renamed over the file when whole: a full disk or an
+         * error leaves no truncated table (and an old one as it was) */
+        struct afile tab;
+        if (afile_open(&tab, op->table, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+        if (write_table(tab.fp, op->table, out, st, hist, &e)) {
+            afile_discard(&tab);
+            err_die(EXIT_DATA, "%s", e.msg);
+        }
+        if (afile_close(&tab, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+    }
+    if (op->summary)
+        write_summary(out, L, op, st, hist);
+    else if (!op->table || strcmp(op->table, "-") == 0)
+        if (write_table(stdout, "standard output", out, st, hist, &e))
+            err_die(EXIT_DATA, "%s", e.msg);
+}
+
 int main(int argc, char **argv)
 {
     struct opt_state st;
@@ -362,25 +443,9 @@ int main(int argc, char **argv)
     if (op.summary && op.table && strcmp(op.table, "-") == 0)
         opt_usage_error(&st, "--summary and --table - both want standard output");
     char *history = diff ? diff_history(st.command) : NULL;
-    struct err e;
     struct run runs[2], out;
-    for (int k = 0; k < (diff ? 2 : 1); k++) {
-        const char *path = optind + k < argc - diff ? st.argv[optind + k] : "-";
-        if (run_read(path, &op.run, &runs[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-        err_info("%s: %d receivers, %s", runs[k].file, runs[k].rx.n, runs[k].what);
-    }
-    if (diff) {
-        long only_a, only_b;
-        if (run_diff(&runs[0], &runs[1], &out, &only_a, &only_b, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-        if (only_a || only_b)
-            err_warn("%ld receivers of %s are not in %s and %ld of %s not in %s: left out",
-                     only_a, runs[0].file, runs[1].file, only_b, runs[1].file, runs[0].file);
-        out.r = runs[0].r; /* A's history goes on */
-    } else {
-        out = runs[0];
-    }
+    read_runs(&st, &op, diff, runs, &out);
+    struct err e;
     struct scene_outlines scene = {0, NULL, 0, 0};
     struct track trk;
     if (op.scene) {
@@ -396,44 +461,11 @@ int main(int argc, char **argv)
             err_die(EXIT_DATA, "%s", e.msg);
         check_track(&trk, &out);
     }
-    int mapped = op.png || op.svg || op.asc || op.geojson || op.summary;
     struct layout L;
     memset(&L, 0, sizeof L);
-    if (mapped) {
-        unsigned char *use = err_xrealloc(NULL, (size_t)out.rx.n + 1);
-        for (int i = 0; i < out.rx.n; i++)
-            use[i] = out.rx.surf[i] != SURF_FACADE;
-        struct layout_opts lo = {op.cell_radius, op.scene ? &scene : NULL};
-        if (layout_build(&out.rx, use, &lo, &L, &e))
-            err_die(EXIT_DATA, "%s: %s", out.file, e.msg);
-        free(use);
-        if (L.lattice)
-            err_info("a regular grid of %d x %d nodes, %g x %g m", L.nx, L.ny, L.dx, L.dy);
-        else
-            err_info("scattered receivers (median spacing %g m): a raster of %d x %d cells of "
-                     "%g m, cells within %g m of their receiver",
-                     L.spacing, L.nx, L.ny, L.dx, L.radius);
-        draw(&out, &L, &op, op.scene ? &scene : NULL, op.track ? &trk : NULL);
-    }
-    const char *hist = history ? history : st.command;
-    if (op.table && strcmp(op.table, "-") != 0) {
-        /* a temporary renamed over the file when whole: a full disk or an
-         * error leaves no truncated table (and an old one as it was) */
-        struct afile tab;
-        if (afile_open(&tab, op.table, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-        if (write_table(tab.fp, op.table, &out, &st, hist, &e)) {
-            afile_discard(&tab);
-            err_die(EXIT_DATA, "%s", e.msg);
-        }
-        if (afile_close(&tab, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    }
-    if (op.summary)
-        write_summary(&out, &L, &op, &st, hist);
-    else if (!op.table || strcmp(op.table, "-") == 0)
-        if (write_table(stdout, "standard output", &out, &st, hist, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+    if (op.png || op.svg || op.asc || op.geojson || op.summary)
+        map(&out, &op, op.scene ? &scene : NULL, op.track ? &trk : NULL, &L);
+    write_outputs(&out, &L, &op, &st, history ? history : st.command);
     layout_free(&L);
     outline_free(&scene);
     if (op.track)
