@@ -156,6 +156,55 @@ static void parse_sources(const struct opt_state *st, const char *arg, struct se
         opt_usage_error(st, "--source: a name");
 }
 
+/* Parses one option of export's and import's into o. */
+static void take_table_option(const struct opt_state *st, struct options *o, int key,
+                              const char *arg)
+{
+    switch (key) {
+    case O_FORMAT:
+        if (strcmp(arg, "noisemodelling") == 0)
+            o->format = FORMAT_NM;
+        else if (strcmp(arg, "hemisphere") == 0)
+            o->format = FORMAT_HEMI;
+        else
+            opt_usage_error(st, "--format: noisemodelling or hemisphere, not '%s'", arg);
+        break;
+    case O_PREFIX:
+        if (strcmp(arg, "HZ") != 0 && strcmp(arg, "LW") != 0)
+            opt_usage_error(st, "--prefix: HZ or LW, not '%s'", arg);
+        o->ex.prefix = arg;
+        break;
+    case O_DIRID: o->dir_id = (int)opt_int(st, "--dir-id", arg, 0, 1000000000); break;
+    case O_REFERENCE:
+        if (strcmp(arg, "mean") != 0 && strcmp(arg, "max") != 0)
+            opt_usage_error(st, "--reference: mean or max, not '%s'", arg);
+        o->ex.reference_max = strcmp(arg, "max") == 0;
+        break;
+    case O_LAT: o->imp.lat_col = arg; break;
+    case O_LON: o->imp.lon_col = arg; break;
+    case O_LEVEL: o->imp.level_col = arg; break;
+    case O_FILL: {
+        double v;
+        if (num_parse_double(arg, strlen(arg), &v) != NUM_OK || isnan(v) || (isinf(v) && v > 0))
+            opt_usage_error(st, "--fill: a level in dB or -inf, not '%s'", arg);
+        o->imp.fill_dB = v;
+        break;
+    }
+    case 'm': o->imp.m = opt_int(st, "-m", arg, 0, 100000); break;
+    case O_FREQ: o->imp.f_Hz = opt_double(st, "--frequency", arg, 0, 1e6); break;
+    case O_TIME: o->imp.st.t_s = opt_double(st, "--time", arg, -1e9, 1e9); break;
+    case O_POSITION: {
+        double v[3];
+        parse_numbers(st, "--position", arg, v, 3);
+        o->imp.st.x_m = v[0], o->imp.st.y_m = v[1], o->imp.st.z_m = v[2];
+        break;
+    }
+    case O_PITCH: o->imp.st.pitch_deg = opt_double(st, "--pitch", arg, -180, 180); break;
+    case O_GAMMA: o->imp.st.gamma_deg = opt_double(st, "--gamma", arg, -90, 90); break;
+    case O_SPEED: o->imp.st.V_mps = opt_double(st, "--speed", arg, 0, 1000); break;
+    }
+}
+
 /* Parses one option of the table into o. */
 static void take_option(struct opt_state *st, struct options *o, int key, const char *arg)
 {
@@ -231,47 +280,7 @@ static void take_option(struct opt_state *st, struct options *o, int key, const 
             opt_usage_error(st, "--size: WxH, each 100 to 10000, not '%s'", arg);
         break;
     case O_TITLE: o->title = arg; break;
-    case O_FORMAT:
-        if (strcmp(arg, "noisemodelling") == 0)
-            o->format = FORMAT_NM;
-        else if (strcmp(arg, "hemisphere") == 0)
-            o->format = FORMAT_HEMI;
-        else
-            opt_usage_error(st, "--format: noisemodelling or hemisphere, not '%s'", arg);
-        break;
-    case O_PREFIX:
-        if (strcmp(arg, "HZ") != 0 && strcmp(arg, "LW") != 0)
-            opt_usage_error(st, "--prefix: HZ or LW, not '%s'", arg);
-        o->ex.prefix = arg;
-        break;
-    case O_DIRID: o->dir_id = (int)opt_int(st, "--dir-id", arg, 0, 1000000000); break;
-    case O_REFERENCE:
-        if (strcmp(arg, "mean") != 0 && strcmp(arg, "max") != 0)
-            opt_usage_error(st, "--reference: mean or max, not '%s'", arg);
-        o->ex.reference_max = strcmp(arg, "max") == 0;
-        break;
-    case O_LAT: o->imp.lat_col = arg; break;
-    case O_LON: o->imp.lon_col = arg; break;
-    case O_LEVEL: o->imp.level_col = arg; break;
-    case O_FILL: {
-        double v;
-        if (num_parse_double(arg, strlen(arg), &v) != NUM_OK || isnan(v) || (isinf(v) && v > 0))
-            opt_usage_error(st, "--fill: a level in dB or -inf, not '%s'", arg);
-        o->imp.fill_dB = v;
-        break;
-    }
-    case 'm': o->imp.m = opt_int(st, "-m", arg, 0, 100000); break;
-    case O_FREQ: o->imp.f_Hz = opt_double(st, "--frequency", arg, 0, 1e6); break;
-    case O_TIME: o->imp.st.t_s = opt_double(st, "--time", arg, -1e9, 1e9); break;
-    case O_POSITION: {
-        double v[3];
-        parse_numbers(st, "--position", arg, v, 3);
-        o->imp.st.x_m = v[0], o->imp.st.y_m = v[1], o->imp.st.z_m = v[2];
-        break;
-    }
-    case O_PITCH: o->imp.st.pitch_deg = opt_double(st, "--pitch", arg, -180, 180); break;
-    case O_GAMMA: o->imp.st.gamma_deg = opt_double(st, "--gamma", arg, -90, 90); break;
-    case O_SPEED: o->imp.st.V_mps = opt_double(st, "--speed", arg, 0, 1000); break;
+    default: take_table_option(st, o, key, arg); break;
     }
 }
 
