@@ -379,7 +379,7 @@ static void parse_plot_opt(const struct opt_state *st, int c, const char *arg,
     case OPT_BY: p->by = arg; break;
     case OPT_TITLE: p->title = arg; break;
     case OPT_SIZE:
-        if (recplot_parse_size(arg, &p->width, &p->height) < 0)
+        if (opt_parse_size(arg, 16, 20000, 0, &p->width, &p->height) < 0)
             opt_usage_error(st, "--size: '%s' is not WIDTHxHEIGHT, each 16 to 20000", arg);
         break;
     case OPT_XLABEL: p->xlabel = arg; break;

@@ -478,11 +478,6 @@ static void report(const struct recplot_opts *o, const struct panel *pn, struct 
     }
 }
 
-int recplot_parse_size(const char *s, double *width, double *height)
-{
-    return opt_parse_size(s, 16, 20000, 0, width, height);
-}
-
 /* The -y lists: the distinct columns in t->y, and each panel's indexes into
  * them in cols[k][0..ncols[k]). */
 static void parse_panels(const struct recplot_opts *o, const struct opt_state *st,

@@ -23,10 +23,6 @@ struct recplot_opts {
     int markers;          /* --markers */
 };
 
-/* Parses --size "WxH" (numbers, 16 to 20000 each: opt_parse_size).  Returns
- * 0, or -1. */
-int recplot_parse_size(const char *s, double *width, double *height);
-
 /* Reads the stream `file` ("-" for the standard input) whole, then draws the
  * figure.  Usage errors (a size too small for the panels) exit 2 through st;
  * data errors exit 1 naming the file, the line and the column.  No figure
