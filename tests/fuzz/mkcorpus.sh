@@ -13,7 +13,11 @@ BUILD=${BUILD:-build}
 PATH=$(pwd)/$BUILD/bin:$PATH
 D=tests/data
 F=tests/fuzz
-T=$(mktemp -d "${TMPDIR:-/tmp}/mkcorpus.XXXXXX")
+# (scratch under the build folder, named relative to the repository root, so
+# that the history lines of the seeds name no path of this machine)
+T=$BUILD/mkcorpus
+rm -rf "$T"
+mkdir -p "$T"
 trap 'rm -rf "$T"' EXIT INT TERM
 
 fresh() { rm -rf "$F/corpus_$1"; mkdir -p "$F/corpus_$1"; }
