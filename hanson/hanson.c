@@ -4,6 +4,7 @@
 #include "err.h"
 #include "frame.h"
 #include "geometry.h"
+#include "bessel.h"
 #include "kernel.h"
 #include "loads.h"
 #include "num.h"
@@ -356,7 +357,7 @@ int main(int argc, char **argv)
     static struct options op;
     op.grid_deg = 5;
     opt_init(&st, &prog, argc, argv);
-    hanson_init();
+    bessel_init();
     const char *arg, *observers_path = NULL;
     int c;
     while ((c = opt_next(&st, &arg)) != -1) {

@@ -14,16 +14,6 @@ struct hanson_shape;
 double hanson_psi_V(double k);
 double hanson_psi_L(double k);
 
-/* J_n(x) for any integer n (J_-n = (-1)^n J_n); 0 where it underflows
- * (high order, small argument).  GSL's error handler must be off (it aborts
- * on an underflow): hanson_init() turns it off, once, before any thread. */
-void hanson_init(void);
-double hanson_bessel_j(int n, double x);
-
-/* J_0 .. J_nmax (x) into J[0..nmax], any real x, by one downward
- * recurrence (the kernel's fast path; equal to hanson_bessel_j to ~1e-14). */
-void hanson_bessel_j_all(int nmax, double x, double *J);
-
 struct hanson_station {
     double z, dz; /* r/R and dr/R of the strip */
     double BD;    /* chord / (2 R) */

@@ -1,6 +1,6 @@
 #include "shape.h"
 
-#include "kernel.h"
+#include "bessel.h"
 #include "rec.h"
 
 #include <math.h>
@@ -36,7 +36,7 @@ double complex shape_transform_pl(int np, const double *x, const double *f, doub
 
 double complex shape_flatplate_psi(double k)
 {
-    return hanson_bessel_j(0, k / 2) - I * hanson_bessel_j(1, k / 2);
+    return bessel_j(0, k / 2) - I * bessel_j(1, k / 2);
 }
 
 /* NACA 4-digit thickness over its maximum, at xi from the leading edge

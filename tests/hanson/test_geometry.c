@@ -1,4 +1,5 @@
 /* The retarded geometry of docs/physics.md §4.1-4.2 and the spin mirror. */
+#include "bessel.h"
 #include "check.h"
 #include "geometry.h"
 
@@ -114,7 +115,7 @@ static void test_mirror(void)
 
 int main(void)
 {
-    hanson_init();
+    bessel_init();
     test_hover_and_frames();
     test_moving();
     test_mirror();

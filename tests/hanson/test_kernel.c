@@ -1,6 +1,7 @@
 /* Hanson's kernel against the closed forms and worked examples of
- * docs/physics.md §4.8: source functions, Bessel orders, Gutin's loading and
+ * docs/physics.md §4.8: source functions, Gutin's loading and
  * Deming's thickness noise, and the identities of the formulation. */
+#include "bessel.h"
 #include "check.h"
 #include "kernel.h"
 
@@ -12,7 +13,7 @@ static double spl(double complex C)
     return 20 * log10(sqrt(2) * cabs(C) / 20e-6);
 }
 
-static void test_psi_and_bessel(void)
+static void test_psi(void)
 {
     CHECK_NEAR(hanson_psi_V(0), 2.0 / 3, 1e-15, "Psi_V(0) = 2/3");
     CHECK_NEAR(hanson_psi_L(0), 1, 1e-15, "Psi_L(0) = 1");
@@ -22,12 +23,6 @@ static void test_psi_and_bessel(void)
     double a = 0.1 - 1e-12, b = 0.1 + 1e-12;
     CHECK_NEAR(hanson_psi_V(a), hanson_psi_V(b), 1e-10, "Psi_V: series = closed form at 0.1");
     CHECK_NEAR(hanson_psi_L(a), hanson_psi_L(b), 1e-10, "Psi_L: series = closed form at 0.1");
-    double x = 2 * (4000 * 2 * M_PI / 60) * 0.4 * sin(M_PI / 3) / 340; /* 0.85359 */
-    CHECK_NEAR(hanson_bessel_j(2, x), 8.5664e-2, 1e-6,
-               "J_2(0.8536) of Gutin's theta = 60 (docs/physics.md 4.8)");
-    CHECK_NEAR(hanson_bessel_j(-3, 1.7), -hanson_bessel_j(3, 1.7), 1e-15, "J_-3 = -J_3");
-    CHECK_NEAR(hanson_bessel_j(-4, 1.7), hanson_bessel_j(4, 1.7), 1e-15, "J_-4 = J_4");
-    CHECK(hanson_bessel_j(60, 1e-4) == 0, "J_60(1e-4) underflows to 0, no abort");
 }
 
 /* The Gutin/Deming rotor: B = 2, R = 0.5 m, 4000 rpm, c0 = 340 m/s, r = 10 m. */
@@ -143,50 +138,10 @@ static void test_identities(void)
           "a 1P load harmonic: levels depend on the azimuth");
 }
 
-/* The kernel's own Bessel recurrence against GSL (one call per order):
- * orders 0..130, arguments from 1e-6 to 3 n and negative, within
- * 1e-13 + 1e-11 |J|: the recurrence is normalised by a sum of up to ~400
- * terms of order 1, ~1e-14 of rounding, as large as GSL's own error
- * estimate there (8e-15 at J_103(330)); far above the argument, where J is
- * tiny, it is relative.  0 (or below 1e-280) where GSL underflows. */
-static void test_bessel_recurrence(void)
-{
-    static double J[131];
-    double worst = 0, worst_tiny = 0;
-    int zero_ok = 1;
-    for (int nmax = 1; nmax <= 130; nmax += 3)
-        for (double x = 1e-6; x < 3.0 * nmax; x *= 1.07)
-            for (int sgn = -1; sgn <= 1; sgn += 2) {
-                hanson_bessel_j_all(nmax, sgn * x, J);
-                for (int n = 0; n <= nmax; n++) {
-                    double ref = hanson_bessel_j(n, sgn * x);
-                    if (ref == 0) {
-                        zero_ok &= fabs(J[n]) < 1e-290;
-                        continue;
-                    }
-                    if (fabs(ref) > 1e-280)
-                        worst = fmax(worst, fabs(J[n] - ref) / (1e-13 + 1e-11 * fabs(ref)));
-                    else
-                        worst_tiny = fmax(worst_tiny, fabs(J[n]) / 1e-280);
-                }
-            }
-    char what[160];
-    snprintf(what, sizeof what,
-             "Miller recurrence = GSL's J_n within 1e-13 + 1e-11 |J|, orders 0..130, |x| <= 3n "
-             "(worst %.2f of it)",
-             worst);
-    CHECK(worst < 1, what);
-    CHECK(zero_ok && worst_tiny < 1,
-          "Miller recurrence is 0 (or below 1e-280) where GSL underflows");
-    hanson_bessel_j_all(5, 0, J);
-    CHECK(J[0] == 1 && J[1] == 0 && J[5] == 0, "J_n(0) = delta_n0");
-}
-
 int main(void)
 {
-    hanson_init();
-    test_psi_and_bessel();
-    test_bessel_recurrence();
+    bessel_init();
+    test_psi();
     test_gutin();
     test_deming();
     test_identities();

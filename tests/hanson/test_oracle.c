@@ -6,6 +6,7 @@
  * 1P/2P load harmonics, both spins, m = 1..4, eight directions, compact and
  * chordwise-distributed, far away and at the paper's 24 R; a leading-edge-heavy
  * loading shape, which fixes the sign of the chordwise phase. */
+#include "bessel.h"
 #include "check.h"
 #include "geometry.h"
 #include "kernel.h"
@@ -645,7 +646,7 @@ static void test_shape_sign(void)
 
 int main(void)
 {
-    hanson_init();
+    bessel_init();
     make_rotor();
     test_kinematics();
     test_formulas();

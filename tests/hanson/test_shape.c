@@ -1,6 +1,7 @@
 /* Chordwise shapes (hanson/shape.c) against closed forms and a separate
  * quadrature, and the kernel with tabulated shapes against its analytic
  * defaults. */
+#include "bessel.h"
 #include "check.h"
 #include "kernel.h"
 #include "shape.h"
@@ -156,7 +157,7 @@ static void test_kernel_with_tables(void)
 
 int main(void)
 {
-    hanson_init();
+    bessel_init();
     test_named();
     test_flatplate();
     test_files();
