@@ -170,25 +170,17 @@ static void check_work(const struct opt_state *st, const struct waypoint *wp,
     opt_check_work(st, est * ndir, what);
 }
 
-/* The first waypoint's rotors, stations and harmonics (nwp = 0), or a later
- * one's checked against them: a waypoint built from part of its rows is
- * refused before its sphere is written. */
-static void same_shape(const struct waypoint *wp, struct loads_shape *first, int nwp)
-{
-    struct err e;
-    if (nwp == 0)
-        loads_shape_of(wp, first);
-    else if (loads_same_shape(wp, first, fname, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-}
-
 /* Writes the sphere (or observers) of one waypoint; returns the number of
  * directions.  pg draws the bar over the directions (-v on a terminal). */
 static int write_waypoint(struct rec_writer *w, const int *oc, const struct waypoint *wp,
                           const struct options *op, const struct opt_state *ost,
                           struct progress *pg)
 {
-    static struct hanson_station st[MAX_ROTORS][MAX_STATIONS];
+    size_t nst = 0;
+    for (int i = 0; i < wp->nrot; i++)
+        nst += wp->rot[i].n;
+    struct hanson_station *stations = err_xrealloc(NULL, sizeof *stations * (nst ? nst : 1));
+    const struct hanson_station *st[MAX_ROTORS];
     double Rmax = 0;
     for (int i = 0; i < wp->nrot; i++) {
         const struct rotor_block *b = &wp->rot[i];
@@ -199,16 +191,23 @@ static int write_waypoint(struct rec_writer *w, const int *oc, const struct wayp
                         "%s:%ld: rotor '%s': harmonic %lld of %d blades with K = %d: "
                         "m B + K must stay below 4096",
                         fname, b->line, b->name, op->m[mi], b->B, b->K);
+        struct hanson_station *sti = stations;
+        for (int j = 0; j < i; j++)
+            sti += wp->rot[j].n;
+        st[i] = sti;
         for (int s = 0; s < b->n; s++) {
             for (int k = 1; k <= b->K; k++)
-                if (!b->have[s][k])
+                if (!b->have[s * LOADS_NK + k])
                     err_die(EXIT_DATA,
                             "%s: waypoint %lld, rotor '%s', station %d lacks harmonic "
                             "%d (K = %d)",
                             fname, wp->wp, b->name, s, k, b->K);
-            st[i][s] =
-                (struct hanson_station){b->r[s] / b->R, b->dr[s] / b->R, b->chord[s] / (2 * b->R),
-                                        b->tc[s],       b->fx[s],        b->fphi[s]};
+            sti[s] = (struct hanson_station){b->r[s] / b->R,
+                                             b->dr[s] / b->R,
+                                             b->chord[s] / (2 * b->R),
+                                             b->tc[s],
+                                             b->fx + s * LOADS_NK,
+                                             b->fphi + s * LOADS_NK};
         }
     }
     int mlist[MAX_M];
@@ -326,6 +325,7 @@ static int write_waypoint(struct rec_writer *w, const int *oc, const struct wayp
         }
     }
     free(PV), free(PL);
+    free(stations);
     observers_free(&grid);
     for (int j = 0; j < 2; j++)
         if (shapes[j]) shape_free(&shape_tab[j]);
@@ -414,8 +414,8 @@ int main(int argc, char **argv)
     struct rec_reader *r = rec_open_path(in, "loads/1", 0, &e);
     if (!r) err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
-    int h[NCOL];
-    if (loads_bind(r, h, &e)) err_die(EXIT_DATA, "%s", e.msg);
+    struct loads_reader *ld = loads_open(r, &e);
+    if (!ld) err_die(EXIT_DATA, "%s", e.msg);
     struct rec_writer *w = rec_writer_new(stdout, "standard output", "sphere/1", st.header_mode);
     int oc[NOUT];
     for (int k = 0; k < NOUT; k++) {
@@ -426,35 +426,23 @@ int main(int argc, char **argv)
     }
     rec_w_history(w, r, st.command);
     if (rec_w_begin(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
-    static struct waypoint wp;
-    static struct loads_shape shape;
-    int have = 0, status, nwp = 0;
+    const struct waypoint *wp;
+    int status, nwp = 0;
     struct progress pg;
     progress_init(&pg);
     long lines = err_is_verbose() ? progress_input_lines(in) : -1, line0 = 0;
     double wp_t0 = pg.t0_s;
-    while ((status = rec_next(r, &e)) > 0) {
-        long long id = rec_int(r, h[C_WP]);
-        if (!line0) line0 = rec_line(r);
-        if (have && id != wp.wp) {
-            same_shape(&wp, &shape, nwp);
-            int ndir = write_waypoint(w, oc, &wp, &op, &st, &pg);
-            report_waypoint(&wp, ndir, wp_t0, ++nwp, rec_line(r), line0, lines, &pg);
-            wp_t0 = progress_clock();
-            have = 0;
-        }
-        if (!have) {
-            wp.nrot = 0; /* not cleared whole: the rotor blocks are large */
-            have = 1;
-        }
-        if (loads_add_row(&wp, r, h, &e)) err_die(EXIT_DATA, "%s", e.msg);
+    while ((status = loads_next(ld, &wp, &e)) > 0) {
+        if (!line0) line0 = wp->line;
+        int ndir = write_waypoint(w, oc, wp, &op, &st, &pg);
+        long next = loads_next_line(ld);
+        report_waypoint(wp, ndir, wp_t0, ++nwp, next ? next : lines, line0, lines, &pg);
+        wp_t0 = progress_clock();
     }
     if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
-    if (!have) err_die(EXIT_DATA, "%s: no loads", fname);
-    same_shape(&wp, &shape, nwp);
-    int ndir = write_waypoint(w, oc, &wp, &op, &st, &pg);
-    report_waypoint(&wp, ndir, wp_t0, ++nwp, lines, line0, lines, &pg);
+    if (!nwp) err_die(EXIT_DATA, "%s: no loads", fname);
     if (rec_w_end(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
+    loads_close(ld);
     rec_close(r);
     observers_free(&op.fixed);
     opt_finish();
