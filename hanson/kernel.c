@@ -26,7 +26,6 @@ double hanson_psi_L(double k)
 }
 
 #define KMAX 64
-#define NMAX_J 4096
 #define NSTACK 128
 
 /* Psi_L and Psi_V of k from sin(k/2) and cos(k/2) (docs/physics.md §4.4). */
@@ -135,7 +134,7 @@ void hanson_harmonics(const struct hanson_rotor *r, const struct hanson_observer
     }
     int K = r->K > KMAX ? KMAX : r->K;
     for (int i = 0; i < nm; i++) {
-        if (m[i] * r->B + K >= NMAX_J) { /* refused by the stage */
+        if (m[i] * r->B + K >= HANSON_MAX_ORDER) { /* refused by the stage */
             CL[i] = CV[i] = NAN;
             continue;
         }

@@ -49,8 +49,11 @@ struct hanson_observer {
 void hanson_harmonic(const struct hanson_rotor *r, const struct hanson_observer *o, int m,
                      double complex *CL, double complex *CV);
 
+/* The Bessel orders of harmonic m reach m B + K, below this. */
+#define HANSON_MAX_ORDER 4096
+
 /* The same for the nm harmonics m[0..nm-1] at once (they share the
- * stations' geometry): CL[i], CV[i].  NAN where m B + K >= 4096. */
+ * stations' geometry): CL[i], CV[i].  NAN where m B + K >= HANSON_MAX_ORDER. */
 void hanson_harmonics(const struct hanson_rotor *r, const struct hanson_observer *o, int nm,
                       const int *m, double complex *CL, double complex *CV);
 

@@ -32,6 +32,15 @@ void observers_sphere(double Rs, double step_deg, struct observers *ob)
     }
 }
 
+const struct observers *observers_of_waypoint(const struct observers *fixed, double Rs_m,
+                                              double step_deg, struct observers *grid)
+{
+    *grid = (struct observers){0};
+    if (fixed->n) return fixed;
+    observers_sphere(Rs_m, step_deg, grid);
+    return grid;
+}
+
 void observers_free(struct observers *ob)
 {
     free(ob->mic), free(ob->lat_deg), free(ob->lon_deg), free(ob->radius_m);

@@ -25,6 +25,12 @@ int observers_sphere_count(double step_deg);
  * of gravity, no points, a bad record). */
 int observers_read(const char *path, struct observers *ob, struct err *e);
 
+/* The observers of a waypoint: the table fixed if it has any (--observers),
+ * else the sphere of radius Rs_m every step_deg, made in grid (observers_free
+ * it after the waypoint). */
+const struct observers *observers_of_waypoint(const struct observers *fixed, double Rs_m,
+                                              double step_deg, struct observers *grid);
+
 void observers_free(struct observers *ob);
 
 #endif
