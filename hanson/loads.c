@@ -288,6 +288,7 @@ struct loads_reader *loads_open(struct rec_reader *r, struct err *e)
     *ld = (struct loads_reader){.r = r};
     if (wpgroup_bind(&ld->g, r, wp_cols, NWCOL, NULL, e) ||
         rec_bind_fields(r, incols, NCOL, REC_REQUIRED, ld->h, e)) {
+        wpgroup_free(&ld->g);
         free(ld);
         return NULL;
     }
@@ -328,5 +329,6 @@ void loads_close(struct loads_reader *ld)
     }
     free(ld->w.rot);
     free(ld->first);
+    wpgroup_free(&ld->g);
     free(ld);
 }

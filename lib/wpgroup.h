@@ -13,7 +13,12 @@
  *   of the waypoint (line L)[: WHY]
  *
  * A waypoint ends where a row has another wp (or at the end of the
- * stream); that row begins the next waypoint.
+ * stream); that row begins the next waypoint, which must not have come
+ * before (the rows of a waypoint come together; the indices may increase or
+ * not):
+ *
+ *   FILE:LINE: waypoint WP again, after waypoint PREV: the rows of a
+ *   waypoint come together (its first rows at line L)
  *
  * Use (a stage binds the waypoint columns here, then its others):
  *
@@ -31,8 +36,10 @@
  *             ...start it from g.v...      g.v[k] (cols[k]) from this row
  *         ...the reader's current row is a row of g.wp: read the rest...
  *     }
- *     if (st < 0) ...error e (a bad record, a waypoint column that differs)...
+ *     if (st < 0) ...error e (a bad record, a waypoint column that differs,
+ *                     a waypoint that comes again)...
  *     if (g.nwp == 0) ...the stream has no rows...
+ *     wpgroup_free(&g);
  *
  * At WPGROUP_END the reader's current row is already the next waypoint's
  * first row (read and checked field by field by lib/rec, not yet by the
@@ -62,11 +69,15 @@ struct wpgroup {
     const char *const *cols;
     const char *why;
     int n, h_wp, h[WPGROUP_MAX_COLS], state;
+    struct { long long wp; long line; } *seen; /* the waypoints begun, in order */
+    long cap;
+    long long wp_max;
 };
 
 /* Binds column wp (int64) and the float64 waypoint columns cols[0..n) of
  * r's schema (rec_bind_field, all required, in that order: wp first) and
- * starts before the first row.  why, if not NULL, is added to the message
+ * starts before the first row (wpgroup_free it after the stream, also
+ * after an error).  why, if not NULL, is added to the message
  * of a column that differs.  cols (n <= WPGROUP_MAX_COLS) and why must
  * outlive g.  Returns 0, or -1 with e set (a missing column, a column the
  * schema lacks). */
@@ -78,7 +89,11 @@ int wpgroup_bind(struct wpgroup *g, struct rec_reader *r, const char *const *col
  * WPGROUP_END once a waypoint is complete (before the next one's
  * WPGROUP_BEGIN, and once at the end of the stream if it had rows), 0 at the
  * end (and on every call after it), or -1 with e set (a bad record, a
- * waypoint column that differs: g is then not to be used). */
+ * waypoint column that differs, a waypoint that comes again: g is then only
+ * to be freed). */
 int wpgroup_next(struct wpgroup *g, struct err *e);
+
+/* Frees what g keeps of the waypoints (not the reader). */
+void wpgroup_free(struct wpgroup *g);
 
 #endif

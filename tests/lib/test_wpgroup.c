@@ -1,7 +1,7 @@
 /* lib/wpgroup: rows grouped into waypoints, from streams in memory: where
  * each waypoint begins and ends, its columns from its first row, the line
- * of the next one, a waypoint column that differs, bad records and
- * bindings, an empty stream. */
+ * of the next one, a waypoint that comes again, a waypoint column that
+ * differs, bad records and bindings, an empty stream. */
 #include "check.h"
 #include "memsrc.h"
 #include "wpgroup.h"
@@ -16,7 +16,7 @@ static const char *const cols[] = {"t_s", "x_m", "z_m"};
  * fixed (the schema requires them all), more fields added at the end. */
 static const char *sphere(const char *rows)
 {
-    static char s[2048];
+    static char s[8192];
     size_t k = (size_t)snprintf(s, sizeof s,
                                 "wp,t_s,x_m,y_m,z_m,heading_deg,pitch_deg,gamma_deg,V_mps,radius_m,"
                                 "source,m,f_Hz,lat_deg,lon_deg,p_rms_Pa,spl_dB\n");
@@ -61,6 +61,7 @@ static int events(const char *csv, const char *why, char *out, size_t size, stru
     }
     if (st == 0 && k < size) snprintf(out + k, size - k, "0 nwp=%ld %g", g.nwp, g.v[1]);
     if (st == 0 && wpgroup_next(&g, e) != 0) st = -2;
+    wpgroup_free(&g);
     rec_close(r);
     return st;
 }
@@ -82,10 +83,31 @@ static void test_groups(void)
     CHECK(events("", NULL, ev, sizeof ev, &e) == 0 &&
               strcmp(ev, "0 nwp=0 0") == 0,
           "no rows: no waypoint, 0 at once");
-    /* a waypoint index that comes back is a new waypoint: a stage's check */
-    CHECK(events("0,1,2,3\n1,1,2,3\n0,1,2,3\n", NULL, ev, sizeof ev, &e) == 0 &&
-              strstr(ev, "B0@2 E0>3 B1@3 E1>4 B0@4 E0>0") == ev,
-          "rows of another wp begin a waypoint, whatever its index");
+    CHECK(events("5,1,2,3\n5,1,2,3\n2,1,2,3\n9,1,2,3\n", NULL, ev, sizeof ev, &e) == 0 &&
+              strcmp(ev, "B5@2 r E5>4 B2@4 E2>5 B9@5 E9>0 0 nwp=3 2") == 0,
+          "the indices need not increase");
+}
+
+static void test_again(void)
+{
+    struct err e;
+    char ev[256];
+    CHECK(events("0,1,2,3\n0,1,2,3\n1,2,2,3\n0,1,2,3\n", NULL, ev, sizeof ev, &e) == -1,
+          "a waypoint that comes again: an error");
+    CHECK_STR(e.msg,
+              "w.csv:5: waypoint 0 again, after waypoint 1: the rows of a waypoint come together "
+              "(its first rows at line 2)",
+              "... naming its line, the waypoint before it and its first line");
+    CHECK_STR(ev, "B0@2 r E0>4 B1@4 E1>5 ", "... after the end of the waypoint before it");
+    char rows[1024] = "";
+    for (int k = 0; k < 70; k++) /* more waypoints than the first allocation */
+        snprintf(rows + strlen(rows), sizeof rows - strlen(rows), "%d,1,2,3\n", 100 - k);
+    strcat(rows, "40,1,2,3\n");
+    char big[4096];
+    CHECK(events(rows, NULL, big, sizeof big, &e) == -1 &&
+              strstr(e.msg, "w.csv:72: waypoint 40 again, after waypoint 31: the rows of a "
+                            "waypoint come together (its first rows at line 62)"),
+          "... found among many waypoints in decreasing order");
 }
 
 static void test_differs(void)
@@ -130,17 +152,20 @@ static void test_bind(void)
     CHECK(r && wpgroup_bind(&g, r, cols, WPGROUP_MAX_COLS + 1, NULL, &e) == -1 &&
               strstr(e.msg, "at most 16"),
           "more than WPGROUP_MAX_COLS columns");
+    wpgroup_free(&g);
     rec_close(r);
     r = open_str(&src, "0,1,2,3\n", NULL, &e);
     CHECK(r && wpgroup_bind(&g, r, cols, 3, NULL, &e) == -1 &&
               strstr(e.msg, "column 'wp' is not in schema '(none)'"),
           "a reader without a schema: the columns cannot be looked up");
+    wpgroup_free(&g);
     rec_close(r);
 }
 
 int main(void)
 {
     test_groups();
+    test_again();
     test_differs();
     test_bind();
     return check_done();
