@@ -71,8 +71,10 @@ struct colloc_options {
     double constr_tol; /* Ipopt constr_viol_tol (default 1e-8 if 0) */
     int max_iter;      /* default 3000 if 0 */
     double max_cpu_s;  /* default 600 if 0 */
-    int verbose;       /* > 0: iterations on stderr */
-    const char *prog;  /* prefix of progress lines */
+    /* not NULL: called after every Ipopt iteration with its number, 1 in
+     * the restoration phase, the objective and the constraint violation */
+    void (*progress)(void *ctx, int iter, int restoration, double objective, double constr_viol);
+    void *progress_ctx;
     int print_level;     /* > 0: Ipopt's own log at this level, on stderr */
     /* not NULL: Ipopt's own derivative checker (second order) runs at the
      * start point, its report goes to this file, and colloc_solve counts the
@@ -99,11 +101,15 @@ void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int 
 double colloc_work(const struct ocp *o, int N);
 
 /* Solves from the guess in c (states, controls, t_f) and leaves the
- * solution there.  Status 0 (solved) returns 0, status 1 (acceptable)
- * returns 0 with a warning; any other status fails with Ipopt's reason.
- * Ipopt never writes to stdout. */
+ * solution there.  Status COLLOC_SOLVED and COLLOC_ACCEPTABLE return 0 (the
+ * caller may warn of the second); any other status fails with Ipopt's
+ * reason.  Ipopt never writes to stdout; colloc prints nothing. */
+enum { COLLOC_SOLVED = 0, COLLOC_ACCEPTABLE = 1 };
 int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_options *opt,
                  struct err *e);
+
+/* Ipopt's status st in words. */
+const char *colloc_status_text(int st);
 
 /* State and control at time t in [0, t_f] from the solution's own
  * interpolants: the cubic Hermite polynomial in x per interval (through

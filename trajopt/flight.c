@@ -513,6 +513,15 @@ void flight_guess(const struct flight *fl, const struct ocp *o, struct colloc *c
     }
 }
 
+/* colloc_solve's progress: Ipopt's iterations on stderr (-v). */
+static void print_iteration(void *ctx, int iter, int restoration, double objective,
+                            double constr_viol)
+{
+    (void)ctx;
+    fprintf(stderr, "trajopt: ipopt iteration %d%s: objective %.9g, constraint violation %.3g\n",
+            iter, restoration ? " (restoration)" : "", objective, constr_viol);
+}
+
 int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
                  int maxref, int verbose, struct err *e)
 {
@@ -520,12 +529,14 @@ int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, doub
     if (colloc_init(c, o, N, NULL, e))
         return -1;
     flight_guess(fl, o, c);
-    struct colloc_options co = {.verbose = verbose > 0, .prog = "trajopt",
+    struct colloc_options co = {.progress = verbose > 0 ? print_iteration : NULL,
                                 .print_level = verbose > 1 ? 5 : 0};
     co.derivative_test_file = fl->derivative_test_file;
     for (int ref = 0;; ref++) {
         if (colloc_solve(o, c, &co, e))
             return -1;
+        if (c->status == COLLOC_ACCEPTABLE)
+            err_warn("Ipopt: %s", colloc_status_text(c->status));
         if (co.derivative_test_file) {
             if (c->derivative_errors < 0)
                 return err_set(e, "Ipopt's derivative checker did not report (%s)",
