@@ -16,7 +16,7 @@ struct map_row {
     long line;
 };
 
-static const char *axis_col[RMAP_DIM] = {"u_mps", "w_mps", "ct"};
+static const char *const axis_col[RMAP_DIM] = {"u_mps", "w_mps", "ct"};
 
 static int same(double a, double b)
 {
@@ -60,7 +60,7 @@ static int read_rows(struct rec_reader *r, const char *path, const struct mapfil
                      struct map_row **rows, long *nrows, struct err *e)
 {
     int hx[RMAP_DIM], hp, hc, hb, hR, hom, hrho;
-    static const char *unit[RMAP_DIM] = {"m/s", "m/s", ""};
+    static const char *const unit[RMAP_DIM] = {"m/s", "m/s", ""};
     for (int a = 0; a < RMAP_DIM; a++)
         if (rec_bind(r, axis_col[a], unit[a], REC_FLOAT64, REC_REQUIRED, &hx[a], e)) return -1;
     if (rec_bind(r, "power_W", "W", REC_FLOAT64, REC_REQUIRED, &hp, e) ||

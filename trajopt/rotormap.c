@@ -81,7 +81,7 @@ int rotormap_fit(struct rotormap *m, const struct rotormap_axis data[RMAP_DIM], 
                  int nf, const double *values, struct err *e)
 {
     memset(m, 0, sizeof *m);
-    static const char *nm[RMAP_DIM] = {"u", "w", "ct"};
+    static const char *const nm[RMAP_DIM] = {"u", "w", "ct"};
     for (int a = 0; a < RMAP_DIM; a++)
         if (data[a].n < 4 || !(data[a].h > 0) || !isfinite(data[a].lo))
             return err_set(e, "the %s axis needs at least 4 evenly spaced values (%d, step %g)",

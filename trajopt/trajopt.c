@@ -81,7 +81,7 @@ static int write_states(struct rec_writer *w, const struct flight *fl, const str
                         const struct colloc *c, const double *ts, const int *node, int n,
                         struct err *e)
 {
-    static const char *names[] = {"t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m",
+    static const char *const names[] = {"t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m",
                                   "pitch_deg", "V_mps", "ct_front", "ct_rear",
                                   "ct_rate_front_ps", "ct_rate_rear_ps", "w_in_front_mps",
                                   "w_in_rear_mps", "power_W"};
@@ -112,7 +112,7 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
                            const struct ocp *o, const struct colloc *c, const double *ts, int n,
                            double dT, struct err *e)
 {
-    static const char *names[] = {"wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg",
+    static const char *const names[] = {"wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg",
                                   "gamma_deg", "V_mps", "alpha_disk_deg", "rho_kgpm3", "c_mps",
                                   "rotor", "blades", "R_m", "hub_x_m", "hub_y_m", "hub_z_m",
                                   "spin", "omega_radps", "ct", "w_in_mps", "collective_deg",
@@ -194,73 +194,130 @@ static void check_work(const struct opt_state *st, struct flight *fl, int N, con
     opt_check_work(st, colloc_work(&o, N), what);
 }
 
-int main(int argc, char **argv)
+/* The options and the one operand, the vehicle file (returned); usage
+ * errors exit 2. */
+static const char *parse_options(struct opt_state *st, struct options *op, int argc, char **argv)
 {
-    struct opt_state st;
-    static struct options op;
-    op.dt = -1;
-    op.tol = 5e-3;
-    op.maxref = 2;
-    opt_init(&st, &prog, argc, argv);
+    opt_init(st, &prog, argc, argv);
     const char *arg;
     int c;
-    while ((c = opt_next(&st, &arg)) != -1) {
+    while ((c = opt_next(st, &arg)) != -1) {
         switch (c) {
-        case OPT_DT: op.dt = opt_double(&st, "--dt", arg, 1e-4, 1e4); break;
+        case OPT_DT: op->dt = opt_double(st, "--dt", arg, 1e-4, 1e4); break;
         case OPT_AT: {
             char *copy = strdup(arg), *save = NULL;
             for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-                if (op.nat == MAX_AT)
-                    opt_usage_error(&st, "--at: at most %d times", MAX_AT);
-                if (num_parse_double(tok, strlen(tok), &op.at[op.nat]) != NUM_OK ||
-                    !isfinite(op.at[op.nat]))
-                    opt_usage_error(&st, "--at: '%s' is not a time in seconds", tok);
-                op.nat++;
+                if (op->nat == MAX_AT)
+                    opt_usage_error(st, "--at: at most %d times", MAX_AT);
+                if (num_parse_double(tok, strlen(tok), &op->at[op->nat]) != NUM_OK ||
+                    !isfinite(op->at[op->nat]))
+                    opt_usage_error(st, "--at: '%s' is not a time in seconds", tok);
+                op->nat++;
             }
             free(copy);
-            if (!op.nat)
-                opt_usage_error(&st, "--at: no times");
+            if (!op->nat)
+                opt_usage_error(st, "--at: no times");
             break;
         }
-        case 'm': op.mission = arg; break;
-        case OPT_NODES: op.nodes = 1; break;
-        case OPT_STATES: op.states = 1; break;
-        case 'N': op.N = (int)opt_int(&st, "--intervals", arg, 2, 20000); break;
-        case OPT_TOL: op.tol = opt_double(&st, "--check-tol", arg, 1e-12, 1); break;
-        case OPT_MAXREF: op.maxref = (int)opt_int(&st, "--refine", arg, 0, 6); break;
-        case OPT_MAP: op.map = arg; break;
-        case OPT_DERIV: op.derivative_test = arg; break;
+        case 'm': op->mission = arg; break;
+        case OPT_NODES: op->nodes = 1; break;
+        case OPT_STATES: op->states = 1; break;
+        case 'N': op->N = (int)opt_int(st, "--intervals", arg, 2, 20000); break;
+        case OPT_TOL: op->tol = opt_double(st, "--check-tol", arg, 1e-12, 1); break;
+        case OPT_MAXREF: op->maxref = (int)opt_int(st, "--refine", arg, 0, 6); break;
+        case OPT_MAP: op->map = arg; break;
+        case OPT_DERIV: op->derivative_test = arg; break;
         }
     }
     if (argc - optind == 0)
-        opt_usage_error(&st, "need a vehicle file");
+        opt_usage_error(st, "need a vehicle file");
     if (argc - optind > 1)
-        opt_usage_error(&st, "one vehicle file, not %d operands", argc - optind);
-    if (!op.mission)
-        opt_usage_error(&st, "need a mission file (-m FILE)");
-    if ((op.dt > 0) + (op.nat > 0) + op.nodes > 1)
-        opt_usage_error(&st, "--dt, --at and --nodes exclude each other");
+        opt_usage_error(st, "one vehicle file, not %d operands", argc - optind);
+    if (!op->mission)
+        opt_usage_error(st, "need a mission file (-m FILE)");
+    if ((op->dt > 0) + (op->nat > 0) + op->nodes > 1)
+        opt_usage_error(st, "--dt, --at and --nodes exclude each other");
+    return argv[optind];
+}
+
+/* The rotor map into map: the option, else the vehicle's key; checked
+ * against the vehicle and the air at the mission's altitude (exit 1 if it
+ * does not fit).  Returns its path, or NULL if there is none. */
+static const char *load_map(const struct options *op, const struct vehicle *v,
+                            const struct mission *mis, struct rotormap *map)
+{
+    const char *map_path = op->map ? op->map : *v->rotor_map ? v->rotor_map : NULL;
+    if (!map_path)
+        return NULL;
+    struct err e;
+    struct atmos_state air;
+    if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &air, &e))
+        err_die(EXIT_DATA, "%s: %s", op->mission, e.msg);
+    struct mapfile_expect x = {.blades = v->blades, .R_m = v->R_m,
+                               .omega_radps = v->omega_radps, .rho_kgpm3 = air.rho_kgpm3,
+                               .altitude_m = mis->altitude_m,
+                               .temperature_offset_K = mis->temperature_offset_K};
+    if (mapfile_load(map_path, &x, map, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    return map_path;
+}
+
+/* The times of the output rows (--at, --nodes, or every dt and t_f) into
+ * *ts, the node of each (-1 between nodes) into *node; returns their
+ * number. */
+static int sample_times(const struct options *op, const struct mission *mis,
+                        const struct colloc *col, double **ts, int **node)
+{
+    int n = 0;
+    if (op->nat) {
+        for (int i = 0; i < op->nat; i++)
+            if (op->at[i] < 0 || op->at[i] > col->tf * (1 + 1e-12))
+                err_die(EXIT_DATA, "--at: %g s is outside the manoeuvre [0, %.6g s]", op->at[i],
+                        col->tf);
+        *ts = err_xrealloc(NULL, sizeof(double) * op->nat);
+        memcpy(*ts, op->at, sizeof(double) * op->nat);
+        n = op->nat;
+    } else if (op->nodes) {
+        n = col->N + 1;
+        *ts = err_xrealloc(NULL, sizeof(double) * n);
+        for (int k = 0; k < n; k++)
+            (*ts)[k] = col->tau[k] * col->tf;
+    } else {
+        double dt = op->dt > 0 ? op->dt : mis->dt_s;
+        long m = (long)floor(col->tf / dt * (1 + 1e-12)) + 2;
+        if (m > 10000000)
+            err_die(EXIT_DATA, "--dt %g s gives more than 1e7 waypoints", dt);
+        *ts = err_xrealloc(NULL, sizeof(double) * m);
+        for (long k = 0; k * dt < col->tf - 1e-9 * dt; k++)
+            (*ts)[n++] = k * dt;
+        (*ts)[n++] = col->tf; /* the end of the manoeuvre is always a waypoint */
+    }
+    *node = err_xrealloc(NULL, sizeof(int) * n);
+    for (int i = 0; i < n; i++) {
+        (*node)[i] = -1;
+        if (op->nodes)
+            (*node)[i] = i;
+        else
+            for (int k = 0; k <= col->N; k++)
+                if (fabs((*ts)[i] - col->tau[k] * col->tf) < 1e-9)
+                    (*node)[i] = k;
+    }
+    return n;
+}
+
+int main(int argc, char **argv)
+{
+    struct opt_state st;
+    struct options op = {.dt = -1, .tol = 5e-3, .maxref = 2};
+    const char *vehicle_path = parse_options(&st, &op, argc, argv);
     struct err e;
     struct vehicle v;
     struct mission mis;
-    if (vehicle_load(argv[optind], &v, &e) || mission_load(op.mission, &mis, &e))
+    if (vehicle_load(vehicle_path, &v, &e) || mission_load(op.mission, &mis, &e))
         err_die(EXIT_DATA, "%s", e.msg);
-    /* the rotor map: the option, else the vehicle's key; checked against
-     * the vehicle and the air at the mission's altitude */
-    const char *map_path = op.map ? op.map : *v.rotor_map ? v.rotor_map : NULL;
-    static struct rotormap map;
-    if (map_path) {
-        struct atmos_state air;
-        if (atmos_isa(mis.altitude_m, mis.temperature_offset_K, &air, &e))
-            err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
-        struct mapfile_expect x = {.blades = v.blades, .R_m = v.R_m,
-                                   .omega_radps = v.omega_radps, .rho_kgpm3 = air.rho_kgpm3,
-                                   .altitude_m = mis.altitude_m,
-                                   .temperature_offset_K = mis.temperature_offset_K};
-        if (mapfile_load(map_path, &x, &map, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    }
-    static struct flight fl;
+    struct rotormap map = {0};
+    const char *map_path = load_map(&op, &v, &mis, &map);
+    struct flight fl;
     if (flight_setup(&fl, &v, &mis, map_path ? &map : NULL, &e))
         err_die(EXIT_DATA, "%s: %s", op.mission, e.msg);
     fl.derivative_test_file = op.derivative_test;
@@ -280,47 +337,9 @@ int main(int argc, char **argv)
                  "cubics are extrapolated there",
                  map_path, map.box_lo[0], map.box_hi[0], map.box_lo[1], map.box_hi[1],
                  map.box_lo[2], map.box_hi[2], t_out, x_out[0], x_out[1], x_out[2]);
-
-    /* sample times */
-    int n = 0;
     double *ts;
     int *node;
-    if (op.nat) {
-        for (int i = 0; i < op.nat; i++)
-            if (op.at[i] < 0 || op.at[i] > col.tf * (1 + 1e-12))
-                err_die(EXIT_DATA, "--at: %g s is outside the manoeuvre [0, %.6g s]", op.at[i],
-                        col.tf);
-        ts = err_xrealloc(NULL, sizeof(double) * op.nat);
-        memcpy(ts, op.at, sizeof(double) * op.nat);
-        n = op.nat;
-        node = NULL;
-    } else if (op.nodes) {
-        n = col.N + 1;
-        ts = err_xrealloc(NULL, sizeof(double) * n);
-        for (int k = 0; k < n; k++)
-            ts[k] = col.tau[k] * col.tf;
-        node = NULL;
-    } else {
-        double dt = op.dt > 0 ? op.dt : mis.dt_s;
-        long m = (long)floor(col.tf / dt * (1 + 1e-12)) + 2;
-        if (m > 10000000)
-            err_die(EXIT_DATA, "--dt %g s gives more than 1e7 waypoints", dt);
-        ts = err_xrealloc(NULL, sizeof(double) * m);
-        for (long k = 0; k * dt < col.tf - 1e-9 * dt; k++)
-            ts[n++] = k * dt;
-        ts[n++] = col.tf; /* the end of the manoeuvre is always a waypoint */
-        node = NULL;
-    }
-    node = err_xrealloc(NULL, sizeof(int) * n);
-    for (int i = 0; i < n; i++) {
-        node[i] = -1;
-        if (op.nodes)
-            node[i] = i;
-        else
-            for (int k = 0; k <= col.N; k++)
-                if (fabs(ts[i] - col.tau[k] * col.tf) < 1e-9)
-                    node[i] = k;
-    }
+    int n = sample_times(&op, &mis, &col, &ts, &node);
     struct rec_writer *w =
         rec_writer_new(stdout, "standard output", op.states ? "states/1" : "waypoints/1",
                        st.header_mode);
