@@ -18,6 +18,10 @@ _Static_assert((int)Solve_Succeeded == COLLOC_SOLVED &&
                    (int)Solved_To_Acceptable_Level == COLLOC_ACCEPTABLE,
                "colloc's statuses are Ipopt's");
 
+/* A bound beyond Ipopt's nlp_lower_bound_inf and nlp_upper_bound_inf
+ * (-+1e19): no bound. */
+#define IPOPT_INF 2e19
+
 /* What Ipopt's callbacks see: the NLP and the caller's options. */
 struct solve {
     struct nlp nlp;
@@ -191,7 +195,7 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     double *gl = xcalloc(m, sizeof(double)), *gu = xcalloc(m, sizeof(double));
     double *xs = xcalloc(n, sizeof(double)), *gs = xcalloc(m, sizeof(double));
     double *z = xcalloc(n, sizeof(double));
-    nlp_bounds(s, 2e19, xl, xu, gl, gu, xs, gs);
+    nlp_bounds(s, IPOPT_INF, xl, xu, gl, gu, xs, gs);
     nlp_pack(s, c, z);
     /* start inside the bounds */
     for (int j = 0; j < n; j++)
@@ -200,14 +204,14 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     IpoptProblem ip = CreateIpoptProblem(n, xl, xu, m, gl, gu, s->nnz_jac, s->nnz_hess, 0, cb_f,
                                          cb_g, cb_grad_f, cb_jac, cb_hess);
     int rc = 0;
+    double obj = 0;
+    enum ApplicationReturnStatus st = Internal_Error;
     if (!ip) {
         rc = err_set(e, "Ipopt refused the problem (%d variables, %d constraints)", n, m);
         goto out;
     }
     set_options(ip, o, opt, xs, gs);
-    double obj = 0;
     clock_t c0 = clock();
-    enum ApplicationReturnStatus st = Internal_Error;
     if ((rc = solve_off_stdout(ip, z, &obj, &sv, &st, e)) < 0)
         goto out;
     nlp_unpack(s, z, c);
