@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 /* ------------------------------------------------------------------ */
 /* x'' = u: states (position, velocity), one control */
@@ -105,6 +106,56 @@ static void test_double_integrator(void)
     tf = solve_tf(&o, 40, 2, &c);
     CHECK_NEAR(tf, 2 * sqrt(2.0), 1e-6, "double integrator d = 4, a = 2: T* = 2 sqrt 2");
     colloc_free(&c);
+}
+
+/* colloc_options.progress: every iteration, in order, the last one the
+ * solve's count; colloc itself writes nothing to stdout or stderr. */
+struct progress_log {
+    int calls, last, in_order;
+};
+
+static void log_progress(void *ctx, int iter, int restoration, double objective,
+                         double constr_viol)
+{
+    (void)restoration, (void)objective, (void)constr_viol;
+    struct progress_log *pl = ctx;
+    pl->in_order = pl->in_order && iter == pl->last + 1;
+    pl->last = iter;
+    pl->calls++;
+}
+
+static void test_progress(void)
+{
+    double x0[2], xf[2];
+    struct ocp o = double_integrator(1, -1, 1, 10, xf, x0);
+    struct colloc c;
+    struct err e;
+    struct progress_log pl = {0, -1, 1};
+    struct colloc_options opt = {.progress = log_progress, .progress_ctx = &pl};
+    FILE *sink = tmpfile();
+    int fd = sink ? fileno(sink) : -1, keep_out = dup(1), keep_err = dup(2);
+    fflush(stdout);
+    int ok = fd >= 0 && keep_out >= 0 && keep_err >= 0 && dup2(fd, 1) >= 0 && dup2(fd, 2) >= 0;
+    int rc = -1;
+    if (ok && colloc_init(&c, &o, 20, NULL, &e) == 0) {
+        c.tf = 3;
+        rc = colloc_solve(&o, &c, &opt, &e);
+    }
+    fflush(stdout);
+    dup2(keep_out, 1), dup2(keep_err, 2);
+    off_t written = fd >= 0 ? lseek(fd, 0, SEEK_END) : -1;
+    if (sink)
+        fclose(sink);
+    if (keep_out >= 0)
+        close(keep_out);
+    if (keep_err >= 0)
+        close(keep_err);
+    CHECK(ok && rc == 0, "a solve with a progress callback");
+    CHECK(pl.in_order && pl.calls == c.iterations + 1 && pl.last == c.iterations,
+          "progress: iterations 0 .. the solve's count, in order");
+    CHECK(written == 0, "colloc_solve writes nothing to stdout or stderr");
+    if (rc == 0)
+        colloc_free(&c);
 }
 
 static void test_bang_bang(void)
@@ -279,6 +330,7 @@ int main(void)
 {
     test_derivatives();
     test_double_integrator();
+    test_progress();
     test_bang_bang();
     test_bryson_denham();
     return check_done();
