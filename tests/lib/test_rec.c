@@ -530,6 +530,59 @@ static void test_lazy_header(void)
     free(out);
 }
 
+/* The ECSV header parser, piece by piece: each refusal with its line, one
+ * case a line, and the forms it reads. */
+static void test_header_lines(void)
+{
+#define HEAD "# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n# - {name: a, datatype: int64}\n"
+    static const struct {
+        const char *in, *want, *what;
+    } bad[] = {
+        {"# %ECSV 1.0\n# delimiter: ','\na\n1\n", "test:2: expected '# ---' after", "no dashes"},
+        {"# %ECSV 1.0\na\n1\n", "test:2: ECSV header has no '# ---' line", "names before dashes"},
+        {"# %ECSV 1.0\n# ---\n# datatype:\n# - {name: a, datatype: int64}\na\n1\n",
+         "test:5: ECSV header must declare delimiter", "no delimiter"},
+        {"# %ECSV 1.0\n# ---\n# delimiter: ';'\na\n1\n", "test:3: only the ',' delimiter is read",
+         "a semicolon delimiter"},
+        {"# %ECSV 1.0\n# ---\n# delimiter: ','\n# 9bad line\na\n1\n",
+         "test:4: cannot read this ECSV header line", "a top-level line that is no key"},
+        {"# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n#   {name: a}\na\n1\n",
+         "test:5: expected a '- {name: ...}' column entry", "a column entry without its dash"},
+        {"# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n# - {name: a}\na\n1\n",
+         "test:5: malformed column entry", "a column entry without its datatype"},
+        {HEAD "# meta:\n#   schema: x\n#    ! odd\na\n1\n", "test:8: cannot read this meta line",
+         "a meta line that is neither entry nor item"},
+        {HEAD "# meta:\n#   9x: 1\na\n1\n", "test:7: cannot read this meta line", "a meta key that is no key"},
+        {HEAD "# meta:\n#   trailer: 'true\na\n1\n", "test:7: malformed meta value",
+         "an unterminated quote in meta.trailer"},
+        {HEAD "# meta:\n#   history: [a, 'b c'\na\n1\n", "test:7: malformed meta value",
+         "an unclosed flow sequence in meta.history"},
+        {HEAD "# meta:\n#   history: x\na\n1\n", "test:7: malformed meta value",
+         "meta.history as a plain value"},
+        {HEAD "# meta:\n#   history:\n#   - 'open\na\n1\n", "test:8: unterminated quoted string",
+         "an unterminated quote in a history item"},
+        {HEAD "# meta: !!omap\n# - {schema: y/1}\n#   notdash: 1\na\n1\n",
+         "test:8: cannot read this meta line", "an !!omap entry without its dash"},
+        {"# %ECSV 1.0\n# ---\n# delimiter: ','\n# datatype:\n",
+         "test:4: the stream ends inside its header", "a stream cut in its header"},
+        {"# %ECSV 2.0\n# ---\na\n1\n", "test:1: ECSV version 2.0 is not read", "ECSV 2"},
+    };
+    for (size_t k = 0; k < sizeof bad / sizeof *bad; k++)
+        check_refused(bad[k].in, bad[k].want, bad[k].what);
+    check_read(HEAD "# meta:\n#   history: [a, 'b c', \"d\"]\n#   units: {a: b}\n#   list:\n"
+                    "#   - a1\n#   # a comment\na\n1\n2\n",
+               2, "a flow history, a flow value and an item list under another key");
+    struct src src;
+    struct err e;
+    struct rec_reader *r = open_str(&src, HEAD "# meta:\n#   history: [a, 'b c', \"d\"]\na\n1\n",
+                                    1000, NULL, &e);
+    CHECK(r && rec_nhistory(r) == 3 && strcmp(rec_history(r, 1), "b c") == 0 &&
+              strcmp(rec_history(r, 2), "d") == 0,
+          "meta.history as a flow sequence: three lines, unquoted");
+    rec_close(r);
+#undef HEAD
+}
+
 int main(void)
 {
     test_chunks();
@@ -537,6 +590,7 @@ int main(void)
     test_reorder();
     test_writer();
     test_trailer();
+    test_header_lines();
     test_nul();
     test_lazy_header();
     test_memory();
