@@ -130,12 +130,8 @@ void rec_close(struct rec_reader *r)
         free(r->cols[i].datatype);
         free(r->cols[i].description);
     }
-    for (int i = 0; i < r->nhist; i++)
-        free(r->history[i]);
-    for (int i = 0; i < r->nextra; i++)
-        free(r->meta_extra[i]);
-    free(r->history);
-    free(r->meta_extra);
+    free_strs(r->history, r->nhist);
+    free_strs(r->meta_extra, r->nextra);
     free(r->cols);
     free(r->col_line);
     free(r->schema_name);

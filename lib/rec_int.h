@@ -103,6 +103,14 @@ static inline void push_str(char ***v, int *n, char *s)
     (*v)[(*n)++] = s;
 }
 
+/* Frees the n strings of v, and v. */
+static inline void free_strs(char **v, int n)
+{
+    for (int i = 0; i < n; i++)
+        free(v[i]);
+    free(v);
+}
+
 /* ---- rec_read.c: lines and libcsv ---- */
 
 /* The next line of input (its newline replaced by a NUL; the buffer keeps

@@ -341,12 +341,8 @@ int rec_w_end(struct rec_writer *w, struct err *e)
         free(w->cols[i].datatype);
         free(w->cols[i].description);
     }
-    for (int i = 0; i < w->nhist; i++)
-        free(w->hist[i]);
-    for (int i = 0; i < w->nextra; i++)
-        free(w->extra[i]);
-    free(w->hist);
-    free(w->extra);
+    free_strs(w->hist, w->nhist);
+    free_strs(w->extra, w->nextra);
     free(w->cols);
     free(w->filename);
     free(w->schema_name);
