@@ -215,7 +215,8 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     if ((rc = solve_off_stdout(ip, z, &obj, &sv, &st, e)) < 0)
         goto out;
     nlp_unpack(s, z, c);
-    c->derivative_errors = opt->derivative_test_file ? count_flagged(opt->derivative_test_file) : -1;
+    c->derivative_errors =
+        opt->derivative_test_file ? count_flagged(opt->derivative_test_file) : -1;
     c->status = st;
     c->objective = obj;
     c->constr_viol = colloc_defect(o, c);

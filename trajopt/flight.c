@@ -598,7 +598,7 @@ int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, doub
             return 0;
         if (ref >= maxref) {
             static const char *const nm[NX] = {"u", "w", "q", "x", "h", "theta", "C_T,front",
-                                         "C_T,rear"};
+                                               "C_T,rear"};
             int iw = 0;
             for (int i = 1; i < NX; i++)
                 if (errs[i] > errs[iw])

@@ -81,10 +81,10 @@ static int write_states(struct rec_writer *w, const struct flight *fl, const str
                         const struct colloc *c, const double *ts, const int *node, int n,
                         struct err *e)
 {
-    static const char *const names[] = {"t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m",
-                                  "pitch_deg", "V_mps", "ct_front", "ct_rear",
-                                  "ct_rate_front_ps", "ct_rate_rear_ps", "w_in_front_mps",
-                                  "w_in_rear_mps", "power_W"};
+    static const char *const names[] = {
+        "t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m", "pitch_deg", "V_mps",
+        "ct_front", "ct_rear", "ct_rate_front_ps", "ct_rate_rear_ps", "w_in_front_mps",
+        "w_in_rear_mps", "power_W"};
     int col[16];
     for (int k = 0; k < 16; k++)
         if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0)
@@ -112,11 +112,10 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
                            const struct ocp *o, const struct colloc *c, const double *ts, int n,
                            double dT, struct err *e)
 {
-    static const char *const names[] = {"wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg",
-                                  "gamma_deg", "V_mps", "alpha_disk_deg", "rho_kgpm3", "c_mps",
-                                  "rotor", "blades", "R_m", "hub_x_m", "hub_y_m", "hub_z_m",
-                                  "spin", "omega_radps", "ct", "w_in_mps", "collective_deg",
-                                  "power_W"};
+    static const char *const names[] = {
+        "wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg", "gamma_deg", "V_mps",
+        "alpha_disk_deg", "rho_kgpm3", "c_mps", "rotor", "blades", "R_m", "hub_x_m", "hub_y_m",
+        "hub_z_m", "spin", "omega_radps", "ct", "w_in_mps", "collective_deg", "power_W"};
     enum { NC = sizeof names / sizeof *names };
     int col[NC];
     for (int k = 0; k < NC; k++)
