@@ -96,9 +96,10 @@ struct row {
 };
 
 /* Builds s (source, m, f, radius already set; file and line for messages)
- * from n rows: the latitudes must be a regular grid from -90 to 90 and the
- * longitudes one from 0 to 360 - step (given as -180..180 or 0..360), each
- * direction once; a pole given by a single row is spread over its longitudes.
+ * from n rows on the grid of lib/sphgrid.h: the latitudes must be a regular
+ * grid from -90 to 90 and the longitudes one from 0 to 360 - step (given as
+ * -180..180 or 0..360), each direction once; a pole given by a single row is
+ * spread over its longitudes.
  * With fill_dB finite, directions no row gives get that level (an imported
  * hemisphere) and the latitudes need only be regular.  phasor, spla, delta say
  * which optional values the rows carry.  Returns 0, or -1 with e set (and
