@@ -11,6 +11,7 @@
 #include "rec.h"
 #include "scene.h"
 #include "spacing.h"
+#include "sphere_rows.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -147,71 +148,24 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
     c->n++;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The sorted distinct values of v[0..n) (equal within 1e-9 deg); their count. */
-static int distinct(const double *v, int n, double *out)
-{
-    memcpy(out, v, (size_t)n * sizeof *out);
-    qsort(out, (size_t)n, sizeof *out, cmp_double);
-    int k = 0;
-    for (int i = 0; i < n; i++)
-        if (!k || out[i] - out[k - 1] > 1e-9)
-            out[k++] = out[i];
-    return k;
-}
-
-/* The channel's rows as a full, evenly spaced latitude-longitude grid, or a
- * data error naming the first row of the sphere (a sphere with holes). */
+/* The channel's rows as its sphere, or a data error naming the first row of
+ * the sphere. */
 static void make_grid(const struct waypoint *w, struct chan *c)
 {
-    double *la = malloc((size_t)c->n * sizeof *la), *lo = malloc((size_t)c->n * sizeof *lo);
-    int nla = distinct(c->lat, c->n, la), nlo = distinct(c->lon, c->n, lo);
-    double dla = nla > 1 ? (la[nla - 1] - la[0]) / (nla - 1) : 180;
-    double dlo = 360.0 / nlo;
-    const char *bad = NULL;
-    for (int i = 1; i < nla && !bad; i++)
-        if (fabs(la[i] - la[0] - i * dla) > 1e-6)
-            bad = "latitudes not evenly spaced";
-    for (int j = 1; j < nlo && !bad; j++)
-        if (fabs(lo[j] - lo[0] - j * dlo) > 1e-6)
-            bad = "longitudes not evenly spaced over 360 degrees";
-    if (!bad && nlo < 4)
-        bad = "fewer than 4 longitudes";
-    if (!bad && (nla < 2 || la[0] > -90 + dla + 1e-6 || la[nla - 1] < 90 - dla - 1e-6))
-        bad = "latitudes do not cover -90..90";
-    if (bad)
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
-                           "directions are not a grid (%s)",
-                fname, c->line, w->wp, c->source, c->m, bad);
-    struct sphere_grid *g = &c->g;
-    g->nlat = nla, g->nlon = nlo;
-    g->lat0 = la[0] * M_PI / 180, g->dlat = dla * M_PI / 180;
-    g->lon0 = lo[0] * M_PI / 180, g->dlon = dlo * M_PI / 180;
-    g->p = calloc((size_t)nla * nlo, sizeof *g->p);
-    char *seen = calloc((size_t)nla * nlo, 1);
-    for (int k = 0; k < c->n; k++) {
-        int i = (int)lround((c->lat[k] - la[0]) / dla), j = (int)lround((c->lon[k] - lo[0]) / dlo);
-        j %= nlo;
-        if (seen[i * nlo + j]++)
-            err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction "
-                               "(%g, %g) given twice",
-                    fname, c->line, w->wp, c->source, c->m, c->lat[k], c->lon[k]);
-        g->p[i * nlo + j] = c->p[k];
-    }
-    for (int i = 0; i < nla; i++)
-        for (int j = 0; j < nlo; j++)
-            if (!seen[i * nlo + j])
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the "
-                                   "sphere has a hole at lat %g, lon %g",
-                        fname, c->line, w->wp, c->source, c->m, la[i], lo[j]);
-    free(seen);
-    free(la);
-    free(lo);
+    struct sphere_rows_fault f;
+    if (!sphere_rows_grid(&c->g, c->lat, c->lon, c->p, c->n, &f))
+        return;
+    if (f.kind == ROWS_TWICE)
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction (%g, %g) "
+                           "given twice",
+                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
+    if (f.kind == ROWS_HOLE)
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere has a "
+                           "hole at lat %g, lon %g",
+                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
+    err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
+                       "directions are not a grid (%s)",
+            fname, c->line, w->wp, c->source, c->m, f.why);
 }
 
 struct progress {
