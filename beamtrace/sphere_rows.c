@@ -46,7 +46,7 @@ static const char *not_grid(const double *la, int nla, const double *lo, int nlo
 
 /* The rows into the grid g of the distinct latitudes la (step dla) and
  * longitudes lo (step dlo): -1 with f set for a direction given twice or
- * one given by no row. */
+ * one given by no row (a pole given by one row is given). */
 static int fill(struct sphere_grid *g, const double *la, double dla, const double *lo, double dlo,
                 const double *lat, const double *lon, const double complex *p, int n,
                 struct sphere_rows_fault *f)
@@ -63,6 +63,17 @@ static int fill(struct sphere_grid *g, const double *la, double dla, const doubl
             rc = -1;
         }
         g->p[i * nlo + j] = p[k];
+    }
+    /* a pole is one direction: given by one row, it is that row at every
+     * longitude (sphere/1, vtolnoise-records(5)) */
+    for (int i = 0; i < nla && !rc; i += nla - 1) {
+        int given = 0, j0 = 0;
+        for (int j = 0; j < nlo; j++)
+            if (seen[i * nlo + j])
+                given++, j0 = j;
+        if (given == 1 && fabs(fabs(la[i]) - 90) < 1e-9)
+            for (int j = 0; j < nlo; j++)
+                g->p[i * nlo + j] = g->p[i * nlo + j0], seen[i * nlo + j] = 1;
     }
     for (int i = 0; i < nla && !rc; i++)
         for (int j = 0; j < nlo && !rc; j++)

@@ -16,7 +16,8 @@ struct sphere_rows_fault {
 
 /* The sphere g of the n rows (lat_deg[k], lon_deg[k] in 0..360) and their
  * rms phasors p[k], in any order: a full, evenly spaced latitude-longitude
- * grid, each direction once, with at least 4 longitudes (g->p allocated).
+ * grid, each direction once (a pole, one direction, may be one row), with at
+ * least 4 longitudes (g->p allocated).
  * Returns 0, or -1 with f set (and nothing allocated). */
 int sphere_rows_grid(struct sphere_grid *g, const double *lat_deg, const double *lon_deg,
                      const double complex *p, int n, struct sphere_rows_fault *f);
