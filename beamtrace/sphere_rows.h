@@ -14,11 +14,12 @@ struct sphere_rows_fault {
     double lat_deg, lon_deg;  /* ROWS_TWICE: the row's direction; ROWS_HOLE: the one missing */
 };
 
-/* The sphere g of the n rows (lat_deg[k], lon_deg[k] in 0..360) and their
- * rms phasors p[k], in any order: a full, evenly spaced latitude-longitude
- * grid, each direction once (a pole, one direction, may be one row), with at
- * least 4 longitudes (g->p allocated).
- * Returns 0, or -1 with f set (and nothing allocated). */
+/* The sphere g of the n rows (lat_deg[k], lon_deg[k]) and their rms phasors
+ * p[k], in any order, on the grid of sphere/1 (lib/sphgrid.h): latitudes
+ * from -90 to 90 and longitudes from 0 by steps that divide 180 and 360,
+ * each direction once (a pole, one direction, may be one row), and at least
+ * 4 longitudes (g->p allocated).  Returns 0, or -1 with f set (and nothing
+ * allocated). */
 int sphere_rows_grid(struct sphere_grid *g, const double *lat_deg, const double *lon_deg,
                      const double complex *p, int n, struct sphere_rows_fault *f);
 

@@ -3,7 +3,8 @@
  * row (vtolnoise-records(5), sphere(1)): such a sphere is the same sphere as
  * the one whose pole is repeated at every longitude, node for node, and its
  * field at the receivers is the same to the bit.  Rows in any order land on
- * their nodes; holes and directions given twice are named. */
+ * their nodes; holes and directions given twice are named, and grids that
+ * are not sphere/1's (cell centres, a pole short) are refused. */
 #include "beamcase.h"
 #include "sphere_rows.h"
 
@@ -112,6 +113,27 @@ static void test_faults(void)
     CHECK(sphere_rows_grid(&g, r.lat, r.lon, r.p, m, &f) == -1 && f.kind == ROWS_NOT_GRID &&
               strcmp(f.why, "fewer than 4 longitudes") == 0,
           "3 longitudes are too few for the interpolation");
+    /* cell centres, or a sphere short of a pole: not sphere/1, which sphere
+     * refuses too (beamtrace took them before lib/sphgrid) */
+    rows(&r, 0);
+    m = 0;
+    for (int k = 0; k < r.n; k++)
+        if (r.lat[k] < 90)
+            r.lat[m] = r.lat[k] + STEP / 2.0, r.lon[m] = r.lon[k], r.p[m] = r.p[k], m++;
+    CHECK(sphere_rows_grid(&g, r.lat, r.lon, r.p, m, &f) == -1 && f.kind == ROWS_NOT_GRID &&
+              strcmp(f.why, "latitudes do not cover -90..90") == 0,
+          "latitudes -85 .. 85 are refused");
+    for (int k = 0; k < m; k++)
+        r.lat[k] -= STEP / 2.0;
+    CHECK(sphere_rows_grid(&g, r.lat, r.lon, r.p, m, &f) == -1 && f.kind == ROWS_NOT_GRID &&
+              strcmp(f.why, "latitudes do not cover -90..90") == 0,
+          "latitudes -90 .. 80, without the north pole, are refused");
+    rows(&r, 0);
+    for (int k = 0; k < r.n; k++)
+        r.lon[k] += STEP / 2.0;
+    CHECK(sphere_rows_grid(&g, r.lat, r.lon, r.p, r.n, &f) == -1 && f.kind == ROWS_NOT_GRID &&
+              strcmp(f.why, "longitudes do not start at 0") == 0,
+          "longitudes 5 .. 355 are refused");
 }
 
 int main(void)
