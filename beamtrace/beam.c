@@ -329,7 +329,7 @@ static void continuation(struct tracer *tr, const struct bstate *start, int dir,
 {
     struct sides wall = one_side(p, N);
     const struct beam_env *env = tr->env;
-    struct bstate *c = malloc(2 * sizeof *c);
+    struct bstate *c = err_xrealloc(NULL, 2 * sizeof *c);
     c[0] = *start;
     double a_hit[BEAM_MAX_CH] = {0};
     for (int k = 0; k < env->nch; k++)
@@ -450,7 +450,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
                         const struct scene_hit *g, const struct sides *extra)
 {
     const struct beam_env *env = tr->env;
-    struct bstate *m = malloc(2 * sizeof *m);
+    struct bstate *m = err_xrealloc(NULL, 2 * sizeof *m);
     mirror(s0, g->p, g->n, &m[0]);
     mirror(s1, g->p, g->n, &m[1]);
     struct sides sd = *extra;
@@ -458,7 +458,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
     int nch = env->nch, had = tr->have_last, rigid = tr->last_rigid;
     vec3 lp = tr->last_p, ln = tr->last_n;
     double lc = tr->last_c;
-    double complex *keep = malloc(3 * (size_t)nch * sizeof *keep);
+    double complex *keep = err_xrealloc(NULL, 3 * (size_t)nch * sizeof *keep);
     memcpy(keep, tr->R, nch * sizeof *keep);
     memcpy(keep + nch, tr->Rb, nch * sizeof *keep);
     memcpy(keep + 2 * nch, tr->Zl, nch * sizeof *keep);
@@ -504,11 +504,11 @@ void beam_trace(const struct beam_env *env, const struct beam_start *b, struct c
                 struct beam_stats *st)
 {
     /* the tracer holds 4 arrays of BEAM_MAX_CH phasors: on the heap */
-    struct tracer *tr = calloc(1, sizeof *tr);
+    struct tracer *tr = memset(err_xrealloc(NULL, sizeof *tr), 0, sizeof *tr);
     tr->env = env, tr->a0 = b->a0, tr->out = out, tr->st = st;
     for (int k = 0; k < env->nch; k++)
         tr->R[k] = 1;
-    struct bstate *S = calloc(2, sizeof *S);
+    struct bstate *S = memset(err_xrealloc(NULL, 2 * sizeof *S), 0, 2 * sizeof *S);
     struct bstate *s0 = &S[0], *s1 = &S[1];
     s0->r = b->r;
     profile_at(env->atm, s0->r.x.z, &s0->m);

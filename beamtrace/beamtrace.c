@@ -268,8 +268,8 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     if (run->sc && w->z < scene_ground_z(run->sc, w->x, w->y))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the source at z = %g m is below the ground",
                 fname, w->line, w->wp, w->z);
-    const struct sphere_grid **grid = malloc((size_t)w->nch * sizeof *grid);
-    double *f = malloc((size_t)w->nch * sizeof *f);
+    const struct sphere_grid **grid = err_xrealloc(NULL, (size_t)w->nch * sizeof *grid);
+    double *f = err_xrealloc(NULL, (size_t)w->nch * sizeof *f);
     double Rs = w->ch[0].Rs;
     for (int k = 0; k < w->nch; k++) {
         grid[k] = &w->ch[k].g;
@@ -331,7 +331,7 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     opt_check_work(run->st, wk.steps, what);
     err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
              wk.beams, 1 + wk.path_m / wk.step_m);
-    double complex *out = malloc((size_t)run->nrx * w->nch * sizeof *out);
+    double complex *out = err_xrealloc(NULL, (size_t)run->nrx * w->nch * sizeof *out);
     struct field_stats st;
     if (field_compute(run->sc, atm, run->rp, run->nrx, &src, &fo, out, &st, &e))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: %s", fname, w->line, w->wp, e.msg);
@@ -348,7 +348,7 @@ static void write_waypoint(struct run *run, struct waypoint *w)
              st.b.evaluations, now() - pg.t0);
     /* one row per harmonic and receiver: the sources of a harmonic add as
      * phasors where all have one, else as energies */
-    char *done = calloc((size_t)w->nch, 1);
+    char *done = memset(err_xrealloc(NULL, (size_t)w->nch), 0, (size_t)w->nch);
     for (int k = 0; k < w->nch; k++) {
         if (done[k])
             continue;
@@ -481,7 +481,7 @@ int main(int argc, char **argv)
         err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op.receivers);
     if (!run.nrx)
         opt_usage_error(&st, "no receivers: give a scene with receiver grids or --receivers FILE");
-    run.rp = malloc((size_t)run.nrx * sizeof *run.rp);
+    run.rp = err_xrealloc(NULL, (size_t)run.nrx * sizeof *run.rp);
     for (int k = 0; k < 6; k++)
         run.rxbox[k] = k % 2 ? -INFINITY : INFINITY;
     for (int i = 0; i < run.nrx; i++) {

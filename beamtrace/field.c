@@ -2,6 +2,8 @@
  * field.h). */
 #include "field.h"
 
+#include "err.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -151,8 +153,9 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     env.incoherent = o->incoherent;
     env.floor_Pa = o->floor_Pa;
     bounds(sc, atm, ix.box, src, o, &env);
-    double *omega = malloc((size_t)nch * sizeof *omega);
-    struct absorption *abs = calloc((size_t)nch, sizeof *abs);
+    double *omega = err_xrealloc(NULL, (size_t)nch * sizeof *omega);
+    struct absorption *abs = memset(err_xrealloc(NULL, (size_t)nch * sizeof *abs), 0,
+                                    (size_t)nch * sizeof *abs);
     int bad = 0;
     for (int k = 0; k < nch; k++) {
         omega[k] = 2 * M_PI * src->f_Hz[k];
@@ -167,8 +170,8 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     int nb = launch_grid(o->dtheta, src->heading, &L);
     double M = src->V / m0.c, tau0 = o->launch_m / m0.c;
     int nblocks = (nb + BLOCK - 1) / BLOCK;
-    struct contrib *buf = malloc(ROUND * sizeof *buf);
-    struct beam_stats *bst = malloc(ROUND * sizeof *bst);
+    struct contrib *buf = err_xrealloc(NULL, ROUND * sizeof *buf);
+    struct beam_stats *bst = err_xrealloc(NULL, ROUND * sizeof *bst);
     for (int q = 0; q < ROUND; q++)
         contrib_init(&buf[q], nch);
     for (int r0 = 0; !bad && r0 < nblocks; r0 += ROUND) {

@@ -2,6 +2,7 @@
 #include "profile.h"
 
 #include "atmos.h"
+#include "err.h"
 #include "rec.h"
 
 #include <math.h>
@@ -31,10 +32,11 @@ struct profile {
  * tridiagonal (Thomas) solve; all zero with two points (linear). */
 static void spline_fit(const double *z, struct spline *s, int n)
 {
-    s->m = calloc((size_t)n, sizeof *s->m);
+    s->m = memset(err_xrealloc(NULL, (size_t)n * sizeof *s->m), 0, (size_t)n * sizeof *s->m);
     if (n < 3)
         return;
-    double *c = calloc((size_t)n, sizeof *c), *d = calloc((size_t)n, sizeof *d);
+    double *c = memset(err_xrealloc(NULL, (size_t)n * sizeof *c), 0, (size_t)n * sizeof *c);
+    double *d = memset(err_xrealloc(NULL, (size_t)n * sizeof *d), 0, (size_t)n * sizeof *d);
     for (int i = 1; i < n - 1; i++) {
         double h0 = z[i] - z[i - 1], h1 = z[i + 1] - z[i];
         double a = h0 / 6, b = (h0 + h1) / 3, cc = h1 / 6;
@@ -76,7 +78,7 @@ static void spline_eval(const double *z, const struct spline *s, int n, double x
 
 struct profile *profile_uniform(double T_K, double p_Pa, double rh_pct)
 {
-    struct profile *p = calloc(1, sizeof *p);
+    struct profile *p = memset(err_xrealloc(NULL, sizeof *p), 0, sizeof *p);
     p->uni[Q_T] = T_K, p->uni[Q_P] = p_Pa, p->uni[Q_RH] = rh_pct;
     p->still = 1;
     return p;
@@ -99,7 +101,7 @@ static void turning_tables(struct profile *p)
 {
     int n = (int)ceil(p->z[p->n - 1] - p->z[0]) + 1;
     p->ng = n;
-    p->cmax_up = malloc(4 * (size_t)n * sizeof(double));
+    p->cmax_up = err_xrealloc(NULL, 4 * (size_t)n * sizeof(double));
     p->vmax_up = p->cmax_up + n, p->cmax_dn = p->vmax_up + n, p->vmax_dn = p->cmax_dn + n;
     for (int i = 0; i < n; i++) {
         struct medium m;
@@ -144,7 +146,7 @@ struct profile *profile_read(const char *path, struct err *e)
             rec_close(r);
             return NULL;
         }
-    struct profile *p = calloc(1, sizeof *p);
+    struct profile *p = memset(err_xrealloc(NULL, sizeof *p), 0, sizeof *p);
     int cap = 0, st, bad = 0;
     while ((st = rec_next(r, e)) > 0) {
         if (p->n == cap) {
@@ -265,13 +267,13 @@ int absorption_init(struct absorption *a, const struct profile *p, double f_Hz)
     a->dz = ABS_DZ;
     if (!p->n) {
         a->z0 = 0, a->n = 1;
-        a->a_dBpm = malloc(sizeof *a->a_dBpm);
+        a->a_dBpm = err_xrealloc(NULL, sizeof *a->a_dBpm);
         a->a_dBpm[0] = atmos_absorption_dBpm(f_Hz, p->uni[Q_T], p->uni[Q_P], p->uni[Q_RH]);
         return isfinite(a->a_dBpm[0]) ? 0 : -1;
     }
     a->z0 = p->z[0];
     a->n = (int)ceil((p->z[p->n - 1] - p->z[0]) / ABS_DZ) + 1;
-    a->a_dBpm = malloc((size_t)a->n * sizeof *a->a_dBpm);
+    a->a_dBpm = err_xrealloc(NULL, (size_t)a->n * sizeof *a->a_dBpm);
     for (int i = 0; i < a->n; i++) {
         double T, pa, rh;
         profile_air(p, a->z0 + i * ABS_DZ, &T, &pa, &rh);

@@ -25,7 +25,7 @@ void rxindex_build(struct rxindex *ix, const vec3 *p, int n)
     }
     if (n == 0) {
         ix->nx = ix->ny = 0;
-        ix->start = calloc(1, sizeof *ix->start);
+        ix->start = memset(err_xrealloc(NULL, sizeof *ix->start), 0, sizeof *ix->start);
         return;
     }
     double wx = b[1] - b[0], wy = b[3] - b[2], w = fmax(fmax(wx, wy), 1e-3);
@@ -40,11 +40,11 @@ void rxindex_build(struct rxindex *ix, const vec3 *p, int n)
     ix->nx = (int)floor(wx / h) + 1;
     ix->ny = (int)floor(wy / h) + 1;
     size_t nc = (size_t)ix->nx * ix->ny;
-    ix->start = calloc(nc + 1, sizeof *ix->start);
-    ix->idx = malloc((size_t)n * sizeof *ix->idx);
-    ix->zlo = malloc(nc * sizeof *ix->zlo);
-    ix->zhi = malloc(nc * sizeof *ix->zhi);
-    int *cell = malloc((size_t)n * sizeof *cell);
+    ix->start = memset(err_xrealloc(NULL, (nc + 1) * sizeof *ix->start), 0, (nc + 1) * sizeof *ix->start);
+    ix->idx = err_xrealloc(NULL, (size_t)n * sizeof *ix->idx);
+    ix->zlo = err_xrealloc(NULL, nc * sizeof *ix->zlo);
+    ix->zhi = err_xrealloc(NULL, nc * sizeof *ix->zhi);
+    int *cell = err_xrealloc(NULL, (size_t)n * sizeof *cell);
     for (size_t c = 0; c < nc; c++)
         ix->zlo[c] = INFINITY, ix->zhi[c] = -INFINITY;
     for (int i = 0; i < n; i++) {
@@ -58,7 +58,7 @@ void rxindex_build(struct rxindex *ix, const vec3 *p, int n)
     }
     for (size_t c = 0; c < nc; c++)
         ix->start[c + 1] += ix->start[c];
-    int *fill = calloc(nc, sizeof *fill);
+    int *fill = memset(err_xrealloc(NULL, nc * sizeof *fill), 0, nc * sizeof *fill);
     for (int i = 0; i < n; i++)
         ix->idx[ix->start[cell[i]] + fill[cell[i]]++] = i;
     free(fill);
