@@ -58,21 +58,17 @@ struct options {
 
 enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RAD, C_SRC, C_M, C_F, C_LAT,
        C_LON, C_PRMS, C_PRE, C_PIM, NCOL };
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-} incols[NCOL] = {
-    {"wp", "", REC_INT64}, {"t_s", "s", REC_FLOAT64}, {"x_m", "m", REC_FLOAT64},
-    {"y_m", "m", REC_FLOAT64}, {"z_m", "m", REC_FLOAT64}, {"heading_deg", "deg", REC_FLOAT64},
-    {"pitch_deg", "deg", REC_FLOAT64}, {"gamma_deg", "deg", REC_FLOAT64},
-    {"V_mps", "m/s", REC_FLOAT64}, {"radius_m", "m", REC_FLOAT64}, {"source", "", REC_STRING},
-    {"m", "", REC_INT64}, {"f_Hz", "Hz", REC_FLOAT64}, {"lat_deg", "deg", REC_FLOAT64},
-    {"lon_deg", "deg", REC_FLOAT64}, {"p_rms_Pa", "Pa", REC_FLOAT64},
-    {"p_re_Pa", "Pa", REC_FLOAT64}, {"p_im_Pa", "Pa", REC_FLOAT64},
+/* The columns of sphere/1 it reads (units and types from the schema); the
+ * phasor is optional. */
+static const char *const in_names[NCOL] = {
+    "wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg", "gamma_deg", "V_mps",
+    "radius_m", "source", "m", "f_Hz", "lat_deg", "lon_deg", "p_rms_Pa", "p_re_Pa", "p_im_Pa",
 };
 
-static const char *out_cols[] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface",
-                                 "spl_dB", "p_re_Pa", "p_im_Pa"};
+/* The columns of ground/1 it writes. */
+enum { O_WP, O_T, O_M, O_F, O_RX, O_RY, O_RZ, O_SURFACE, O_SPL, O_PRE, O_PIM, NOUT };
+static const char *const out_names[NOUT] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m",
+                                            "surface", "spl_dB", "p_re_Pa", "p_im_Pa"};
 
 /* The rows of one source and harmonic at the current waypoint. */
 struct chan {
@@ -205,7 +201,7 @@ struct run {
     vec3 *rp;
     double rxbox[6];            /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
     struct rec_writer *w;
-    int oc[11];
+    int oc[NOUT];
 };
 
 /* The source must lie near where it is heard: within SCENE_FAR_M of the
@@ -368,15 +364,18 @@ static void write_waypoint(struct run *run, struct waypoint *w)
             }
             double prms = phase ? cabs(P) : sqrt(e2);
             const struct receiver *r = &run->rx[i];
-            double v[11] = {0, w->t, 0, w->ch[k].f_Hz, r->p.x, r->p.y, r->p.z, 0,
-                            prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY,
-                            phase ? creal(P) : NAN, phase ? cimag(P) : NAN};
-            rec_w_int(run->w, run->oc[0], w->wp);
-            rec_w_int(run->w, run->oc[2], w->ch[k].m);
-            rec_w_str(run->w, run->oc[7], surface_name(r->kind));
-            for (int c = 0; c < 11; c++)
-                if (c != 0 && c != 2 && c != 7)
-                    rec_w_num(run->w, run->oc[c], v[c]);
+            const int *oc = run->oc;
+            rec_w_int(run->w, oc[O_WP], w->wp);
+            rec_w_num(run->w, oc[O_T], w->t);
+            rec_w_int(run->w, oc[O_M], w->ch[k].m);
+            rec_w_num(run->w, oc[O_F], w->ch[k].f_Hz);
+            rec_w_num(run->w, oc[O_RX], r->p.x);
+            rec_w_num(run->w, oc[O_RY], r->p.y);
+            rec_w_num(run->w, oc[O_RZ], r->p.z);
+            rec_w_str(run->w, oc[O_SURFACE], surface_name(r->kind));
+            rec_w_num(run->w, oc[O_SPL], prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY);
+            rec_w_num(run->w, oc[O_PRE], phase ? creal(P) : NAN);
+            rec_w_num(run->w, oc[O_PIM], phase ? cimag(P) : NAN);
             if (rec_w_row(run->w, &e))
                 err_die(EXIT_DATA, "%s", e.msg);
         }
@@ -415,7 +414,7 @@ static void check_same_source(const struct waypoint *w, struct rec_reader *r, co
         num_format_double(w->first[k], there);
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %s here, %s on the first row of "
                            "the waypoint (line %ld): one source position and flight a waypoint",
-                fname, rec_line(r), w->wp, incols[source_cols[k]].name, here, there, w->line);
+                fname, rec_line(r), w->wp, in_names[source_cols[k]], here, there, w->line);
     }
 }
 
@@ -498,13 +497,12 @@ int main(int argc, char **argv)
         err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
     int h[NCOL];
-    for (int k = 0; k < NCOL; k++)
-        if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type,
-                     k < C_PRE ? REC_REQUIRED : 0, &h[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
+        rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
     run.w = rec_writer_new(stdout, "standard output", "ground/1", st.header_mode);
-    for (int k = 0; k < 11; k++)
-        if ((run.oc[k] = rec_w_schema_col(run.w, out_cols[k], &e)) < 0)
+    for (int k = 0; k < NOUT; k++)
+        if ((run.oc[k] = rec_w_schema_col(run.w, out_names[k], &e)) < 0)
             err_die(EXIT_DATA, "%s", e.msg);
     rec_w_history(run.w, r, st.command);
     if (rec_w_begin(run.w, &e))

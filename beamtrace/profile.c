@@ -136,13 +136,12 @@ struct profile *profile_read(const char *path, struct err *e)
 {
     static const char *names[NQ + 1] = {"T_K", "wind_x_mps", "wind_y_mps", "rh_pct", "p_Pa",
                                         "z_m"};
-    static const char *units[NQ + 1] = {"K", "m/s", "m/s", "%", "Pa", "m"};
     struct rec_reader *r = rec_open_path(path, "atmosphere/1", 0, e);
     if (!r)
         return NULL;
     int h[NQ + 1];
     for (int k = 0; k <= NQ; k++)
-        if (rec_bind(r, names[k], units[k], REC_FLOAT64, k == Q_P ? 0 : REC_REQUIRED, &h[k], e)) {
+        if (rec_bind_field(r, names[k], k == Q_P ? 0 : REC_REQUIRED, &h[k], e)) {
             rec_close(r);
             return NULL;
         }

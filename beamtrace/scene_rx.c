@@ -355,12 +355,11 @@ int scene_read_receivers(const struct scene *s, const char *path, struct receive
     struct rec_reader *r = rec_open_path(path, "points/1", 0, e);
     if (!r) return -1;
     int h[3], n = 0, cap = 0, st;
-    static const char *name[3] = {"x_m", "y_m", "z_m"};
-    for (int k = 0; k < 3; k++)
-        if (rec_bind(r, name[k], "m", REC_FLOAT64, REC_REQUIRED, &h[k], e)) {
-            rec_close(r);
-            return -1;
-        }
+    static const char *const name[3] = {"x_m", "y_m", "z_m"};
+    if (rec_bind_fields(r, name, 3, REC_REQUIRED, h, e)) {
+        rec_close(r);
+        return -1;
+    }
     struct receiver *rx = NULL;
     while ((st = rec_next(r, e)) > 0) {
         vec3 p = v3(rec_num(r, h[0]), rec_num(r, h[1]), rec_num(r, h[2]));
