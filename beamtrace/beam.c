@@ -172,6 +172,26 @@ struct visit_ctx {
     const struct sides *sd;
 };
 
+/* The cosine of the last reflection's angle at a receiver at tube
+ * coordinates (a, b) of m (fraction f of the step s0 s1): the receiver's own
+ * specular angle, not the beam's, so that the beams of a receiver share one
+ * coefficient: from the wave normal at the receiver, s + a ds_1 + b ds_2 (on
+ * level ground, from its horizontal slowness by Snell's law at the ground's
+ * height: rays curve between the two in a profile). */
+static double specular_cos(const struct tracer *tr, const struct bstate *s0,
+                           const struct bstate *s1, const struct bstate *m, double f, double a,
+                           double b)
+{
+    const vec3 *ds = m->r.ds;
+    vec3 sr = v3_add(m->r.s, v3_add(v3_scale(ds[0], a), v3_scale(ds[1], b)));
+    if (fabs(tr->last_n.z) > 1 - 1e-9) { /* level ground: Snell's sin / c */
+        double c_here = lerp(s0->m.c, s1->m.c, f), sh = hypot(sr.x, sr.y) / ray_norm(sr);
+        double sin_g = fmin(1, tr->last_c / c_here * sh);
+        return sqrt(1 - sin_g * sin_g);
+    }
+    return fmin(1, fabs(v3_dot(v3_unit(sr), tr->last_n)));
+}
+
 /* The beam between s0 and s1 at receiver i, if i crosses its transverse
  * plane in this step (docs/physics.md §5.3). */
 static void visit(void *vctx, int i)
@@ -225,21 +245,7 @@ static void visit(void *vctx, int i)
     /* e^(-i pi nc / 2) */
     static const double complex kmah_of[4] = {1, -I, -1, I};
     double complex kmah = kmah_of[((nc % 4) + 4) % 4];
-    /* the last reflection's coefficient at the receiver's own specular
-     * angle, not the beam's, so that the beams of a receiver share one
-     * coefficient: from the wave normal at the receiver, s + a ds_1 + b ds_2
-     * (on level ground, from its horizontal slowness by Snell's law at the
-     * ground's height: rays curve between the two in a profile) */
-    double cr = 1;
-    if (tr->have_last && !tr->last_rigid) {
-        vec3 sr = v3_add(m.r.s, v3_add(v3_scale(ds[0], a), v3_scale(ds[1], b)));
-        if (fabs(tr->last_n.z) > 1 - 1e-9) { /* level ground: Snell's sin / c */
-            double c_here = lerp(s0->m.c, s1->m.c, f), sh = hypot(sr.x, sr.y) / ray_norm(sr);
-            double sin_g = fmin(1, tr->last_c / c_here * sh);
-            cr = sqrt(1 - sin_g * sin_g);
-        } else
-            cr = fmin(1, fabs(v3_dot(v3_unit(sr), tr->last_n)));
-    }
+    double cr = tr->have_last && !tr->last_rigid ? specular_cos(tr, s0, s1, &m, f, a, b) : 1;
     double complex *v = contrib_add(tr->out, i);
     for (int k = 0; k < env->nch; k++) {
         double att = lerp(s0->atten[k], s1->atten[k], f);

@@ -240,19 +240,21 @@ static void check_source(const struct run *run, const struct waypoint *w, double
     }
 }
 
-static void write_waypoint(struct run *run, struct waypoint *w)
+/* The air of a waypoint: the profile, which must hold the source, or
+ * uniform air from the source's height (*uni, to free); and the source
+ * above the ground. */
+static const struct profile *waypoint_air(const struct run *run, const struct waypoint *w,
+                                          struct profile **uni)
 {
     const struct options *op = run->op;
-    struct err e;
-    for (int k = 0; k < w->nch; k++)
-        make_grid(w, &w->ch[k]);
-    struct profile *uni = NULL;
     const struct profile *atm = run->atm;
+    *uni = NULL;
     if (!atm) {
         struct atmos_state a;
+        struct err e;
         if (atmos_isa(w->z, 0, &a, &e))
             err_die(EXIT_DATA, "%s:%ld: waypoint %lld: %s", fname, w->line, w->wp, e.msg);
-        atm = uni = profile_uniform(op->have_T ? op->T_C + 273.15 : a.T_K, a.p_Pa, op->rh_pct);
+        atm = *uni = profile_uniform(op->have_T ? op->T_C + 273.15 : a.T_K, a.p_Pa, op->rh_pct);
     } else {
         double z0, z1;
         profile_range(atm, &z0, &z1);
@@ -264,8 +266,14 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     if (run->sc && w->z < scene_ground_z(run->sc, w->x, w->y))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the source at z = %g m is below the ground",
                 fname, w->line, w->wp, w->z);
-    const struct sphere_grid **grid = err_xrealloc(NULL, (size_t)w->nch * sizeof *grid);
-    double *f = err_xrealloc(NULL, (size_t)w->nch * sizeof *f);
+    return atm;
+}
+
+/* The waypoint's source for the field: its spheres (all of one radius) and
+ * frequencies into grid and f (w->nch each). */
+static struct field_source waypoint_source(const struct waypoint *w,
+                                           const struct sphere_grid **grid, double *f)
+{
     double Rs = w->ch[0].Rs;
     for (int k = 0; k < w->nch; k++) {
         grid[k] = &w->ch[k].g;
@@ -276,114 +284,141 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     }
     struct field_source src = {v3(w->x, w->y, w->z), w->heading * M_PI / 180,
                                w->gamma * M_PI / 180, w->V, Rs, w->nch, grid, f};
-    check_source(run, w, fmin(1.0, Rs));
+    return src;
+}
+
+/* The launch spacing of a waypoint [deg]: --dtheta, or the one that
+ * converges for its air and highest frequency (beamtrace/spacing.h); says
+ * which and why with -v. */
+static double launch_spacing(const struct run *run, const struct waypoint *w,
+                             const struct profile *atm, const struct field_source *src)
+{
+    double dtheta_deg = run->op->dtheta_deg;
+    if (dtheta_deg > 0) {
+        err_info("waypoint %lld: launch spacing %g deg (--dtheta)", w->wp, dtheta_deg);
+        return dtheta_deg;
+    }
+    double f_max = 0;
+    for (int k = 0; k < src->nch; k++)
+        f_max = fmax(f_max, src->f_Hz[k]);
+    struct spacing_estimate est;
+    spacing_auto(atm, src->pos, f_max, run->rxbox, &est);
+    dtheta_deg = est.dtheta_deg;
+    if (est.grad == 0 && profile_is_homogeneous(atm))
+        err_info("waypoint %lld: launch spacing %g deg (straight rays: uniform air)", w->wp,
+                 dtheta_deg);
+    else if (est.grad == 0)
+        err_info("waypoint %lld: launch spacing %g deg (straight rays: no sound-speed or "
+                 "wind gradient between z = %g and %g m)",
+                 w->wp, dtheta_deg, est.z0, est.z1);
+    else
+        err_info("waypoint %lld: launch spacing %.4g deg (refraction: gradient |dc/dz| + "
+                 "|dv/dz| up to %.4g 1/s at z = %.1f m, farthest receiver %.0f m, %g Hz: "
+                 "phase spread k kappa L^2 dtheta^2 = %.3f, target %g%s)",
+                 w->wp, dtheta_deg, est.grad, est.z_grad, est.range_m, est.f_Hz, est.phi,
+                 SPACING_PHI, est.capped ? "; capped at the smallest spacing" : "");
+    if (est.capped)
+        err_warn("%s:%ld: waypoint %lld: the launch spacing that converges (phase spread "
+                 "%.3f at %g deg) is below %g deg: the field may be low; give --dtheta",
+                 fname, w->line, w->wp, est.phi, dtheta_deg, SPACING_MIN_DEG);
+    return dtheta_deg;
+}
+
+/* Bounded work: the estimate of the waypoint's ray steps before the beams
+ * are made, against --max-work. */
+static void check_work(const struct run *run, const struct waypoint *w, const struct profile *atm,
+                       const struct field_source *src, const struct field_opts *fo,
+                       double dtheta_deg)
+{
+    struct field_work wk;
+    field_estimate(run->sc, atm, run->rxbox, src, fo, &wk);
+    char what[400];
+    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
+                                "%g m (--step) along a mean path of %.3g m",
+             fname, w->line, w->wp, wk.beams, dtheta_deg,
+             run->op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
+             1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
+    opt_check_work(run->st, wk.steps, what);
+    err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
+             wk.beams, 1 + wk.path_m / wk.step_m);
+}
+
+/* The ground/1 row of harmonic channel c at receiver r. */
+static void write_row(struct run *run, const struct waypoint *w, const struct chan *c,
+                      const struct receiver *r, double prms, double complex P, int phasor)
+{
+    const int *oc = run->oc;
+    struct err e;
+    rec_w_int(run->w, oc[O_WP], w->wp);
+    rec_w_num(run->w, oc[O_T], w->t);
+    rec_w_int(run->w, oc[O_M], c->m);
+    rec_w_num(run->w, oc[O_F], c->f_Hz);
+    rec_w_num(run->w, oc[O_RX], r->p.x);
+    rec_w_num(run->w, oc[O_RY], r->p.y);
+    rec_w_num(run->w, oc[O_RZ], r->p.z);
+    rec_w_str(run->w, oc[O_SURFACE], surface_name(r->kind));
+    rec_w_num(run->w, oc[O_SPL], prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY);
+    rec_w_num(run->w, oc[O_PRE], phasor ? creal(P) : NAN);
+    rec_w_num(run->w, oc[O_PIM], phasor ? cimag(P) : NAN);
+    if (rec_w_row(run->w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
+/* One row per harmonic and receiver: the sources of a harmonic added
+ * (field_harmonics). */
+static void write_rows(struct run *run, const struct waypoint *w, const double complex *out)
+{
+    long long *m = err_xrealloc(NULL, (size_t)w->nch * sizeof *m);
+    int *has_phase = err_xrealloc(NULL, (size_t)w->nch * sizeof *has_phase);
+    for (int k = 0; k < w->nch; k++)
+        m[k] = w->ch[k].m, has_phase[k] = w->ch[k].has_phase;
+    struct field_harmonic *hs;
+    int nh = field_harmonics(m, has_phase, w->nch, run->op->incoherent, &hs);
+    for (int q = 0; q < nh; q++)
+        for (int i = 0; i < run->nrx; i++) {
+            double complex P;
+            double prms = field_sum(out, w->nch, i, &hs[q], run->op->incoherent, &P);
+            write_row(run, w, &w->ch[hs[q].ch[0]], &run->rx[i], prms, P, hs[q].phasors);
+        }
+    field_harmonics_free(hs, nh);
+    free(m);
+    free(has_phase);
+}
+
+/* A waypoint read whole: its field at the receivers, written. */
+static void write_waypoint(struct run *run, struct waypoint *w)
+{
+    const struct options *op = run->op;
+    for (int k = 0; k < w->nch; k++)
+        make_grid(w, &w->ch[k]);
+    struct profile *uni;
+    const struct profile *atm = waypoint_air(run, w, &uni);
+    const struct sphere_grid **grid = err_xrealloc(NULL, (size_t)w->nch * sizeof *grid);
+    double *f = err_xrealloc(NULL, (size_t)w->nch * sizeof *f);
+    struct field_source src = waypoint_source(w, grid, f);
+    check_source(run, w, fmin(1.0, src.Rs));
     struct progress pg = {op->verbose, isatty(2), w->wp, now()};
     struct medium m0;
     profile_at(atm, w->z, &m0);
     if (!(w->V >= 0 && w->V < m0.c))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: V_mps must be in [0, c)", fname, w->line,
                 w->wp);
-    double dtheta_deg = op->dtheta_deg;
-    if (!(dtheta_deg > 0)) {
-        double f_max = 0;
-        for (int k = 0; k < w->nch; k++)
-            f_max = fmax(f_max, f[k]);
-        struct spacing_estimate est;
-        spacing_auto(atm, src.pos, f_max, run->rxbox, &est);
-        dtheta_deg = est.dtheta_deg;
-        if (est.grad == 0 && profile_is_homogeneous(atm))
-            err_info("waypoint %lld: launch spacing %g deg (straight rays: uniform air)", w->wp,
-                     dtheta_deg);
-        else if (est.grad == 0)
-            err_info("waypoint %lld: launch spacing %g deg (straight rays: no sound-speed or "
-                     "wind gradient between z = %g and %g m)",
-                     w->wp, dtheta_deg, est.z0, est.z1);
-        else
-            err_info("waypoint %lld: launch spacing %.4g deg (refraction: gradient |dc/dz| + "
-                     "|dv/dz| up to %.4g 1/s at z = %.1f m, farthest receiver %.0f m, %g Hz: "
-                     "phase spread k kappa L^2 dtheta^2 = %.3f, target %g%s)",
-                     w->wp, dtheta_deg, est.grad, est.z_grad, est.range_m, est.f_Hz, est.phi,
-                     SPACING_PHI, est.capped ? "; capped at the smallest spacing" : "");
-        if (est.capped)
-            err_warn("%s:%ld: waypoint %lld: the launch spacing that converges (phase spread "
-                     "%.3f at %g deg) is below %g deg: the field may be low; give --dtheta",
-                     fname, w->line, w->wp, est.phi, dtheta_deg, SPACING_MIN_DEG);
-    } else {
-        err_info("waypoint %lld: launch spacing %g deg (--dtheta)", w->wp, dtheta_deg);
-    }
-    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, Rs),
+    double dtheta_deg = launch_spacing(run, w, atm, &src);
+    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, src.Rs),
                             op->step_m,
                             op->reflections, op->incoherent,
                             20e-6 * pow(10, op->floor_dB / 20), show_progress, &pg};
-    /* bounded work: the estimate before the beams are made */
-    struct field_work wk;
-    field_estimate(run->sc, atm, run->rxbox, &src, &fo, &wk);
-    char what[400];
-    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
-                                "%g m (--step) along a mean path of %.3g m",
-             fname, w->line, w->wp, wk.beams, dtheta_deg,
-             op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
-             1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
-    opt_check_work(run->st, wk.steps, what);
-    err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
-             wk.beams, 1 + wk.path_m / wk.step_m);
+    check_work(run, w, atm, &src, &fo, dtheta_deg);
     double complex *out = err_xrealloc(NULL, (size_t)run->nrx * w->nch * sizeof *out);
     struct field_stats st;
+    struct err e;
     if (field_compute(run->sc, atm, run->rp, run->nrx, &src, &fo, out, &st, &e))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: %s", fname, w->line, w->wp, e.msg);
-    int hit = 0;
-    for (int i = 0; i < run->nrx; i++) {
-        int any = 0;
-        for (int k = 0; k < w->nch; k++)
-            any |= out[(size_t)i * w->nch + k] != 0;
-        hit += any;
-    }
     err_info("waypoint %lld: %ld beams, %ld steps, %ld reflections, %ld escapes; %d of %d "
              "receivers hit, %ld receiver updates; %.3f s",
-             w->wp, st.beams, st.b.steps, st.b.reflections, st.b.escapes, hit, run->nrx,
-             st.b.evaluations, now() - pg.t0);
-    /* one row per harmonic and receiver: the sources of a harmonic add as
-     * phasors where all have one, else as energies */
-    char *done = memset(err_xrealloc(NULL, (size_t)w->nch), 0, (size_t)w->nch);
-    for (int k = 0; k < w->nch; k++) {
-        if (done[k])
-            continue;
-        int phase = !op->incoherent;
-        for (int j = k; j < w->nch; j++)
-            if (w->ch[j].m == w->ch[k].m)
-                phase &= w->ch[j].has_phase || j == k;
-        for (int i = 0; i < run->nrx; i++) {
-            double complex P = 0;
-            double e2 = 0;
-            for (int j = k; j < w->nch; j++) {
-                if (w->ch[j].m != w->ch[k].m)
-                    continue;
-                double complex v = out[(size_t)i * w->nch + j];
-                P += v;
-                e2 += op->incoherent ? creal(v) : creal(v) * creal(v) + cimag(v) * cimag(v);
-            }
-            double prms = phase ? cabs(P) : sqrt(e2);
-            const struct receiver *r = &run->rx[i];
-            const int *oc = run->oc;
-            rec_w_int(run->w, oc[O_WP], w->wp);
-            rec_w_num(run->w, oc[O_T], w->t);
-            rec_w_int(run->w, oc[O_M], w->ch[k].m);
-            rec_w_num(run->w, oc[O_F], w->ch[k].f_Hz);
-            rec_w_num(run->w, oc[O_RX], r->p.x);
-            rec_w_num(run->w, oc[O_RY], r->p.y);
-            rec_w_num(run->w, oc[O_RZ], r->p.z);
-            rec_w_str(run->w, oc[O_SURFACE], surface_name(r->kind));
-            rec_w_num(run->w, oc[O_SPL], prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY);
-            rec_w_num(run->w, oc[O_PRE], phase ? creal(P) : NAN);
-            rec_w_num(run->w, oc[O_PIM], phase ? cimag(P) : NAN);
-            if (rec_w_row(run->w, &e))
-                err_die(EXIT_DATA, "%s", e.msg);
-        }
-        for (int j = k; j < w->nch; j++)
-            if (w->ch[j].m == w->ch[k].m)
-                done[j] = 1;
-    }
-    free(done);
+             w->wp, st.beams, st.b.steps, st.b.reflections, st.b.escapes,
+             field_hits(out, run->nrx, w->nch), run->nrx, st.b.evaluations, now() - pg.t0);
+    write_rows(run, w, out);
     free(out);
     free(grid);
     free(f);
@@ -444,6 +479,80 @@ static void parse_options(int argc, char **argv, struct opt_state *st, struct op
     err_verbosity(st->verbosity);
 }
 
+/* The scene of -s (a bounded load: a terrain grid counts against
+ * --max-work), or free space. */
+static struct scene *load_scene(const struct opt_state *st, const struct options *op)
+{
+    struct err e;
+    double cells = 0;
+    struct scene *sc = op->scene ? scene_load_limited(op->scene, st->max_work, &cells, &e)
+                                 : scene_free_space();
+    if (!sc && cells > 0) {
+        char what[sizeof e.msg + 40];
+        snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
+        opt_check_work(st, cells, what);
+    }
+    if (!sc)
+        err_die(EXIT_DATA, "%s", e.msg);
+    return sc;
+}
+
+/* The receivers of --receivers (*own, to free) or of the scene's grids,
+ * their points and their box into run. */
+static void set_receivers(struct run *run, const struct opt_state *st, struct scene *sc,
+                          struct receiver **own)
+{
+    const struct options *op = run->op;
+    struct err e;
+    *own = NULL;
+    if (op->receivers) {
+        run->nrx = scene_read_receivers(sc, op->receivers, own, &e);
+        if (run->nrx < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+        run->rx = *own;
+    } else {
+        run->rx = scene_receivers(sc, &run->nrx);
+    }
+    if (!run->nrx && op->receivers)
+        err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op->receivers);
+    if (!run->nrx)
+        opt_usage_error(st, "no receivers: give a scene with receiver grids or --receivers FILE");
+    run->rp = err_xrealloc(NULL, (size_t)run->nrx * sizeof *run->rp);
+    for (int k = 0; k < 6; k++)
+        run->rxbox[k] = k % 2 ? -INFINITY : INFINITY;
+    for (int i = 0; i < run->nrx; i++) {
+        run->rp[i] = run->rx[i].p;
+        const double c[3] = {run->rp[i].x, run->rp[i].y, run->rp[i].z};
+        for (int k = 0; k < 3; k++) {
+            run->rxbox[2 * k] = fmin(run->rxbox[2 * k], c[k]);
+            run->rxbox[2 * k + 1] = fmax(run->rxbox[2 * k + 1], c[k]);
+        }
+    }
+}
+
+/* The sphere/1 stream, its columns bound into h; ground/1 on standard
+ * output, begun. */
+static struct rec_reader *open_streams(struct run *run, const struct opt_state *st,
+                                       const char *in, int *h)
+{
+    struct err e;
+    struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
+    if (!r)
+        err_die(EXIT_DATA, "%s", e.msg);
+    fname = rec_filename(r);
+    if (rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
+        rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    run->w = rec_writer_new(stdout, "standard output", "ground/1", st->header_mode);
+    for (int k = 0; k < NOUT; k++)
+        if ((run->oc[k] = rec_w_schema_col(run->w, out_names[k], &e)) < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+    rec_w_history(run->w, r, st->command);
+    if (rec_w_begin(run->w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    return r;
+}
+
 int main(int argc, char **argv)
 {
     struct opt_state st;
@@ -452,61 +561,16 @@ int main(int argc, char **argv)
     if (argc - optind > 1)
         opt_usage_error(&st, "at most one sphere stream");
     struct err e;
-    double cells = 0;
-    struct scene *sc = op.scene ? scene_load_limited(op.scene, st.max_work, &cells, &e)
-                                : scene_free_space();
-    if (!sc && cells > 0) {
-        char what[sizeof e.msg + 40];
-        snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
-        opt_check_work(&st, cells, what);
-    }
-    if (!sc)
-        err_die(EXIT_DATA, "%s", e.msg);
+    struct scene *sc = load_scene(&st, &op);
     struct profile *atm = NULL;
     if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e)))
         err_die(EXIT_DATA, "%s", e.msg);
     struct run run = {&st, &op, op.scene ? sc : NULL, atm, NULL,
                       op.receivers ? op.receivers : op.scene, 0, NULL, {0}, NULL, {0}};
-    struct receiver *own = NULL;
-    if (op.receivers) {
-        run.nrx = scene_read_receivers(sc, op.receivers, &own, &e);
-        if (run.nrx < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-        run.rx = own;
-    } else {
-        run.rx = scene_receivers(sc, &run.nrx);
-    }
-    if (!run.nrx && op.receivers)
-        err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op.receivers);
-    if (!run.nrx)
-        opt_usage_error(&st, "no receivers: give a scene with receiver grids or --receivers FILE");
-    run.rp = err_xrealloc(NULL, (size_t)run.nrx * sizeof *run.rp);
-    for (int k = 0; k < 6; k++)
-        run.rxbox[k] = k % 2 ? -INFINITY : INFINITY;
-    for (int i = 0; i < run.nrx; i++) {
-        run.rp[i] = run.rx[i].p;
-        const double c[3] = {run.rp[i].x, run.rp[i].y, run.rp[i].z};
-        for (int k = 0; k < 3; k++) {
-            run.rxbox[2 * k] = fmin(run.rxbox[2 * k], c[k]);
-            run.rxbox[2 * k + 1] = fmax(run.rxbox[2 * k + 1], c[k]);
-        }
-    }
-    const char *in = optind < argc ? argv[optind] : "-";
-    struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
-    fname = rec_filename(r);
+    struct receiver *own;
+    set_receivers(&run, &st, sc, &own);
     int h[NCOL];
-    if (rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
-        rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    run.w = rec_writer_new(stdout, "standard output", "ground/1", st.header_mode);
-    for (int k = 0; k < NOUT; k++)
-        if ((run.oc[k] = rec_w_schema_col(run.w, out_names[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(run.w, r, st.command);
-    if (rec_w_begin(run.w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    struct rec_reader *r = open_streams(&run, &st, optind < argc ? argv[optind] : "-", h);
     static struct waypoint wp;
     int have = 0, status;
     while ((status = rec_next(r, &e)) > 0) {

@@ -131,6 +131,65 @@ void field_estimate(const struct scene *sc, const struct profile *atm, const dou
     w->steps = w->beams * (1 + w->path_m / w->step_m);
 }
 
+/* What the beams of a waypoint start from: the source, its launch set
+ * L[0..nb), the medium there, the launch time and Mach number, and the
+ * channels' angular frequencies. */
+struct launch_set {
+    const struct field_source *src;
+    const struct launch_dir *L;
+    int nb;
+    const struct medium *m0;
+    double tau0, M;
+    const double *omega;
+};
+
+/* The beams of block q into its contributions cb and counts sb. */
+static void trace_block(const struct beam_env *env, const struct launch_set *ls, int q,
+                        struct contrib *cb_out, struct beam_stats *sb_out)
+{
+    const struct field_source *src = ls->src;
+    int nch = src->nch;
+    /* the block's buffer and counts on this thread's stack while it works:
+     * neighbouring blocks share cache lines */
+    double complex a0[BEAM_MAX_CH];
+    struct contrib cb = *cb_out;
+    struct beam_stats sb = {0, 0, 0, 0};
+    cb.n = 0;
+    int b0 = q * BLOCK, b1 = b0 + BLOCK < ls->nb ? b0 + BLOCK : ls->nb;
+    for (int bi = b0; bi < b1; bi++) {
+        struct beam_start b;
+        b.r = launch_ray(ls->m0, src->pos, &ls->L[bi], ls->tau0);
+        double R0 = v3_norm(v3_sub(b.r.x, src->pos)), r_e;
+        vec3 d;
+        launch_visual(ls->L[bi].r, src->heading, src->gamma, ls->M, src->Rs, &d, &r_e);
+        /* the sphere's level is heard at r_e: carried back to R0 by
+         * spherical spreading and the phase of the path between */
+        for (int k = 0; k < nch; k++)
+            a0[k] = sphere_grid_at(src->grid[k], d) * (r_e / R0) *
+                    cexp(-I * ls->omega[k] / ls->m0->c * (r_e - R0));
+        b.a0 = a0;
+        beam_trace(env, &b, &cb, &sb);
+    }
+    *cb_out = cb;
+    *sb_out = sb;
+}
+
+/* A block's contributions added into the receivers, in order. */
+static void add_block(const struct contrib *c, const struct beam_stats *b, int nch,
+                      double complex *out, struct field_stats *st)
+{
+    for (int j = 0; j < c->n; j++) {
+        double complex *acc = &out[(size_t)c->rx[j] * nch];
+        const double complex *v = &c->v[(size_t)j * nch];
+        for (int k = 0; k < nch; k++)
+            acc[k] += v[k];
+    }
+    st->b.steps += b->steps;
+    st->b.reflections += b->reflections;
+    st->b.evaluations += b->evaluations;
+    st->b.escapes += b->escapes;
+}
+
 int field_compute(const struct scene *sc, const struct profile *atm, const vec3 *p, int n,
                   const struct field_source *src, const struct field_opts *o,
                   double complex *out, struct field_stats *st, struct err *e)
@@ -174,47 +233,14 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     struct beam_stats *bst = err_xrealloc(NULL, ROUND * sizeof *bst);
     for (int q = 0; q < ROUND; q++)
         contrib_init(&buf[q], nch);
+    struct launch_set ls = {src, L, nb, &m0, tau0, M, omega};
     for (int r0 = 0; !bad && r0 < nblocks; r0 += ROUND) {
         int nr = nblocks - r0 < ROUND ? nblocks - r0 : ROUND;
 #pragma omp parallel for schedule(dynamic, 1)
-        for (int q = 0; q < nr; q++) {
-            /* the block's buffer and counts on this thread's stack while it
-             * works: neighbouring blocks share cache lines */
-            double complex a0[BEAM_MAX_CH];
-            struct contrib cb = buf[q];
-            struct beam_stats sb = {0, 0, 0, 0};
-            cb.n = 0;
-            int b0 = (r0 + q) * BLOCK, b1 = b0 + BLOCK < nb ? b0 + BLOCK : nb;
-            for (int bi = b0; bi < b1; bi++) {
-                struct beam_start b;
-                b.r = launch_ray(&m0, src->pos, &L[bi], tau0);
-                double R0 = v3_norm(v3_sub(b.r.x, src->pos)), r_e;
-                vec3 d;
-                launch_visual(L[bi].r, src->heading, src->gamma, M, src->Rs, &d, &r_e);
-                /* the sphere's level is heard at r_e: carried back to R0 by
-                 * spherical spreading and the phase of the path between */
-                for (int k = 0; k < nch; k++)
-                    a0[k] = sphere_grid_at(src->grid[k], d) * (r_e / R0) *
-                            cexp(-I * omega[k] / m0.c * (r_e - R0));
-                b.a0 = a0;
-                beam_trace(&env, &b, &cb, &sb);
-            }
-            buf[q] = cb;
-            bst[q] = sb;
-        }
-        for (int q = 0; q < nr; q++) {
-            const struct contrib *c = &buf[q];
-            for (int j = 0; j < c->n; j++) {
-                double complex *acc = &out[(size_t)c->rx[j] * nch];
-                const double complex *v = &c->v[(size_t)j * nch];
-                for (int k = 0; k < nch; k++)
-                    acc[k] += v[k];
-            }
-            st->b.steps += bst[q].steps;
-            st->b.reflections += bst[q].reflections;
-            st->b.evaluations += bst[q].evaluations;
-            st->b.escapes += bst[q].escapes;
-        }
+        for (int q = 0; q < nr; q++)
+            trace_block(&env, &ls, r0 + q, &buf[q], &bst[q]);
+        for (int q = 0; q < nr; q++)
+            add_block(&buf[q], &bst[q], nch, out, st);
         long done = (long)(r0 + nr) * BLOCK < nb ? (long)(r0 + nr) * BLOCK : nb;
         if (o->progress)
             o->progress(o->progress_ctx, done, nb);
@@ -233,4 +259,62 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     if (bad)
         return err_set(e, "the ISO 9613-1 absorption is undefined for this air");
     return 0;
+}
+
+int field_hits(const double complex *out, int n, int nch)
+{
+    int hit = 0;
+    for (int i = 0; i < n; i++) {
+        int any = 0;
+        for (int k = 0; k < nch; k++)
+            any |= out[(size_t)i * nch + k] != 0;
+        hit += any;
+    }
+    return hit;
+}
+
+int field_harmonics(const long long *m, const int *has_phase, int nch, int incoherent,
+                    struct field_harmonic **h)
+{
+    struct field_harmonic *hs = err_xrealloc(NULL, (size_t)(nch ? nch : 1) * sizeof *hs);
+    char *done = memset(err_xrealloc(NULL, (size_t)nch), 0, (size_t)nch);
+    int nh = 0;
+    for (int k = 0; k < nch; k++) {
+        if (done[k])
+            continue;
+        struct field_harmonic *g = &hs[nh++];
+        g->n = 0;
+        g->ch = err_xrealloc(NULL, (size_t)(nch - k) * sizeof *g->ch);
+        g->phasors = !incoherent;
+        for (int j = k; j < nch; j++)
+            if (m[j] == m[k]) {
+                g->ch[g->n++] = j;
+                g->phasors &= has_phase[j] || j == k;
+                done[j] = 1;
+            }
+    }
+    free(done);
+    *h = hs;
+    return nh;
+}
+
+void field_harmonics_free(struct field_harmonic *h, int nh)
+{
+    for (int k = 0; k < nh; k++)
+        free(h[k].ch);
+    free(h);
+}
+
+double field_sum(const double complex *out, int nch, int i, const struct field_harmonic *h,
+                 int incoherent, double complex *P)
+{
+    double complex sum = 0;
+    double e2 = 0;
+    for (int q = 0; q < h->n; q++) {
+        double complex v = out[(size_t)i * nch + h->ch[q]];
+        sum += v;
+        e2 += incoherent ? creal(v) : creal(v) * creal(v) + cimag(v) * cimag(v);
+    }
+    *P = sum;
+    return h->phasors ? cabs(sum) : sqrt(e2);
 }

@@ -65,4 +65,32 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
                   const struct field_source *src, const struct field_opts *o,
                   double complex *out, struct field_stats *st, struct err *e);
 
+/* The receivers of out (field_compute's: n receivers, nch channels) that any
+ * beam reached. */
+int field_hits(const double complex *out, int n, int nch);
+
+/* The channels of one harmonic: how the sources of a harmonic add at a
+ * receiver (docs/physics.md §5.3). */
+struct field_harmonic {
+    int n;       /* its channels */
+    int *ch;     /* their indices, in order */
+    int phasors; /* they add as phasors (else as energies) */
+};
+
+/* The harmonics of nch channels of harmonics m[k], in the order of their
+ * first channel, into *h (allocated; field_harmonics_free): their count.
+ * Traced coherently, the channels of a harmonic add as phasors where every
+ * channel after its first has a phase (has_phase[k]; a harmonic of one
+ * channel is its own reference), else as energies. */
+int field_harmonics(const long long *m, const int *has_phase, int nch, int incoherent,
+                    struct field_harmonic **h);
+void field_harmonics_free(struct field_harmonic *h, int nh);
+
+/* The rms pressure of harmonic h at receiver i of out (nch channels a
+ * receiver; incoherent: out holds mean squares): the modulus of the sum *P of
+ * its phasors, or the root of the sum of its energies (*P then the sum of
+ * out, meaningless). */
+double field_sum(const double complex *out, int nch, int i, const struct field_harmonic *h,
+                 int incoherent, double complex *P);
+
 #endif
