@@ -8,6 +8,7 @@
 #include "num.h"
 #include "opt.h"
 #include "profile.h"
+#include "progress.h"
 #include "rec.h"
 #include "scene.h"
 #include "spacing.h"
@@ -17,8 +18,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 enum { OPT_TEMP = 256, OPT_HUMIDITY, OPT_RECEIVERS, OPT_DTHETA, OPT_REFL, OPT_INCOH, OPT_STEP,
        OPT_FLOOR };
@@ -53,7 +52,7 @@ static const struct opt_prog prog = {
 struct options {
     const char *scene, *atmosphere, *receivers;
     double T_C, rh_pct, dtheta_deg, step_m, floor_dB;
-    int have_T, reflections, incoherent, verbose;
+    int have_T, reflections, incoherent;
 };
 
 enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RAD, C_SRC, C_M, C_F, C_LAT,
@@ -164,30 +163,16 @@ static void make_grid(const struct waypoint *w, struct chan *c)
             fname, c->line, w->wp, c->source, c->m, f.why);
 }
 
-struct progress {
-    int on, tty;
-    long long wp;
-    double t0;
+/* The bar of -v on a terminal: the beams of a waypoint done. */
+struct waypoint_progress {
+    struct progress pg;
+    char label[40];
 };
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static void show_progress(void *ctx, long done, long total)
 {
-    struct progress *pg = ctx;
-    if (!pg->on || !pg->tty)
-        return;
-    int w = 40, k = (int)(w * done / (total ? total : 1));
-    fprintf(stderr, "\r%s: waypoint %lld [%.*s%*s] %ld/%ld beams", err_prog(), pg->wp, k,
-            "########################################", w - k, "", done, total);
-    if (done == total)
-        fputs("\r\033[K", stderr);
-    fflush(stderr);
+    struct waypoint_progress *p = ctx;
+    progress_bar(&p->pg, p->label, done, total, "beams");
 }
 
 struct run {
@@ -397,7 +382,9 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     double *f = err_xrealloc(NULL, (size_t)w->nch * sizeof *f);
     struct field_source src = waypoint_source(w, grid, f);
     check_source(run, w, fmin(1.0, src.Rs));
-    struct progress pg = {op->verbose, isatty(2), w->wp, now()};
+    struct waypoint_progress pg;
+    progress_init(&pg.pg);
+    snprintf(pg.label, sizeof pg.label, "waypoint %lld", w->wp);
     struct medium m0;
     profile_at(atm, w->z, &m0);
     if (!(w->V >= 0 && w->V < m0.c))
@@ -417,7 +404,8 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     err_info("waypoint %lld: %ld beams, %ld steps, %ld reflections, %ld escapes; %d of %d "
              "receivers hit, %ld receiver updates; %.3f s",
              w->wp, st.beams, st.b.steps, st.b.reflections, st.b.escapes,
-             field_hits(out, run->nrx, w->nch), run->nrx, st.b.evaluations, now() - pg.t0);
+             field_hits(out, run->nrx, w->nch), run->nrx, st.b.evaluations,
+             progress_clock() - pg.pg.t0_s);
     write_rows(run, w, out);
     free(out);
     free(grid);
@@ -475,7 +463,6 @@ static void parse_options(int argc, char **argv, struct opt_state *st, struct op
     }
     if (op->atmosphere && op->have_T)
         opt_usage_error(st, "--temperature is for uniform air: not with -a");
-    op->verbose = st->verbosity > 0;
     err_verbosity(st->verbosity);
 }
 
