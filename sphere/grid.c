@@ -193,7 +193,6 @@ static int grid_error(const struct sph *s, const struct row *rows, const struct 
 {
     char id[SPH_NAME_MAX + 64];
     snprintf(id, sizeof id, "source '%s', harmonic %lld", s->source, s->m);
-    const struct row *r = &rows[f->row];
     switch (f->fault) {
     case SPHGRID_NO_ROWS:
         return err_set(e, "%s:%ld: %s: no rows", s->file, s->line, id);
@@ -220,10 +219,12 @@ static int grid_error(const struct sph *s, const struct row *rows, const struct 
                        s->line, id, f->step);
     case SPHGRID_OFF_GRID:
         return err_set(e, "%s:%ld: direction (lat %g, lon %g) is off the grid of %g x %g deg",
-                       s->file, r->line, r->lat, r->lon, 180.0 / (g->nlat - 1), 360.0 / g->nlon);
+                       s->file, rows[f->row].line, rows[f->row].lat, rows[f->row].lon,
+                       180.0 / (g->nlat - 1), 360.0 / g->nlon);
     case SPHGRID_TWICE:
         return err_set(e, "%s:%ld: %s: direction (lat %g, lon %g) given twice (first at line %ld)",
-                       s->file, r->line, id, r->lat, r->lon, rows[f->first].line);
+                       s->file, rows[f->row].line, id, rows[f->row].lat, rows[f->row].lon,
+                       rows[f->first].line);
     case SPHGRID_MISSING:
         return err_set(e, "%s:%ld: %s: direction (lat %g, lon %g) is missing from the %g x %g deg "
                           "grid", s->file, s->line, id, f->lat_deg, f->lon_deg,
