@@ -14,8 +14,8 @@
 
 struct rows {
     int n;
-    double lat[NLAT * NLON], lon[NLAT * NLON];
-    double complex p[NLAT * NLON];
+    double lat[NLAT * NLON + 4], lon[NLAT * NLON + 4];
+    double complex p[NLAT * NLON + 4]; /* and a few more rows */
 };
 
 /* A directive source: a dipole along z plus a lobe to the left, with a
