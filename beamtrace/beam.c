@@ -172,6 +172,26 @@ struct visit_ctx {
     const struct sides *sd;
 };
 
+/* The cosine of the last reflection's angle at a receiver at tube
+ * coordinates (a, b) of m (fraction f of the step s0 s1): the receiver's own
+ * specular angle, not the beam's, so that the beams of a receiver share one
+ * coefficient: from the wave normal at the receiver, s + a ds_1 + b ds_2 (on
+ * level ground, from its horizontal slowness by Snell's law at the ground's
+ * height: rays curve between the two in a profile). */
+static double specular_cos(const struct tracer *tr, const struct bstate *s0,
+                           const struct bstate *s1, const struct bstate *m, double f, double a,
+                           double b)
+{
+    const vec3 *ds = m->r.ds;
+    vec3 sr = v3_add(m->r.s, v3_add(v3_scale(ds[0], a), v3_scale(ds[1], b)));
+    if (fabs(tr->last_n.z) > 1 - 1e-9) { /* level ground: Snell's sin / c */
+        double c_here = lerp(s0->m.c, s1->m.c, f), sh = hypot(sr.x, sr.y) / ray_norm(sr);
+        double sin_g = fmin(1, tr->last_c / c_here * sh);
+        return sqrt(1 - sin_g * sin_g);
+    }
+    return fmin(1, fabs(v3_dot(v3_unit(sr), tr->last_n)));
+}
+
 /* The beam between s0 and s1 at receiver i, if i crosses its transverse
  * plane in this step (docs/physics.md §5.3). */
 static void visit(void *vctx, int i)
@@ -225,21 +245,7 @@ static void visit(void *vctx, int i)
     /* e^(-i pi nc / 2) */
     static const double complex kmah_of[4] = {1, -I, -1, I};
     double complex kmah = kmah_of[((nc % 4) + 4) % 4];
-    /* the last reflection's coefficient at the receiver's own specular
-     * angle, not the beam's, so that the beams of a receiver share one
-     * coefficient: from the wave normal at the receiver, s + a ds_1 + b ds_2
-     * (on level ground, from its horizontal slowness by Snell's law at the
-     * ground's height: rays curve between the two in a profile) */
-    double cr = 1;
-    if (tr->have_last && !tr->last_rigid) {
-        vec3 sr = v3_add(m.r.s, v3_add(v3_scale(ds[0], a), v3_scale(ds[1], b)));
-        if (fabs(tr->last_n.z) > 1 - 1e-9) { /* level ground: Snell's sin / c */
-            double c_here = lerp(s0->m.c, s1->m.c, f), sh = hypot(sr.x, sr.y) / ray_norm(sr);
-            double sin_g = fmin(1, tr->last_c / c_here * sh);
-            cr = sqrt(1 - sin_g * sin_g);
-        } else
-            cr = fmin(1, fabs(v3_dot(v3_unit(sr), tr->last_n)));
-    }
+    double cr = tr->have_last && !tr->last_rigid ? specular_cos(tr, s0, s1, &m, f, a, b) : 1;
     double complex *v = contrib_add(tr->out, i);
     for (int k = 0; k < env->nch; k++) {
         double att = lerp(s0->atten[k], s1->atten[k], f);
@@ -329,7 +335,7 @@ static void continuation(struct tracer *tr, const struct bstate *start, int dir,
 {
     struct sides wall = one_side(p, N);
     const struct beam_env *env = tr->env;
-    struct bstate *c = malloc(2 * sizeof *c);
+    struct bstate *c = err_xrealloc(NULL, 2 * sizeof *c);
     c[0] = *start;
     double a_hit[BEAM_MAX_CH] = {0};
     for (int k = 0; k < env->nch; k++)
@@ -450,7 +456,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
                         const struct scene_hit *g, const struct sides *extra)
 {
     const struct beam_env *env = tr->env;
-    struct bstate *m = malloc(2 * sizeof *m);
+    struct bstate *m = err_xrealloc(NULL, 2 * sizeof *m);
     mirror(s0, g->p, g->n, &m[0]);
     mirror(s1, g->p, g->n, &m[1]);
     struct sides sd = *extra;
@@ -458,7 +464,7 @@ static void mirror_eval(struct tracer *tr, const struct bstate *s0, const struct
     int nch = env->nch, had = tr->have_last, rigid = tr->last_rigid;
     vec3 lp = tr->last_p, ln = tr->last_n;
     double lc = tr->last_c;
-    double complex *keep = malloc(3 * (size_t)nch * sizeof *keep);
+    double complex *keep = err_xrealloc(NULL, 3 * (size_t)nch * sizeof *keep);
     memcpy(keep, tr->R, nch * sizeof *keep);
     memcpy(keep + nch, tr->Rb, nch * sizeof *keep);
     memcpy(keep + 2 * nch, tr->Zl, nch * sizeof *keep);
@@ -504,11 +510,11 @@ void beam_trace(const struct beam_env *env, const struct beam_start *b, struct c
                 struct beam_stats *st)
 {
     /* the tracer holds 4 arrays of BEAM_MAX_CH phasors: on the heap */
-    struct tracer *tr = calloc(1, sizeof *tr);
+    struct tracer *tr = memset(err_xrealloc(NULL, sizeof *tr), 0, sizeof *tr);
     tr->env = env, tr->a0 = b->a0, tr->out = out, tr->st = st;
     for (int k = 0; k < env->nch; k++)
         tr->R[k] = 1;
-    struct bstate *S = calloc(2, sizeof *S);
+    struct bstate *S = memset(err_xrealloc(NULL, 2 * sizeof *S), 0, 2 * sizeof *S);
     struct bstate *s0 = &S[0], *s1 = &S[1];
     s0->r = b->r;
     profile_at(env->atm, s0->r.x.z, &s0->m);

@@ -8,16 +8,16 @@
 #include "num.h"
 #include "opt.h"
 #include "profile.h"
+#include "progress.h"
 #include "rec.h"
 #include "scene.h"
 #include "spacing.h"
+#include "sphere_rows.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 enum { OPT_TEMP = 256, OPT_HUMIDITY, OPT_RECEIVERS, OPT_DTHETA, OPT_REFL, OPT_INCOH, OPT_STEP,
        OPT_FLOOR };
@@ -52,26 +52,22 @@ static const struct opt_prog prog = {
 struct options {
     const char *scene, *atmosphere, *receivers;
     double T_C, rh_pct, dtheta_deg, step_m, floor_dB;
-    int have_T, reflections, incoherent, verbose;
+    int have_T, reflections, incoherent;
 };
 
 enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RAD, C_SRC, C_M, C_F, C_LAT,
        C_LON, C_PRMS, C_PRE, C_PIM, NCOL };
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-} incols[NCOL] = {
-    {"wp", "", REC_INT64}, {"t_s", "s", REC_FLOAT64}, {"x_m", "m", REC_FLOAT64},
-    {"y_m", "m", REC_FLOAT64}, {"z_m", "m", REC_FLOAT64}, {"heading_deg", "deg", REC_FLOAT64},
-    {"pitch_deg", "deg", REC_FLOAT64}, {"gamma_deg", "deg", REC_FLOAT64},
-    {"V_mps", "m/s", REC_FLOAT64}, {"radius_m", "m", REC_FLOAT64}, {"source", "", REC_STRING},
-    {"m", "", REC_INT64}, {"f_Hz", "Hz", REC_FLOAT64}, {"lat_deg", "deg", REC_FLOAT64},
-    {"lon_deg", "deg", REC_FLOAT64}, {"p_rms_Pa", "Pa", REC_FLOAT64},
-    {"p_re_Pa", "Pa", REC_FLOAT64}, {"p_im_Pa", "Pa", REC_FLOAT64},
+/* The columns of sphere/1 it reads (units and types from the schema); the
+ * phasor is optional. */
+static const char *const in_names[NCOL] = {
+    "wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg", "gamma_deg", "V_mps",
+    "radius_m", "source", "m", "f_Hz", "lat_deg", "lon_deg", "p_rms_Pa", "p_re_Pa", "p_im_Pa",
 };
 
-static const char *out_cols[] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface",
-                                 "spl_dB", "p_re_Pa", "p_im_Pa"};
+/* The columns of ground/1 it writes. */
+enum { O_WP, O_T, O_M, O_F, O_RX, O_RY, O_RZ, O_SURFACE, O_SPL, O_PRE, O_PIM, NOUT };
+static const char *const out_names[NOUT] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m",
+                                            "surface", "spl_dB", "p_re_Pa", "p_im_Pa"};
 
 /* The rows of one source and harmonic at the current waypoint. */
 struct chan {
@@ -147,97 +143,36 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
     c->n++;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* The sorted distinct values of v[0..n) (equal within 1e-9 deg); their count. */
-static int distinct(const double *v, int n, double *out)
-{
-    memcpy(out, v, (size_t)n * sizeof *out);
-    qsort(out, (size_t)n, sizeof *out, cmp_double);
-    int k = 0;
-    for (int i = 0; i < n; i++)
-        if (!k || out[i] - out[k - 1] > 1e-9)
-            out[k++] = out[i];
-    return k;
-}
-
-/* The channel's rows as a full, evenly spaced latitude-longitude grid, or a
- * data error naming the first row of the sphere (a sphere with holes). */
+/* The channel's rows as its sphere, or a data error naming the first row of
+ * the sphere. */
 static void make_grid(const struct waypoint *w, struct chan *c)
 {
-    double *la = malloc((size_t)c->n * sizeof *la), *lo = malloc((size_t)c->n * sizeof *lo);
-    int nla = distinct(c->lat, c->n, la), nlo = distinct(c->lon, c->n, lo);
-    double dla = nla > 1 ? (la[nla - 1] - la[0]) / (nla - 1) : 180;
-    double dlo = 360.0 / nlo;
-    const char *bad = NULL;
-    for (int i = 1; i < nla && !bad; i++)
-        if (fabs(la[i] - la[0] - i * dla) > 1e-6)
-            bad = "latitudes not evenly spaced";
-    for (int j = 1; j < nlo && !bad; j++)
-        if (fabs(lo[j] - lo[0] - j * dlo) > 1e-6)
-            bad = "longitudes not evenly spaced over 360 degrees";
-    if (!bad && nlo < 4)
-        bad = "fewer than 4 longitudes";
-    if (!bad && (nla < 2 || la[0] > -90 + dla + 1e-6 || la[nla - 1] < 90 - dla - 1e-6))
-        bad = "latitudes do not cover -90..90";
-    if (bad)
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
-                           "directions are not a grid (%s)",
-                fname, c->line, w->wp, c->source, c->m, bad);
-    struct sphere_grid *g = &c->g;
-    g->nlat = nla, g->nlon = nlo;
-    g->lat0 = la[0] * M_PI / 180, g->dlat = dla * M_PI / 180;
-    g->lon0 = lo[0] * M_PI / 180, g->dlon = dlo * M_PI / 180;
-    g->p = calloc((size_t)nla * nlo, sizeof *g->p);
-    char *seen = calloc((size_t)nla * nlo, 1);
-    for (int k = 0; k < c->n; k++) {
-        int i = (int)lround((c->lat[k] - la[0]) / dla), j = (int)lround((c->lon[k] - lo[0]) / dlo);
-        j %= nlo;
-        if (seen[i * nlo + j]++)
-            err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction "
-                               "(%g, %g) given twice",
-                    fname, c->line, w->wp, c->source, c->m, c->lat[k], c->lon[k]);
-        g->p[i * nlo + j] = c->p[k];
-    }
-    for (int i = 0; i < nla; i++)
-        for (int j = 0; j < nlo; j++)
-            if (!seen[i * nlo + j])
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the "
-                                   "sphere has a hole at lat %g, lon %g",
-                        fname, c->line, w->wp, c->source, c->m, la[i], lo[j]);
-    free(seen);
-    free(la);
-    free(lo);
+    struct sphere_rows_fault f;
+    if (!sphere_rows_grid(&c->g, c->lat, c->lon, c->p, c->n, &f))
+        return;
+    if (f.kind == ROWS_TWICE)
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction (%g, %g) "
+                           "given twice",
+                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
+    if (f.kind == ROWS_HOLE)
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere has a "
+                           "hole at lat %g, lon %g",
+                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
+    err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
+                       "directions are not a grid (%s)",
+            fname, c->line, w->wp, c->source, c->m, f.why);
 }
 
-struct progress {
-    int on, tty;
-    long long wp;
-    double t0;
+/* The bar of -v on a terminal: the beams of a waypoint done. */
+struct waypoint_progress {
+    struct progress pg;
+    char label[40];
 };
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static void show_progress(void *ctx, long done, long total)
 {
-    struct progress *pg = ctx;
-    if (!pg->on || !pg->tty)
-        return;
-    int w = 40, k = (int)(w * done / (total ? total : 1));
-    fprintf(stderr, "\r%s: waypoint %lld [%.*s%*s] %ld/%ld beams", err_prog(), pg->wp, k,
-            "########################################", w - k, "", done, total);
-    if (done == total)
-        fputs("\r\033[K", stderr);
-    fflush(stderr);
+    struct waypoint_progress *p = ctx;
+    progress_bar(&p->pg, p->label, done, total, "beams");
 }
 
 struct run {
@@ -251,7 +186,7 @@ struct run {
     vec3 *rp;
     double rxbox[6];            /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
     struct rec_writer *w;
-    int oc[11];
+    int oc[NOUT];
 };
 
 /* The source must lie near where it is heard: within SCENE_FAR_M of the
@@ -290,19 +225,21 @@ static void check_source(const struct run *run, const struct waypoint *w, double
     }
 }
 
-static void write_waypoint(struct run *run, struct waypoint *w)
+/* The air of a waypoint: the profile, which must hold the source, or
+ * uniform air from the source's height (*uni, to free); and the source
+ * above the ground. */
+static const struct profile *waypoint_air(const struct run *run, const struct waypoint *w,
+                                          struct profile **uni)
 {
     const struct options *op = run->op;
-    struct err e;
-    for (int k = 0; k < w->nch; k++)
-        make_grid(w, &w->ch[k]);
-    struct profile *uni = NULL;
     const struct profile *atm = run->atm;
+    *uni = NULL;
     if (!atm) {
         struct atmos_state a;
+        struct err e;
         if (atmos_isa(w->z, 0, &a, &e))
             err_die(EXIT_DATA, "%s:%ld: waypoint %lld: %s", fname, w->line, w->wp, e.msg);
-        atm = uni = profile_uniform(op->have_T ? op->T_C + 273.15 : a.T_K, a.p_Pa, op->rh_pct);
+        atm = *uni = profile_uniform(op->have_T ? op->T_C + 273.15 : a.T_K, a.p_Pa, op->rh_pct);
     } else {
         double z0, z1;
         profile_range(atm, &z0, &z1);
@@ -314,8 +251,14 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     if (run->sc && w->z < scene_ground_z(run->sc, w->x, w->y))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the source at z = %g m is below the ground",
                 fname, w->line, w->wp, w->z);
-    const struct sphere_grid **grid = malloc((size_t)w->nch * sizeof *grid);
-    double *f = malloc((size_t)w->nch * sizeof *f);
+    return atm;
+}
+
+/* The waypoint's source for the field: its spheres (all of one radius) and
+ * frequencies into grid and f (w->nch each). */
+static struct field_source waypoint_source(const struct waypoint *w,
+                                           const struct sphere_grid **grid, double *f)
+{
     double Rs = w->ch[0].Rs;
     for (int k = 0; k < w->nch; k++) {
         grid[k] = &w->ch[k].g;
@@ -326,111 +269,144 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     }
     struct field_source src = {v3(w->x, w->y, w->z), w->heading * M_PI / 180,
                                w->gamma * M_PI / 180, w->V, Rs, w->nch, grid, f};
-    check_source(run, w, fmin(1.0, Rs));
-    struct progress pg = {op->verbose, isatty(2), w->wp, now()};
+    return src;
+}
+
+/* The launch spacing of a waypoint [deg]: --dtheta, or the one that
+ * converges for its air and highest frequency (beamtrace/spacing.h); says
+ * which and why with -v. */
+static double launch_spacing(const struct run *run, const struct waypoint *w,
+                             const struct profile *atm, const struct field_source *src)
+{
+    double dtheta_deg = run->op->dtheta_deg;
+    if (dtheta_deg > 0) {
+        err_info("waypoint %lld: launch spacing %g deg (--dtheta)", w->wp, dtheta_deg);
+        return dtheta_deg;
+    }
+    double f_max = 0;
+    for (int k = 0; k < src->nch; k++)
+        f_max = fmax(f_max, src->f_Hz[k]);
+    struct spacing_estimate est;
+    spacing_auto(atm, src->pos, f_max, run->rxbox, &est);
+    dtheta_deg = est.dtheta_deg;
+    if (est.grad == 0 && profile_is_homogeneous(atm))
+        err_info("waypoint %lld: launch spacing %g deg (straight rays: uniform air)", w->wp,
+                 dtheta_deg);
+    else if (est.grad == 0)
+        err_info("waypoint %lld: launch spacing %g deg (straight rays: no sound-speed or "
+                 "wind gradient between z = %g and %g m)",
+                 w->wp, dtheta_deg, est.z0, est.z1);
+    else
+        err_info("waypoint %lld: launch spacing %.4g deg (refraction: gradient |dc/dz| + "
+                 "|dv/dz| up to %.4g 1/s at z = %.1f m, farthest receiver %.0f m, %g Hz: "
+                 "phase spread k kappa L^2 dtheta^2 = %.3f, target %g%s)",
+                 w->wp, dtheta_deg, est.grad, est.z_grad, est.range_m, est.f_Hz, est.phi,
+                 SPACING_PHI, est.capped ? "; capped at the smallest spacing" : "");
+    if (est.capped)
+        err_warn("%s:%ld: waypoint %lld: the launch spacing that converges (phase spread "
+                 "%.3f at %g deg) is below %g deg: the field may be low; give --dtheta",
+                 fname, w->line, w->wp, est.phi, dtheta_deg, SPACING_MIN_DEG);
+    return dtheta_deg;
+}
+
+/* Bounded work: the estimate of the waypoint's ray steps before the beams
+ * are made, against --max-work. */
+static void check_work(const struct run *run, const struct waypoint *w, const struct profile *atm,
+                       const struct field_source *src, const struct field_opts *fo,
+                       double dtheta_deg)
+{
+    struct field_work wk;
+    field_estimate(run->sc, atm, run->rxbox, src, fo, &wk);
+    char what[400];
+    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
+                                "%g m (--step) along a mean path of %.3g m",
+             fname, w->line, w->wp, wk.beams, dtheta_deg,
+             run->op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
+             1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
+    opt_check_work(run->st, wk.steps, what);
+    err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
+             wk.beams, 1 + wk.path_m / wk.step_m);
+}
+
+/* The ground/1 row of harmonic channel c at receiver r. */
+static void write_row(struct run *run, const struct waypoint *w, const struct chan *c,
+                      const struct receiver *r, double prms, double complex P, int phasor)
+{
+    const int *oc = run->oc;
+    struct err e;
+    rec_w_int(run->w, oc[O_WP], w->wp);
+    rec_w_num(run->w, oc[O_T], w->t);
+    rec_w_int(run->w, oc[O_M], c->m);
+    rec_w_num(run->w, oc[O_F], c->f_Hz);
+    rec_w_num(run->w, oc[O_RX], r->p.x);
+    rec_w_num(run->w, oc[O_RY], r->p.y);
+    rec_w_num(run->w, oc[O_RZ], r->p.z);
+    rec_w_str(run->w, oc[O_SURFACE], surface_name(r->kind));
+    rec_w_num(run->w, oc[O_SPL], prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY);
+    rec_w_num(run->w, oc[O_PRE], phasor ? creal(P) : NAN);
+    rec_w_num(run->w, oc[O_PIM], phasor ? cimag(P) : NAN);
+    if (rec_w_row(run->w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
+/* One row per harmonic and receiver: the sources of a harmonic added
+ * (field_harmonics). */
+static void write_rows(struct run *run, const struct waypoint *w, const double complex *out)
+{
+    long long *m = err_xrealloc(NULL, (size_t)w->nch * sizeof *m);
+    int *has_phase = err_xrealloc(NULL, (size_t)w->nch * sizeof *has_phase);
+    for (int k = 0; k < w->nch; k++)
+        m[k] = w->ch[k].m, has_phase[k] = w->ch[k].has_phase;
+    struct field_harmonic *hs;
+    int nh = field_harmonics(m, has_phase, w->nch, run->op->incoherent, &hs);
+    for (int q = 0; q < nh; q++)
+        for (int i = 0; i < run->nrx; i++) {
+            double complex P;
+            double prms = field_sum(out, w->nch, i, &hs[q], run->op->incoherent, &P);
+            write_row(run, w, &w->ch[hs[q].ch[0]], &run->rx[i], prms, P, hs[q].phasors);
+        }
+    field_harmonics_free(hs, nh);
+    free(m);
+    free(has_phase);
+}
+
+/* A waypoint read whole: its field at the receivers, written. */
+static void write_waypoint(struct run *run, struct waypoint *w)
+{
+    const struct options *op = run->op;
+    for (int k = 0; k < w->nch; k++)
+        make_grid(w, &w->ch[k]);
+    struct profile *uni;
+    const struct profile *atm = waypoint_air(run, w, &uni);
+    const struct sphere_grid **grid = err_xrealloc(NULL, (size_t)w->nch * sizeof *grid);
+    double *f = err_xrealloc(NULL, (size_t)w->nch * sizeof *f);
+    struct field_source src = waypoint_source(w, grid, f);
+    check_source(run, w, fmin(1.0, src.Rs));
+    struct waypoint_progress pg;
+    progress_init(&pg.pg);
+    snprintf(pg.label, sizeof pg.label, "waypoint %lld", w->wp);
     struct medium m0;
     profile_at(atm, w->z, &m0);
     if (!(w->V >= 0 && w->V < m0.c))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: V_mps must be in [0, c)", fname, w->line,
                 w->wp);
-    double dtheta_deg = op->dtheta_deg;
-    if (!(dtheta_deg > 0)) {
-        double f_max = 0;
-        for (int k = 0; k < w->nch; k++)
-            f_max = fmax(f_max, f[k]);
-        struct spacing_estimate est;
-        spacing_auto(atm, src.pos, f_max, run->rxbox, &est);
-        dtheta_deg = est.dtheta_deg;
-        if (est.grad == 0 && profile_is_homogeneous(atm))
-            err_info("waypoint %lld: launch spacing %g deg (straight rays: uniform air)", w->wp,
-                     dtheta_deg);
-        else if (est.grad == 0)
-            err_info("waypoint %lld: launch spacing %g deg (straight rays: no sound-speed or "
-                     "wind gradient between z = %g and %g m)",
-                     w->wp, dtheta_deg, est.z0, est.z1);
-        else
-            err_info("waypoint %lld: launch spacing %.4g deg (refraction: gradient |dc/dz| + "
-                     "|dv/dz| up to %.4g 1/s at z = %.1f m, farthest receiver %.0f m, %g Hz: "
-                     "phase spread k kappa L^2 dtheta^2 = %.3f, target %g%s)",
-                     w->wp, dtheta_deg, est.grad, est.z_grad, est.range_m, est.f_Hz, est.phi,
-                     SPACING_PHI, est.capped ? "; capped at the smallest spacing" : "");
-        if (est.capped)
-            err_warn("%s:%ld: waypoint %lld: the launch spacing that converges (phase spread "
-                     "%.3f at %g deg) is below %g deg: the field may be low; give --dtheta",
-                     fname, w->line, w->wp, est.phi, dtheta_deg, SPACING_MIN_DEG);
-    } else {
-        err_info("waypoint %lld: launch spacing %g deg (--dtheta)", w->wp, dtheta_deg);
-    }
-    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, Rs),
+    double dtheta_deg = launch_spacing(run, w, atm, &src);
+    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, src.Rs),
                             op->step_m,
                             op->reflections, op->incoherent,
                             20e-6 * pow(10, op->floor_dB / 20), show_progress, &pg};
-    /* bounded work: the estimate before the beams are made */
-    struct field_work wk;
-    field_estimate(run->sc, atm, run->rxbox, &src, &fo, &wk);
-    char what[400];
-    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
-                                "%g m (--step) along a mean path of %.3g m",
-             fname, w->line, w->wp, wk.beams, dtheta_deg,
-             op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
-             1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
-    opt_check_work(run->st, wk.steps, what);
-    err_info("waypoint %lld: about %.3g ray steps (%.3g beams x %.3g steps)", w->wp, wk.steps,
-             wk.beams, 1 + wk.path_m / wk.step_m);
-    double complex *out = malloc((size_t)run->nrx * w->nch * sizeof *out);
+    check_work(run, w, atm, &src, &fo, dtheta_deg);
+    double complex *out = err_xrealloc(NULL, (size_t)run->nrx * w->nch * sizeof *out);
     struct field_stats st;
+    struct err e;
     if (field_compute(run->sc, atm, run->rp, run->nrx, &src, &fo, out, &st, &e))
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: %s", fname, w->line, w->wp, e.msg);
-    int hit = 0;
-    for (int i = 0; i < run->nrx; i++) {
-        int any = 0;
-        for (int k = 0; k < w->nch; k++)
-            any |= out[(size_t)i * w->nch + k] != 0;
-        hit += any;
-    }
     err_info("waypoint %lld: %ld beams, %ld steps, %ld reflections, %ld escapes; %d of %d "
              "receivers hit, %ld receiver updates; %.3f s",
-             w->wp, st.beams, st.b.steps, st.b.reflections, st.b.escapes, hit, run->nrx,
-             st.b.evaluations, now() - pg.t0);
-    /* one row per harmonic and receiver: the sources of a harmonic add as
-     * phasors where all have one, else as energies */
-    char *done = calloc((size_t)w->nch, 1);
-    for (int k = 0; k < w->nch; k++) {
-        if (done[k])
-            continue;
-        int phase = !op->incoherent;
-        for (int j = k; j < w->nch; j++)
-            if (w->ch[j].m == w->ch[k].m)
-                phase &= w->ch[j].has_phase || j == k;
-        for (int i = 0; i < run->nrx; i++) {
-            double complex P = 0;
-            double e2 = 0;
-            for (int j = k; j < w->nch; j++) {
-                if (w->ch[j].m != w->ch[k].m)
-                    continue;
-                double complex v = out[(size_t)i * w->nch + j];
-                P += v;
-                e2 += op->incoherent ? creal(v) : creal(v) * creal(v) + cimag(v) * cimag(v);
-            }
-            double prms = phase ? cabs(P) : sqrt(e2);
-            const struct receiver *r = &run->rx[i];
-            double v[11] = {0, w->t, 0, w->ch[k].f_Hz, r->p.x, r->p.y, r->p.z, 0,
-                            prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY,
-                            phase ? creal(P) : NAN, phase ? cimag(P) : NAN};
-            rec_w_int(run->w, run->oc[0], w->wp);
-            rec_w_int(run->w, run->oc[2], w->ch[k].m);
-            rec_w_str(run->w, run->oc[7], surface_name(r->kind));
-            for (int c = 0; c < 11; c++)
-                if (c != 0 && c != 2 && c != 7)
-                    rec_w_num(run->w, run->oc[c], v[c]);
-            if (rec_w_row(run->w, &e))
-                err_die(EXIT_DATA, "%s", e.msg);
-        }
-        for (int j = k; j < w->nch; j++)
-            if (w->ch[j].m == w->ch[k].m)
-                done[j] = 1;
-    }
-    free(done);
+             w->wp, st.beams, st.b.steps, st.b.reflections, st.b.escapes,
+             field_hits(out, run->nrx, w->nch), run->nrx, st.b.evaluations,
+             progress_clock() - pg.pg.t0_s);
+    write_rows(run, w, out);
     free(out);
     free(grid);
     free(f);
@@ -461,7 +437,7 @@ static void check_same_source(const struct waypoint *w, struct rec_reader *r, co
         num_format_double(w->first[k], there);
         err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %s here, %s on the first row of "
                            "the waypoint (line %ld): one source position and flight a waypoint",
-                fname, rec_line(r), w->wp, incols[source_cols[k]].name, here, there, w->line);
+                fname, rec_line(r), w->wp, in_names[source_cols[k]], here, there, w->line);
     }
 }
 
@@ -487,8 +463,81 @@ static void parse_options(int argc, char **argv, struct opt_state *st, struct op
     }
     if (op->atmosphere && op->have_T)
         opt_usage_error(st, "--temperature is for uniform air: not with -a");
-    op->verbose = st->verbosity > 0;
     err_verbosity(st->verbosity);
+}
+
+/* The scene of -s (a bounded load: a terrain grid counts against
+ * --max-work), or free space. */
+static struct scene *load_scene(const struct opt_state *st, const struct options *op)
+{
+    struct err e;
+    double cells = 0;
+    struct scene *sc = op->scene ? scene_load_limited(op->scene, st->max_work, &cells, &e)
+                                 : scene_free_space();
+    if (!sc && cells > 0) {
+        char what[sizeof e.msg + 40];
+        snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
+        opt_check_work(st, cells, what);
+    }
+    if (!sc)
+        err_die(EXIT_DATA, "%s", e.msg);
+    return sc;
+}
+
+/* The receivers of --receivers (*own, to free) or of the scene's grids,
+ * their points and their box into run. */
+static void set_receivers(struct run *run, const struct opt_state *st, struct scene *sc,
+                          struct receiver **own)
+{
+    const struct options *op = run->op;
+    struct err e;
+    *own = NULL;
+    if (op->receivers) {
+        run->nrx = scene_read_receivers(sc, op->receivers, own, &e);
+        if (run->nrx < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+        run->rx = *own;
+    } else {
+        run->rx = scene_receivers(sc, &run->nrx);
+    }
+    if (!run->nrx && op->receivers)
+        err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op->receivers);
+    if (!run->nrx)
+        opt_usage_error(st, "no receivers: give a scene with receiver grids or --receivers FILE");
+    run->rp = err_xrealloc(NULL, (size_t)run->nrx * sizeof *run->rp);
+    for (int k = 0; k < 6; k++)
+        run->rxbox[k] = k % 2 ? -INFINITY : INFINITY;
+    for (int i = 0; i < run->nrx; i++) {
+        run->rp[i] = run->rx[i].p;
+        const double c[3] = {run->rp[i].x, run->rp[i].y, run->rp[i].z};
+        for (int k = 0; k < 3; k++) {
+            run->rxbox[2 * k] = fmin(run->rxbox[2 * k], c[k]);
+            run->rxbox[2 * k + 1] = fmax(run->rxbox[2 * k + 1], c[k]);
+        }
+    }
+}
+
+/* The sphere/1 stream, its columns bound into h; ground/1 on standard
+ * output, begun. */
+static struct rec_reader *open_streams(struct run *run, const struct opt_state *st,
+                                       const char *in, int *h)
+{
+    struct err e;
+    struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
+    if (!r)
+        err_die(EXIT_DATA, "%s", e.msg);
+    fname = rec_filename(r);
+    if (rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
+        rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    run->w = rec_writer_new(stdout, "standard output", "ground/1", st->header_mode);
+    for (int k = 0; k < NOUT; k++)
+        if ((run->oc[k] = rec_w_schema_col(run->w, out_names[k], &e)) < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+    rec_w_history(run->w, r, st->command);
+    if (rec_w_begin(run->w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    return r;
 }
 
 int main(int argc, char **argv)
@@ -499,62 +548,16 @@ int main(int argc, char **argv)
     if (argc - optind > 1)
         opt_usage_error(&st, "at most one sphere stream");
     struct err e;
-    double cells = 0;
-    struct scene *sc = op.scene ? scene_load_limited(op.scene, st.max_work, &cells, &e)
-                                : scene_free_space();
-    if (!sc && cells > 0) {
-        char what[sizeof e.msg + 40];
-        snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
-        opt_check_work(&st, cells, what);
-    }
-    if (!sc)
-        err_die(EXIT_DATA, "%s", e.msg);
+    struct scene *sc = load_scene(&st, &op);
     struct profile *atm = NULL;
     if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e)))
         err_die(EXIT_DATA, "%s", e.msg);
     struct run run = {&st, &op, op.scene ? sc : NULL, atm, NULL,
                       op.receivers ? op.receivers : op.scene, 0, NULL, {0}, NULL, {0}};
-    struct receiver *own = NULL;
-    if (op.receivers) {
-        run.nrx = scene_read_receivers(sc, op.receivers, &own, &e);
-        if (run.nrx < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-        run.rx = own;
-    } else {
-        run.rx = scene_receivers(sc, &run.nrx);
-    }
-    if (!run.nrx && op.receivers)
-        err_die(EXIT_DATA, "%s: no receivers: the file has no rows", op.receivers);
-    if (!run.nrx)
-        opt_usage_error(&st, "no receivers: give a scene with receiver grids or --receivers FILE");
-    run.rp = malloc((size_t)run.nrx * sizeof *run.rp);
-    for (int k = 0; k < 6; k++)
-        run.rxbox[k] = k % 2 ? -INFINITY : INFINITY;
-    for (int i = 0; i < run.nrx; i++) {
-        run.rp[i] = run.rx[i].p;
-        const double c[3] = {run.rp[i].x, run.rp[i].y, run.rp[i].z};
-        for (int k = 0; k < 3; k++) {
-            run.rxbox[2 * k] = fmin(run.rxbox[2 * k], c[k]);
-            run.rxbox[2 * k + 1] = fmax(run.rxbox[2 * k + 1], c[k]);
-        }
-    }
-    const char *in = optind < argc ? argv[optind] : "-";
-    struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
-    fname = rec_filename(r);
+    struct receiver *own;
+    set_receivers(&run, &st, sc, &own);
     int h[NCOL];
-    for (int k = 0; k < NCOL; k++)
-        if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type,
-                     k < C_PRE ? REC_REQUIRED : 0, &h[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    run.w = rec_writer_new(stdout, "standard output", "ground/1", st.header_mode);
-    for (int k = 0; k < 11; k++)
-        if ((run.oc[k] = rec_w_schema_col(run.w, out_cols[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(run.w, r, st.command);
-    if (rec_w_begin(run.w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    struct rec_reader *r = open_streams(&run, &st, optind < argc ? argv[optind] : "-", h);
     static struct waypoint wp;
     int have = 0, status;
     while ((status = rec_next(r, &e)) > 0) {
