@@ -12,6 +12,7 @@
 #include "rec.h"
 #include "scene.h"
 #include "spacing.h"
+#include "wpgroup.h"
 #include "sphere_rows.h"
 
 #include <math.h>
@@ -83,15 +84,13 @@ struct chan {
 };
 
 /* The columns that say where the source is and how it flies: one value a
- * waypoint, on every row of it. */
-static const int source_cols[] = {C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V};
-enum { NSRC = sizeof source_cols / sizeof *source_cols };
+ * waypoint, on every row of it (lib/wpgroup checks them), in_names[C_T..C_V]. */
+enum { NSRC = C_V - C_T + 1 };
 
 struct waypoint {
     long long wp;
     long line;
     double t, x, y, z, heading, pitch, gamma, V;
-    double first[NSRC];        /* the source_cols of its first row */
     int nch, cap;
     struct chan *ch;
 };
@@ -424,23 +423,6 @@ static void clear_waypoint(struct waypoint *w)
     w->nch = 0;
 }
 
-/* A row of a waypoint after its first: the same source (sphere/1 centres
- * every source and harmonic of a waypoint on one point). */
-static void check_same_source(const struct waypoint *w, struct rec_reader *r, const int *h)
-{
-    for (int k = 0; k < NSRC; k++) {
-        double v = rec_num(r, h[source_cols[k]]);
-        if (v == w->first[k])
-            continue;
-        char here[NUM_BUFSIZE], there[NUM_BUFSIZE];
-        num_format_double(v, here);
-        num_format_double(w->first[k], there);
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %s here, %s on the first row of "
-                           "the waypoint (line %ld): one source position and flight a waypoint",
-                fname, rec_line(r), w->wp, in_names[source_cols[k]], here, there, w->line);
-    }
-}
-
 static void parse_options(int argc, char **argv, struct opt_state *st, struct options *op)
 {
     op->rh_pct = 70, op->dtheta_deg = 0, op->reflections = 3, op->floor_dB = -20;
@@ -520,14 +502,16 @@ static void set_receivers(struct run *run, const struct opt_state *st, struct sc
 /* The sphere/1 stream, its columns bound into h; ground/1 on standard
  * output, begun. */
 static struct rec_reader *open_streams(struct run *run, const struct opt_state *st,
-                                       const char *in, int *h)
+                                       const char *in, struct wpgroup *g, int *h)
 {
     struct err e;
     struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
     if (!r)
         err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
-    if (rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
+    if (wpgroup_bind(g, r, in_names + C_T, NSRC, "one source position and flight a waypoint",
+                     &e) ||
+        rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
         rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     run->w = rec_writer_new(stdout, "standard output", "ground/1", st->header_mode);
@@ -538,6 +522,39 @@ static struct rec_reader *open_streams(struct run *run, const struct opt_state *
     if (rec_w_begin(run->w, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     return r;
+}
+
+/* Reads the sphere/1 stream waypoint by waypoint and writes each one's
+ * ground/1 rows. */
+static void run_waypoints(struct run *run, struct rec_reader *r, struct wpgroup *g, const int *h)
+{
+    struct err e;
+    static struct waypoint wp;
+    int status;
+    while ((status = wpgroup_next(g, &e)) > 0) {
+        if (status == WPGROUP_END) {
+            write_waypoint(run, &wp);
+            clear_waypoint(&wp);
+            continue;
+        }
+        if (status == WPGROUP_BEGIN) {
+            wp.wp = g->wp, wp.line = g->line;
+            wp.t = g->v[C_T - C_T], wp.x = g->v[C_X - C_T], wp.y = g->v[C_Y - C_T];
+            wp.z = g->v[C_Z - C_T], wp.heading = g->v[C_HEAD - C_T];
+            wp.pitch = g->v[C_PITCH - C_T], wp.gamma = g->v[C_GAMMA - C_T];
+            wp.V = g->v[C_V - C_T];
+            if (!isfinite(wp.x + wp.y + wp.z + wp.heading + wp.gamma + wp.V + wp.t))
+                err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the position, heading, flight path "
+                                   "and speed must be finite",
+                        fname, wp.line, wp.wp);
+        }
+        add_row(&wp, r, h);
+    }
+    if (status < 0)
+        err_die(EXIT_DATA, "%s", e.msg);
+    if (!g->nwp)
+        err_die(EXIT_DATA, "%s: no sphere", fname);
+    free(wp.ch);
 }
 
 int main(int argc, char **argv)
@@ -557,41 +574,10 @@ int main(int argc, char **argv)
     struct receiver *own;
     set_receivers(&run, &st, sc, &own);
     int h[NCOL];
-    struct rec_reader *r = open_streams(&run, &st, optind < argc ? argv[optind] : "-", h);
-    static struct waypoint wp;
-    int have = 0, status;
-    while ((status = rec_next(r, &e)) > 0) {
-        long long id = rec_int(r, h[C_WP]);
-        if (have && id != wp.wp) {
-            write_waypoint(&run, &wp);
-            clear_waypoint(&wp);
-            have = 0;
-        }
-        if (!have) {
-            wp.wp = id, wp.line = rec_line(r);
-            for (int k = 0; k < NSRC; k++)
-                wp.first[k] = rec_num(r, h[source_cols[k]]);
-            wp.t = rec_num(r, h[C_T]), wp.x = rec_num(r, h[C_X]), wp.y = rec_num(r, h[C_Y]);
-            wp.z = rec_num(r, h[C_Z]), wp.heading = rec_num(r, h[C_HEAD]);
-            wp.pitch = rec_num(r, h[C_PITCH]), wp.gamma = rec_num(r, h[C_GAMMA]);
-            wp.V = rec_num(r, h[C_V]);
-            if (!isfinite(wp.x + wp.y + wp.z + wp.heading + wp.gamma + wp.V + wp.t))
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the position, heading, flight path "
-                                   "and speed must be finite",
-                        fname, wp.line, id);
-            have = 1;
-        } else {
-            check_same_source(&wp, r, h);
-        }
-        add_row(&wp, r, h);
-    }
-    if (status < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (!have)
-        err_die(EXIT_DATA, "%s: no sphere", fname);
-    write_waypoint(&run, &wp);
-    clear_waypoint(&wp);
-    free(wp.ch);
+    struct wpgroup g;
+    struct rec_reader *r = open_streams(&run, &st, optind < argc ? argv[optind] : "-", &g, h);
+    run_waypoints(&run, r, &g, h);
+    wpgroup_free(&g);
     if (rec_w_end(run.w, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     rec_close(r);

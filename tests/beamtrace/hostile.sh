@@ -137,3 +137,14 @@ printf 'box_m = -5e4 -5e4 5e4 5e4 1e4\nreceiver_spacing_m = 2\nreceiver_region_m
 bad "facade receivers of a 100 km box: about 1e9, refused" \
     "wall\\.scene:3: receiver_spacing_m: about [0-9.e+]+ receivers on the ground, roofs and facades, more than 1e\\+07" \
     beamtrace -s "$T/wall.scene" "$T/s.ecsv"
+
+# --- the rows of a waypoint come together (lib/wpgroup) ---
+n=$(grep -vc '^#' "$T/s.ecsv")
+{ sed '/^# end: /d; /^#   trailer: true$/d' "$T/s.ecsv"
+  recawk 'ROW {$c("wp") = 1; print}' "$T/s.ecsv"
+  grep -v '^#' "$T/s.ecsv" | tail -n +2; } > "$T/again.ecsv"
+again=$(($(grep -c "^#" "$T/s.ecsv") - 2 + 2 * n))   # the header without its end lines, the names, two waypoints
+t_sh "a waypoint that comes again after another: refused at its row, the waypoints before it written" \
+    "beamtrace --receivers $T/rx.csv $T/again.ecsv > $T/again.out 2> $T/again.err; test \$? = 1 &&
+     grep -q \"again.ecsv:$again: waypoint 0 again, after waypoint 1: the rows of a waypoint come together (its first rows at line $((first - 1)))\" $T/again.err &&
+     test \"\$(rec select -c wp --header=none $T/again.out 2>/dev/null | sort -u | tr '\n' ' ')\" = '0 1 '"
