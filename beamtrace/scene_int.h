@@ -126,21 +126,12 @@ int dem_first(const struct scene *s, vec3 org, vec3 dir, double tmin, double tma
  * inside it and the crossings of its edges with the triangle edges). */
 void dem_range_over(const struct dem *g, const double (*poly)[2], int n, double *lo, double *hi);
 
-/* scene_poly.c: extruded footprints. */
-/* Orders the footprint counter-clockwise (and drops a last corner that
- * repeats the first, *n then one less); -1 with why set if it has fewer than
- * 3 corners, repeated corners, zero area, or edges that cross, touch or fold
- * back. */
-int poly_check(double (*p)[2], int *n, char *why, size_t whysz);
-/* Ear clipping of a simple counter-clockwise polygon into at most n - 2
- * triangles (corner indices, counter-clockwise; straight corners are left
- * out); the count, or -1 if no ear is found. */
-int poly_triangulate(const double (*p)[2], int n, int (*tri)[3]);
+/* scene_poly.c: footprints (checked and ordered counter-clockwise by
+ * lib/shapes) and their extrusion. */
 /* Closed point-in-polygon (a point on an edge is inside). */
 int poly_contains(const double (*p)[2], int n, double x, double y);
 /* Strictly inside: inside and farther than tol from every edge. */
 int poly_inside(const double (*p)[2], int n, double x, double y, double tol);
-double poly_area(const double (*p)[2], int n);
 /* Adds the walls and the roof of building b (footprint, z_base, z_roof). */
 void poly_extrude(const struct building *b, int bi, struct tris *tr);
 

@@ -14,24 +14,10 @@
 #include "shapes.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* "file:line: key: message" for line n of key. */
-static int key_error(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt,
-                     ...) __attribute__((format(printf, 5, 6)));
-static int key_error(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt,
-                     ...)
-{
-    char msg[900];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    return err_set(e, "%s:%ld: %s: %s", kv_file(kv), kv_line(kv, key, n), key, msg);
-}
 
 /* A material from values i0.. of line n of key, appended to s->mat; its
  * index. */
@@ -45,7 +31,7 @@ static int add_material(struct scene *s, const struct kv *kv, const char *key, i
         v[i] = kv_str(kv, key, n, i0 + i);
     struct material m;
     char why[256];
-    if (material_parse(v, nv, &m, why, sizeof why)) return key_error(kv, key, n, e, "%s", why);
+    if (material_parse(v, nv, &m, why, sizeof why)) return kv_error_at(kv, key, n, e, "%s", why);
     s->mat = err_xrealloc(s->mat, (size_t)(s->nmat + 1) * sizeof *s->mat);
     s->mat[s->nmat] = m;
     return s->nmat++;
@@ -62,19 +48,19 @@ static int read_ground(struct scene *s, const struct kv *kv, double max_cells, d
         s->nmat--;
     }
     if (kv_lines(kv, "ground_z_m") && kv_lines(kv, "ground_dem"))
-        return key_error(kv, "ground_dem", 0, e, "a grid, and ground_z_m on line %ld: one or the other",
+        return kv_error_at(kv, "ground_dem", 0, e, "a grid, and ground_z_m on line %ld: one or the other",
                          kv_line(kv, "ground_z_m", 0));
     if (kv_lines(kv, "ground_dem")) {
         char path[4096];
         struct err ge;
         if (!kv_path(kv, "ground_dem", 0, 0, path, sizeof path))
-            return key_error(kv, "ground_dem", 0, e, "the path is too long");
+            return kv_error_at(kv, "ground_dem", 0, e, "the path is too long");
         if (dem_read_limited(path, &s->dem, max_cells, cells, &ge))
-            return key_error(kv, "ground_dem", 0, e, "%s", ge.msg);
+            return kv_error_at(kv, "ground_dem", 0, e, "%s", ge.msg);
         return 0;
     }
     s->ground_z = kv_lines(kv, "ground_z_m") ? kv_num(kv, "ground_z_m", 0, 0) : 0;
-    if (!isfinite(s->ground_z)) return key_error(kv, "ground_z_m", 0, e, "must be finite");
+    if (!isfinite(s->ground_z)) return kv_error_at(kv, "ground_z_m", 0, e, "must be finite");
     return 0;
 }
 
@@ -99,7 +85,7 @@ static int stand(struct scene *s, struct building *b, double h, const struct kv 
     b->z_base = lo;
     b->z_roof = lo + h;
     if (!(b->z_roof > hi))
-        return key_error(kv, key, n, e,
+        return kv_error_at(kv, key, n, e,
                          "a building below the ground: its roof (z = %g m, %g m above the lowest "
                          "ground under it) is under the terrain's highest point there (z = %g m)",
                          b->z_roof, h, hi);
@@ -150,7 +136,7 @@ static int read_meshes(struct scene *s, const struct kv *kv, int mat, struct err
             const char *w = kv_str(kv, "mesh", n, 1);
             if (num_parse_double(w, strlen(w), &scale) == NUM_OK) {
                 if (!(scale > 0) || !isfinite(scale))
-                    return key_error(kv, "mesh", n, e, "the scale %s must be positive", w);
+                    return kv_error_at(kv, "mesh", n, e, "the scale %s must be positive", w);
                 i = 2;
             }
         }
@@ -158,12 +144,12 @@ static int read_meshes(struct scene *s, const struct kv *kv, int mat, struct err
         char path[4096];
         struct err me;
         if (!kv_path(kv, "mesh", n, 0, path, sizeof path))
-            return key_error(kv, "mesh", n, e, "the path is too long");
+            return kv_error_at(kv, "mesh", n, e, "the path is too long");
         int bi = s->nbld;
         struct building *b = new_building(s, BLD_MESH, kv_line(kv, "mesh", n), m);
         b->t0 = s->tr.nt;
         int v0 = s->tr.nv;
-        if (mesh_load(path, scale, bi, m, &s->tr, &me)) return key_error(kv, "mesh", n, e, "%s", me.msg);
+        if (mesh_load(path, scale, bi, m, &s->tr, &me)) return kv_error_at(kv, "mesh", n, e, "%s", me.msg);
         b->t1 = s->tr.nt;
         int above = 0;
         for (int j = 0; j < 3; j++) {
@@ -179,7 +165,7 @@ static int read_meshes(struct scene *s, const struct kv *kv, int mat, struct err
             above |= v[2] > scene_ground_z(s, v[0], v[1]);
         }
         if (!above)
-            return key_error(kv, "mesh", n, e, "%s: a building below the ground (no vertex is "
+            return kv_error_at(kv, "mesh", n, e, "%s: a building below the ground (no vertex is "
                                                "above the terrain)", path);
     }
     return 0;
@@ -237,10 +223,10 @@ static int read_domain(struct scene *s, const struct kv *kv, struct err *e)
     }
     for (int j = 0; j < 6; j++)
         if (!isfinite(s->domain[j] = kv_num(kv, "domain_m", 0, j)))
-            return key_error(kv, "domain_m", 0, e, "values must be finite");
+            return kv_error_at(kv, "domain_m", 0, e, "values must be finite");
     for (int j = 0; j < 3; j++)
         if (!(s->domain[2 * j] < s->domain[2 * j + 1]))
-            return key_error(kv, "domain_m", 0, e, "%c0 %g must be below %c1 %g", "xyz"[j],
+            return kv_error_at(kv, "domain_m", 0, e, "%c0 %g must be below %c1 %g", "xyz"[j],
                              s->domain[2 * j], "xyz"[j], s->domain[2 * j + 1]);
     s->domain_line = kv_line(kv, "domain_m", 0);
     return 0;

@@ -368,15 +368,31 @@ char *kv_path(const struct kv *kv, const char *key, int n, int i, char *buf, siz
     return len >= 0 && (size_t)len < size ? buf : NULL;
 }
 
-int kv_error(const struct kv *kv, const char *key, struct err *e, const char *fmt, ...)
+static int kv_verror(const struct kv *kv, const char *key, int n, struct err *e,
+                     const char *fmt, va_list ap)
 {
-    char msg[768];
-    va_list ap;
-    va_start(ap, fmt);
+    char msg[900];
     vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    long line = kv_line(kv, key, 0);
+    long line = kv_line(kv, key, n);
     if (line)
         return err_set(e, "%s:%ld: %s: %s", kv->file, line, key, msg);
     return err_set(e, "%s: %s: %s", kv->file, key, msg);
+}
+
+int kv_error(const struct kv *kv, const char *key, struct err *e, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    kv_verror(kv, key, 0, e, fmt, ap);
+    va_end(ap);
+    return -1;
+}
+
+int kv_error_at(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    kv_verror(kv, key, n, e, fmt, ap);
+    va_end(ap);
+    return -1;
 }

@@ -45,5 +45,8 @@ char *kv_path(const struct kv *kv, const char *key, int n, int i, char *buf, siz
  * for the checks a program makes on values (ranges, consistency). */
 int kv_error(const struct kv *kv, const char *key, struct err *e, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+/* The same for line n of a key that may repeat (n from 0). */
+int kv_error_at(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
 
 #endif

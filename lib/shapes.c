@@ -4,24 +4,10 @@
 #include "kv.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* "file:line: key: message" for line n of key. */
-static int key_error(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt,
-                     ...) __attribute__((format(printf, 5, 6)));
-static int key_error(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt,
-                     ...)
-{
-    char msg[900];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    return err_set(e, "%s:%ld: %s: %s", kv_file(kv), kv_line(kv, key, n), key, msg);
-}
 
 /* Twice the signed area of the triangle a b c: > 0 counter-clockwise. */
 static double orient(const double *a, const double *b, const double *c)
@@ -153,7 +139,7 @@ int shape_triangulate(const double (*p)[2], int n, int (*tri)[3])
 /* The height of a shape: positive (and finite). */
 static int check_height(const struct kv *kv, const char *key, int n, double h, struct err *e)
 {
-    if (!(h > 0) || !isfinite(h)) return key_error(kv, key, n, e, "the height %g must be positive", h);
+    if (!(h > 0) || !isfinite(h)) return kv_error_at(kv, key, n, e, "the height %g must be positive", h);
     return 0;
 }
 
@@ -163,9 +149,9 @@ int shape_read_box(const struct kv *kv, int n, struct shape *s, struct err *e)
     double v[5];
     for (int j = 0; j < 5; j++)
         if (!isfinite(v[j] = kv_num(kv, "box_m", n, j)))
-            return key_error(kv, "box_m", n, e, "values must be finite");
+            return kv_error_at(kv, "box_m", n, e, "values must be finite");
     if (!(v[0] < v[2]) || !(v[1] < v[3]))
-        return key_error(kv, "box_m", n, e, "wants x0 y0 x1 y1 height with x0 < x1 and y0 < y1");
+        return kv_error_at(kv, "box_m", n, e, "wants x0 y0 x1 y1 height with x0 < x1 and y0 < y1");
     if (check_height(kv, "box_m", n, v[4], e)) return -1;
     s->n = 4;
     s->xy = err_xrealloc(NULL, 4 * sizeof *s->xy);
@@ -182,14 +168,14 @@ static int polygon_corners(const struct kv *kv, int n, struct shape *s, struct e
     for (int k = 0; k < s->n; k++)
         for (int j = 0; j < 2; j++)
             if (!isfinite(s->xy[k][j] = kv_num(kv, "polygon_m", n, 1 + 2 * k + j)))
-                return key_error(kv, "polygon_m", n, e, "values must be finite");
+                return kv_error_at(kv, "polygon_m", n, e, "values must be finite");
     char why[256];
     if (shape_check(s->xy, &s->n, why, sizeof why))
-        return key_error(kv, "polygon_m", n, e, "%s", why);
+        return kv_error_at(kv, "polygon_m", n, e, "%s", why);
     int(*tri)[3] = err_xrealloc(NULL, (size_t)s->n * sizeof *tri);
     int nt = shape_triangulate((const double(*)[2])s->xy, s->n, tri);
     free(tri);
-    if (nt < 1) return key_error(kv, "polygon_m", n, e, "the roof cannot be triangulated");
+    if (nt < 1) return kv_error_at(kv, "polygon_m", n, e, "the roof cannot be triangulated");
     return 0;
 }
 
@@ -198,7 +184,7 @@ int shape_read_polygon(const struct kv *kv, int n, struct shape *s, struct err *
     memset(s, 0, sizeof *s);
     int nv = kv_count(kv, "polygon_m", n);
     if (nv < 7 || nv % 2 == 0)
-        return key_error(kv, "polygon_m", n, e,
+        return kv_error_at(kv, "polygon_m", n, e,
                          "wants a height, then x y of 3 corners or more (an odd count of "
                          "values, not %d)", nv);
     s->n = (nv - 1) / 2;

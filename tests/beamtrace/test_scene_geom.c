@@ -5,6 +5,7 @@
  * outwards); normals facing the air. */
 #include "check.h"
 #include "scene_int.h"
+#include "shapes.h"
 #include "scenecase.h"
 
 #include <math.h>
@@ -307,12 +308,12 @@ static void footprints(void)
                      {20, 10}, {10, 10}, {10, 30}, {0, 30}};
     int n = 12;
     char why[200];
-    CHECK(poly_check(p, &n, why, sizeof why) == 0 && n == 12, "a comb is a simple polygon");
+    CHECK(shape_check(p, &n, why, sizeof why) == 0 && n == 12, "a comb is a simple polygon");
     double shoelace = 0;
     for (int i = 0; i < n; i++)
         shoelace += p[i][0] * p[(i + 1) % n][1] - p[(i + 1) % n][0] * p[i][1];
     shoelace /= 2;
-    int tri[12][3], nt = poly_triangulate((const double(*)[2])p, n, tri);
+    int tri[12][3], nt = shape_triangulate((const double(*)[2])p, n, tri);
     double sum = 0;
     int ccw = 1;
     for (int k = 0; k < nt; k++) {
@@ -332,10 +333,10 @@ static void footprints(void)
         star[k][0] = 1e5 + r * cos(a); /* far from the origin, as map coordinates are */
         star[k][1] = -4e5 + r * sin(a);
     }
-    CHECK(poly_check(star, &n, why, sizeof why) == 0, "a clockwise star far from the origin is simple");
-    CHECK(poly_area((const double(*)[2])star, n) > 0, "and is turned counter-clockwise");
+    CHECK(shape_check(star, &n, why, sizeof why) == 0, "a clockwise star far from the origin is simple");
+    CHECK(shape_area((const double(*)[2])star, n) > 0, "and is turned counter-clockwise");
     int (*st)[3] = malloc(80 * sizeof *st);
-    nt = poly_triangulate((const double(*)[2])star, n, st);
+    nt = shape_triangulate((const double(*)[2])star, n, st);
     sum = 0;
     for (int k = 0; k < nt; k++) {
         const double *a = star[st[k][0]], *b = star[st[k][1]], *c = star[st[k][2]];
@@ -350,26 +351,26 @@ static void footprints(void)
     CHECK(nt == 78, "the star: 78 triangles");
     /* corners at 4e5 m carry 6e-11 m of rounding: areas to 1e-8 m2 */
     CHECK_NEAR(sum, exact, 1e-8, "the star's roof area is its exact area");
-    CHECK_NEAR(poly_area((const double(*)[2])star, n), exact, 1e-8, "and so is its shoelace area");
+    CHECK_NEAR(shape_area((const double(*)[2])star, n), exact, 1e-8, "and so is its shoelace area");
     free(st);
     double bow[4][2] = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};
     n = 4;
-    CHECK(poly_check(bow, &n, why, sizeof why) < 0 && strstr(why, "self-intersecting footprint: edge 1-2 meets edge 3-4"),
+    CHECK(shape_check(bow, &n, why, sizeof why) < 0 && strstr(why, "self-intersecting footprint: edge 1-2 meets edge 3-4"),
           "a bow tie is self-intersecting");
     printf("# %s\n", why);
     double touch[5][2] = {{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}};
     n = 5;
-    CHECK(poly_check(touch, &n, why, sizeof why) < 0 && strstr(why, "self-intersecting"),
+    CHECK(shape_check(touch, &n, why, sizeof why) < 0 && strstr(why, "self-intersecting"),
           "a corner touching another edge is refused");
     double ring[5][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}};
     n = 5;
-    CHECK(poly_check(ring, &n, why, sizeof why) == 0 && n == 4, "a closed ring drops its repeated last corner");
+    CHECK(shape_check(ring, &n, why, sizeof why) == 0 && n == 4, "a closed ring drops its repeated last corner");
     double fold[4][2] = {{0, 0}, {10, 0}, {5, 0}, {5, 5}};
     n = 4;
-    CHECK(poly_check(fold, &n, why, sizeof why) < 0, "an edge folding back is refused");
+    CHECK(shape_check(fold, &n, why, sizeof why) < 0, "an edge folding back is refused");
     double line[3][2] = {{0, 0}, {1, 1}, {2, 2}};
     n = 3;
-    CHECK(poly_check(line, &n, why, sizeof why) < 0 && strstr(why, "folds back"), "three corners in a line fold back");
+    CHECK(shape_check(line, &n, why, sizeof why) < 0 && strstr(why, "folds back"), "three corners in a line fold back");
     double sq[4][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
     CHECK(poly_contains((const double(*)[2])sq, 4, 4, 2) && poly_contains((const double(*)[2])sq, 4, 0, 0) &&
               !poly_contains((const double(*)[2])sq, 4, 4.0000001, 2),
