@@ -1,7 +1,7 @@
 /* ground: ground/1 into waypoint energies.  See ground.h. */
 #include "ground.h"
 
-#include "columns.h"
+#include "rec.h"
 #include "weight.h"
 
 #include <math.h>
@@ -157,8 +157,8 @@ int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground
     struct reading rd = {r, rec_filename(r), {0}, {0}};
     size_t fl = strlen(rd.file) + 1;
     g->file = memcpy(err_xrealloc(NULL, fl), rd.file, fl);
-    if (columns_bind(r, "ground/1", names, C_FRX, REC_REQUIRED, rd.h, e) ||
-        columns_bind(r, "ground/1", &names[C_FRX], 1, 0, &rd.h[C_FRX], e))
+    if (rec_bind_as(r, "ground/1", names, C_FRX, REC_REQUIRED, rd.h, e) ||
+        rec_bind_as(r, "ground/1", &names[C_FRX], 1, 0, &rd.h[C_FRX], e))
         return -1;
     for (int k = 0; k < NCOL; k++)
         rd.colno[k] = rec_find(r, names[k]) + 1;

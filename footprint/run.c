@@ -1,7 +1,7 @@
 /* run: metrics per receiver.  See run.h. */
 #include "run.h"
 
-#include "columns.h"
+#include "rec.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -134,12 +134,12 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
     enum { P_X, P_Y, P_Z, P_SURF, NPOS };
     static const char *const pos[NPOS] = {"rx_m", "ry_m", "rz_m", "surface"};
     int hp[NPOS], h[MET_COUNT];
-    if (columns_bind(r, "footprint/1", pos, NPOS, REC_REQUIRED, hp, e))
+    if (rec_bind_as(r, "footprint/1", pos, NPOS, REC_REQUIRED, hp, e))
         return -1;
     run->nm = 0;
     for (int k = 0; k < (o->explicit_metrics ? o->nm : MET_COUNT); k++) {
         int m = o->explicit_metrics ? o->met[k] : k;
-        if (columns_bind(r, "footprint/1", &metric_info[m].column, 1,
+        if (rec_bind_as(r, "footprint/1", &metric_info[m].column, 1,
                          (o->explicit_metrics ? REC_REQUIRED : 0) | REC_NAN_OK, &h[run->nm], e))
             return -1;
         if (h[run->nm] >= 0)

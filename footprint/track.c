@@ -1,7 +1,6 @@
 /* track: waypoint positions.  See track.h. */
 #include "track.h"
 
-#include "columns.h"
 #include "rec.h"
 
 #include <math.h>
@@ -40,7 +39,7 @@ int track_load(const char *path, struct track *t, struct err *e)
     t->file = memcpy(err_xrealloc(NULL, fl), rec_filename(r), fl);
     static const char *const names[5] = {"wp", "t_s", "x_m", "y_m", "z_m"};
     int h[5], st = 0, last = -1;
-    int rc = columns_bind(r, "waypoints/1", names, 5, REC_REQUIRED, h, e);
+    int rc = rec_bind_as(r, "waypoints/1", names, 5, REC_REQUIRED, h, e);
     while (!rc && (st = rec_next(r, e)) > 0) {
         long long wp = rec_int(r, h[0]);
         double v[4];

@@ -259,15 +259,32 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
     return 0;
 }
 
+/* Binds name with its unit and type in schema s (NULL: none). */
+static int bind_from(struct rec_reader *r, const struct schema *s, const char *name,
+                     unsigned flags, int *handle, struct err *e)
+{
+    *handle = -1;
+    const struct schema_field *f = s ? schema_field_find(s, name) : NULL;
+    if (!f)
+        return err_set(e, "%s: column '%s' is not in schema '%s'", r->filename, name,
+                       s ? s->name : "(none)");
+    return rec_bind(r, name, r->plain ? "" : f->unit, rec_type_of(f->datatype), flags, handle, e);
+}
+
 int rec_bind_field(struct rec_reader *r, const char *name, unsigned flags, int *handle,
                    struct err *e)
 {
-    *handle = -1;
-    const struct schema_field *f = r->expect ? schema_field_find(r->expect, name) : NULL;
-    if (!f)
-        return err_set(e, "%s: column '%s' is not in schema '%s'", r->filename, name,
-                       r->expect ? r->expect->name : "(none)");
-    return rec_bind(r, name, r->plain ? "" : f->unit, rec_type_of(f->datatype), flags, handle, e);
+    return bind_from(r, r->expect, name, flags, handle, e);
+}
+
+int rec_bind_as(struct rec_reader *r, const char *schema, const char *const *names, int n,
+                unsigned flags, int *handle, struct err *e)
+{
+    const struct schema *s = schema_find(schema);
+    for (int k = 0; k < n; k++)
+        if (bind_from(r, s, names[k], flags, &handle[k], e) < 0)
+            return -1;
+    return 0;
 }
 
 int rec_bind_fields(struct rec_reader *r, const char *const *names, int n, unsigned flags,

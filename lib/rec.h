@@ -86,6 +86,12 @@ int rec_bind_field(struct rec_reader *r, const char *name, unsigned flags, int *
 int rec_bind_fields(struct rec_reader *r, const char *const *names, int n, unsigned flags,
                     int *handle, struct err *e);
 
+/* rec_bind_fields with the units and types of schema `schema`, whatever the
+ * stream declares: for a program that reads an input as that schema (a plain
+ * CSV declares none; a track may come as a sphere/1 stream). */
+int rec_bind_as(struct rec_reader *r, const char *schema, const char *const *names, int n,
+                unsigned flags, int *handle, struct err *e);
+
 /* Reads the next row: 1, 0 at the end of the stream, -1 with e set. */
 int rec_next(struct rec_reader *r, struct err *e);
 long rec_line(const struct rec_reader *r); /* line number of the current row */
