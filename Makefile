@@ -5,6 +5,7 @@
 #   make asan       the same tests under AddressSanitizer and UBSan (build-asan/)
 #   make bench      benchmarks (bench/)
 #   make demo       the paper's case study (out/)
+#   make format     lay out the C files as .clang-format says (make check checks it)
 #   make install    PREFIX=/usr/local DESTDIR=
 #   make fuzz       every libFuzzer target (tests/fuzz) for FUZZ_TIME seconds each (clang)
 #
@@ -116,6 +117,11 @@ asan:
 bench: all $(BUILD)/bench/gen_loads $(BUILD)/bench/read_bench
 	@BUILD=$(BUILD) sh bench/run
 
+# lays out every C file as .clang-format says (tests/cli/style.sh checks it)
+FORMAT_DIRS := lib rec trajopt bemt hanson sphere beamtrace footprint bench tests
+format: | $(DEPSTAMP)
+	find $(FORMAT_DIRS) -name '*.[ch]' | xargs clang-format -i
+
 demo: all
 	@BUILD=$(BUILD) sh tools/demo.sh
 
@@ -139,7 +145,7 @@ install: all
 clean:
 	rm -rf build build-asan
 
-.PHONY: all check asan bench demo sweep fuzz install clean
+.PHONY: all check asan bench demo sweep fuzz install clean format
 .DELETE_ON_ERROR:
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,29 +1,24 @@
 /* Unit tests of rec_bind_as: an input's columns bound with the unit and type
  * of the schema a program reads it as, a plain CSV (which declares none) too. */
 #include "check.h"
+#include "memsrc.h"
 #include "rec.h"
 
-#include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
-static char dir[] = "/tmp/test_bind_as.XXXXXX";
-
+/* A plain CSV in memory, read as no schema in particular. */
+static struct src src;
 static struct rec_reader *open_text(const char *text)
 {
-    char path[512];
-    snprintf(path, sizeof path, "%s/t.csv", dir);
-    FILE *f = fopen(path, "w");
-    fputs(text, f);
-    fclose(f);
+    src = (struct src){text, strlen(text), 0, SIZE_MAX};
     struct err e;
-    return rec_open_path(path, NULL, REC_CHECK_DECLARED, &e);
+    return rec_open_fn(read_src, &src, "t.csv", NULL, REC_CHECK_DECLARED, &e);
 }
 
 int main(void)
 {
-    if (!mkdtemp(dir)) return 1;
     static const char *const names[] = {"wp", "t_s", "x_m", "y_m", "z_m"};
     int h[5];
     struct err e;
@@ -47,8 +42,5 @@ int main(void)
               strstr(e.msg, "column 'f_rx_Hz' is not in schema 'waypoints/1'"),
           "a column the schema does not have is the program's error");
     rec_close(r);
-    char cmd[600];
-    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
-    CHECK(system(cmd) == 0, "clean up");
     return check_done();
 }
