@@ -26,6 +26,9 @@
 enum { F_DCTF, F_DCTR, F_WIF, F_WIR, FU };          /* controls */
 enum { G_GLAUERT_F, G_GLAUERT_R, G_POWER, FG };     /* path constraints */
 #define FZ (NX + FU)
+/* The rotor groups (0 front, 1 rear): the state of a group's thrust
+ * coefficient, and the entry of z = (x, c) that is its induced velocity. */
+static const int group_ct[2] = {X_CTF, X_CTR}, group_wi[2] = {NX + F_WIF, NX + F_WIR};
 
 struct flight {
     /* not NULL: Ipopt's derivative checker runs at the first solve's start,
