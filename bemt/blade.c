@@ -78,7 +78,7 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
     if (ext > 10)
         err_warn("%s: the mesh spans %g m: is the scale right (CAD files are often in mm)?", path,
                  ext);
-    static struct section s;
+    struct section *s = err_xrealloc(NULL, sizeof *s); /* 24 kB: not on the stack */
     int rc = 0;
     /* from 0.75 R outwards: a cluster's outline is that of its station
      * nearest 0.75 R (cuts near the root are the most distorted by the
@@ -95,24 +95,25 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
         }
     for (int q = 0; q < b->n && rc == 0; q++) {
         struct blade_station *st = &b->st[order[q]];
-        if (section_cut(&m, st->r_m, 0, &s, e)) {
+        if (section_cut(&m, st->r_m, 0, s, e)) {
             rc = -1;
             break;
         }
-        st->chord_m = s.chord_m;
-        st->twist_rad = s.twist_deg * M_PI / 180;
-        st->tc = s.tc;
-        int k = find_shape(b, s.n, s.x, s.y, 2e-3);
+        st->chord_m = s->chord_m;
+        st->twist_rad = s->twist_deg * M_PI / 180;
+        st->tc = s->tc;
+        int k = find_shape(b, s->n, s->x, s->y, 2e-3);
         if (k < 0) {
             char name[128];
             snprintf(name, sizeof name, "section at r = %.4g m", st->r_m);
-            k = add_shape(b, name, s.n, s.x, s.y, e);
+            k = add_shape(b, name, s->n, s->x, s->y, e);
         }
         if (k < 0)
             rc = -1;
         st->shape = k;
     }
     stl_free(&m);
+    free(s);
     if (rc)
         return err_prefix(e, "%s", path);
     return 0;
@@ -131,12 +132,13 @@ static int read_table(const char *path, struct row *rows, int *nrows, struct err
     struct rec_reader *r = rec_open_path(path, "blade/1", 0, e);
     if (!r)
         return -1;
-    int hr, hc, ht, htc, ha, n = 0, rc = 0;
-    if (rec_bind(r, "r_m", "m", REC_FLOAT64, REC_REQUIRED, &hr, e) ||
-        rec_bind(r, "chord_m", "m", REC_FLOAT64, REC_REQUIRED, &hc, e) ||
-        rec_bind(r, "twist_deg", "deg", REC_FLOAT64, REC_REQUIRED, &ht, e) ||
-        rec_bind(r, "tc", "", REC_FLOAT64, REC_REQUIRED, &htc, e) ||
-        rec_bind(r, "airfoil", "", REC_STRING, REC_REQUIRED, &ha, e)) {
+    /* the columns of blade/1, their units and types from the schema */
+    enum { H_R, H_CHORD, H_TWIST, H_TC, H_AIRFOIL, NH };
+    static const char *const names[NH] = {[H_R] = "r_m", [H_CHORD] = "chord_m",
+                                          [H_TWIST] = "twist_deg", [H_TC] = "tc",
+                                          [H_AIRFOIL] = "airfoil"};
+    int h[NH], n = 0, rc = 0;
+    if (rec_bind_fields(r, names, NH, REC_REQUIRED, h, e)) {
         rec_close(r);
         return -1;
     }
@@ -147,10 +149,10 @@ static int read_table(const char *path, struct row *rows, int *nrows, struct err
             break;
         }
         struct row *w = &rows[n];
-        w->r = rec_num(r, hr), w->chord = rec_num(r, hc), w->twist_deg = rec_num(r, ht);
-        w->tc = rec_num(r, htc);
+        w->r = rec_num(r, h[H_R]), w->chord = rec_num(r, h[H_CHORD]);
+        w->twist_deg = rec_num(r, h[H_TWIST]), w->tc = rec_num(r, h[H_TC]);
         w->line = rec_line(r);
-        snprintf(w->airfoil, sizeof w->airfoil, "%s", rec_str(r, ha));
+        snprintf(w->airfoil, sizeof w->airfoil, "%s", rec_str(r, h[H_AIRFOIL]));
         if (!(w->chord > 0) || !(w->tc > 0 && w->tc < 1) || !isfinite(w->twist_deg)) {
             rc = err_set(e, "%s:%ld: chord, tc and twist must be positive, in (0, 1) and finite",
                          path, w->line);
@@ -203,12 +205,20 @@ static int read_coords(const char *path, double *x, double *y, int *n, struct er
     return rc;
 }
 
-static int table_shape(struct blade *b, const char *table, const char *airfoil, struct err *e)
+/* The scratch of from_table: the table's rows and one airfoil's outline. */
+struct table_work {
+    struct row rows[TABLE_MAX];
+    double x[SECTION_MAX_POINTS], y[SECTION_MAX_POINTS];
+};
+
+/* The shape of airfoil (a NACA designation or a coordinate file beside the
+ * table), added to b if new; x, y: room for its outline. */
+static int table_shape(struct blade *b, const char *table, const char *airfoil, double *x,
+                       double *y, struct err *e)
 {
     for (int k = 0; k < b->nshape; k++)
         if (strcmp(b->shape[k].name, airfoil) == 0)
             return k;
-    static double x[SECTION_MAX_POINTS], y[SECTION_MAX_POINTS];
     double m, p, t;
     struct err pe;
     if (naca4_parse(airfoil, &m, &p, &t, &pe) == 0) {
@@ -229,12 +239,10 @@ static int table_shape(struct blade *b, const char *table, const char *airfoil, 
     return add_shape(b, airfoil, n, x, y, e);
 }
 
-static int from_table(const char *path, struct blade *b, struct err *e)
+static int stations_from_rows(const char *path, struct table_work *w, int nr, struct blade *b,
+                              struct err *e)
 {
-    static struct row rows[TABLE_MAX];
-    int nr;
-    if (read_table(path, rows, &nr, e))
-        return -1;
+    const struct row *rows = w->rows;
     const double lo = b->st[0].r_m - b->st[0].dr_m / 2, hi = b->st[b->n - 1].r_m + b->st[0].dr_m / 2;
     if (rows[0].r > lo + 1e-9 || rows[nr - 1].r < hi - 1e-9)
         return err_set(e, "%s: the rows cover r = %g to %g m, the blade runs from %g to %g m", path,
@@ -249,12 +257,22 @@ static int from_table(const char *path, struct blade *b, struct err *e)
         st->chord_m = a->chord + t * (c->chord - a->chord);
         st->twist_rad = (a->twist_deg + t * (c->twist_deg - a->twist_deg)) * M_PI / 180;
         st->tc = a->tc + t * (c->tc - a->tc);
-        int k = table_shape(b, path, a->airfoil, e);
+        int k = table_shape(b, path, a->airfoil, w->x, w->y, e);
         if (k < 0)
             return err_prefix(e, "%s:%ld", path, a->line);
         st->shape = k;
     }
     return 0;
+}
+
+static int from_table(const char *path, struct blade *b, struct err *e)
+{
+    struct table_work *w = err_xrealloc(NULL, sizeof *w); /* 200 kB: not on the stack */
+    int nr, rc = read_table(path, w->rows, &nr, e);
+    if (rc == 0)
+        rc = stations_from_rows(path, w, nr, b, e);
+    free(w);
+    return rc;
 }
 
 int blade_load(const char *path, double scale, double R_m, double r_hub_m, int n,

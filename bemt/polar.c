@@ -44,6 +44,11 @@ void polar_alloc(struct polar *p, int n)
     p->cd = err_xrealloc(NULL, (size_t)(n > 0 ? n : 1) * sizeof(double));
 }
 
+/* The columns of polar/1 that bemt reads and writes, in the cache's order. */
+enum { P_RE, P_ALPHA, P_CL, P_CD, P_MACH, NPOLAR_COLS };
+static const char *const polar_cols[NPOLAR_COLS] = {
+    [P_RE] = "re", [P_ALPHA] = "alpha_deg", [P_CL] = "cl", [P_CD] = "cd", [P_MACH] = "mach"};
+
 /* ---- reading ---- */
 
 struct row {
@@ -66,23 +71,22 @@ static int read_rows(const char *path, struct row **rows, int *nrows, struct err
 {
     struct rec_reader *r = rec_open_path(path, "polar/1", 0, e);
     if (!r) return -1;
-    int h[5];
-    static const char *names[] = {"re", "alpha_deg", "cl", "cd", "mach"};
-    static const char *units[] = {"", "deg", "", "", ""};
-    for (int k = 0; k < 5; k++)
-        if (rec_bind(r, names[k], units[k], REC_FLOAT64, k < 4 ? REC_REQUIRED : 0, &h[k], e)) {
-            rec_close(r);
-            return -1;
-        }
+    /* the columns of polar/1 (mach optional), units and types from the schema */
+    int h[NPOLAR_COLS];
+    if (rec_bind_fields(r, polar_cols, P_MACH, REC_REQUIRED, h, e) ||
+        rec_bind_field(r, polar_cols[P_MACH], 0, &h[P_MACH], e)) {
+        rec_close(r);
+        return -1;
+    }
     int n = 0, cap = 0, st;
     struct row *w = NULL;
     while ((st = rec_next(r, e)) == 1) {
         if (n == cap) w = err_xrealloc(w, (size_t)(cap = cap ? 2 * cap : 64) * sizeof *w);
-        w[n] = (struct row){rec_num(r, h[0]),
-                            rec_num(r, h[1]),
-                            rec_num(r, h[2]),
-                            rec_num(r, h[3]),
-                            h[4] >= 0 ? rec_num(r, h[4]) : 0,
+        w[n] = (struct row){rec_num(r, h[P_RE]),
+                            rec_num(r, h[P_ALPHA]),
+                            rec_num(r, h[P_CL]),
+                            rec_num(r, h[P_CD]),
+                            h[P_MACH] >= 0 ? rec_num(r, h[P_MACH]) : 0,
                             rec_line(r)};
         n++;
     }
@@ -168,10 +172,9 @@ int polar_read(const char *path, struct polar_set *s, struct err *e)
 static int write_table(FILE *fp, const char *path, const struct polar_set *s, struct err *e)
 {
     struct rec_writer *w = rec_writer_new(fp, path, "polar/1", REC_HEADER_FULL);
-    static const char *names[] = {"re", "alpha_deg", "cl", "cd", "mach"};
-    int col[5];
-    for (int k = 0; k < 5; k++)
-        if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0) {
+    int col[NPOLAR_COLS];
+    for (int k = 0; k < NPOLAR_COLS; k++)
+        if ((col[k] = rec_w_schema_col(w, polar_cols[k], e)) < 0) {
             rec_w_end(w, NULL);
             return -1;
         }
@@ -182,8 +185,9 @@ static int write_table(FILE *fp, const char *path, const struct polar_set *s, st
     for (int i = 0; i < s->n && rc == 0; i++) {
         const struct polar *p = &s->p[i];
         for (int j = 0; j < p->n && rc == 0; j++) {
-            double v[5] = {p->re, p->alpha_rad[j] / DEG, p->cl[j], p->cd[j], p->mach};
-            for (int k = 0; k < 5; k++)
+            double v[NPOLAR_COLS] = {[P_RE] = p->re, [P_ALPHA] = p->alpha_rad[j] / DEG,
+                                     [P_CL] = p->cl[j], [P_CD] = p->cd[j], [P_MACH] = p->mach};
+            for (int k = 0; k < NPOLAR_COLS; k++)
                 rec_w_num(w, col[k], v[k]);
             rc = rec_w_row(w, e);
         }
