@@ -101,6 +101,14 @@ void err_info(const char *fmt, ...)
     va_end(ap);
 }
 
+void err_print(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vprint("", fmt, ap);
+    va_end(ap);
+}
+
 void err_exit(int status)
 {
     fflush(NULL);

@@ -35,6 +35,9 @@ void err_verbosity(int level);
 int err_is_verbose(void);
 void err_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void err_info(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* "prog: message", whatever the verbosity: the caller decides when (a
+ * summary that -q silences, the lines of an error before err_die). */
+void err_print(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* Ends the process at once after flushing stdio: error exits do not free
  * what the program holds, and a leak checker (LSan) checks only the exits
  * that go through exit().  err_die and usage errors end this way. */
