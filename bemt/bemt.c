@@ -10,6 +10,8 @@
 #include "opt.h"
 #include "polar.h"
 #include "rec.h"
+#include "rotor.h"
+#include "rows.h"
 #include "vehicle.h"
 #include "xfoil.h"
 
@@ -68,196 +70,236 @@ static double viscosity_at(double c_mps)
     return atmos_viscosity(c_mps * c_mps / (1.4 * 287.05));
 }
 
-/* Reynolds numbers on a grid of 4 a decade, from 5e4 up, covering what the
- * stations of one shape see at speeds up to V_max. */
-#define RE_PER_DECADE 4
-#define V_MAX_MPS 45.0
+/* ---- the polars ---- */
 
-static void re_range(const struct blade *b, int shape, double omega, double rho, double mu,
-                     double *lo, double *hi)
-{
-    *lo = INFINITY, *hi = 0;
-    for (int i = 0; i < b->n; i++) {
-        const struct blade_station *s = &b->st[i];
-        if (s->shape != shape)
-            continue;
-        double vr = omega * s->r_m, c = s->chord_m;
-        *lo = fmin(*lo, rho * fmax(vr - V_MAX_MPS, 0.3 * vr) * c / mu);
-        *hi = fmax(*hi, rho * hypot(vr + V_MAX_MPS, V_MAX_MPS) * c / mu);
-    }
-    *lo = fmax(*lo, 5e4);
-    *hi = fmax(*hi, *lo);
-}
-
-/* dst gets its own copy of src's polars (the name stays dst's). */
-static void copy_set(struct polar_set *dst, const struct polar_set *src)
-{
-    dst->n = src->n;
-    dst->p = calloc(src->n ? src->n : 1, sizeof *dst->p);
-    if (!dst->p)
-        err_die(EXIT_DATA, "out of memory");
-    for (int q = 0; q < src->n; q++) {
-        const struct polar *from = &src->p[q];
-        struct polar *to = &dst->p[q];
-        polar_alloc(to, from->n);
-        to->re = from->re, to->mach = from->mach;
-        memcpy(to->alpha_rad, from->alpha_rad, sizeof(double) * from->n);
-        memcpy(to->cl, from->cl, sizeof(double) * from->n);
-        memcpy(to->cd, from->cd, sizeof(double) * from->n);
-    }
-}
-
-/* The polars of every shape: from --polars, else XFOIL (cached). */
-static struct polar_set *make_polars(const struct blade *b, const struct options *op,
-                                     double R, double omega, double rho, double mu, double c_mps,
-                                     int verbose)
+/* --polars PATH: one polar/1 table for every airfoil, or a folder of
+ * <airfoil>.csv. */
+static struct polar_set *polars_from_path(const struct blade *b, const char *path)
 {
     struct err e;
-    struct polar_set *sets = calloc(b->nshape, sizeof *sets);
-    if (!sets)
-        err_die(EXIT_DATA, "out of memory");
+    struct polar_set *sets = err_xrealloc(NULL, sizeof *sets * (size_t)b->nshape);
+    memset(sets, 0, sizeof *sets * (size_t)b->nshape);
     struct stat sb;
-    if (op->polars && stat(op->polars, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
+    if (stat(path, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
         /* one table for every section: read once */
-        if (polar_read(op->polars, &sets[0], &e))
+        if (polar_read(path, &sets[0], &e))
             err_die(EXIT_DATA, "%s", e.msg);
         for (int k = 1; k < b->nshape; k++) {
             memcpy(sets[k].name, sets[0].name, sizeof sets[k].name);
-            copy_set(&sets[k], &sets[0]);
+            polar_set_copy(&sets[k], &sets[0]);
         }
-    } else if (op->polars) {
-        for (int k = 0; k < b->nshape; k++) {
-            char path[1200];
-            snprintf(path, sizeof path, "%s/%s.csv", op->polars, b->shape[k].name);
-            if (polar_read(path, &sets[k], &e))
-                err_die(EXIT_DATA, "--polars: %s", e.msg);
-        }
-    } else {
-        /* one XFOIL job per shape and Reynolds number of the grid */
-        int cap = 0, nj = 0;
-        struct xfoil_job *jobs = NULL;
-        int *first = calloc(b->nshape + 1, sizeof *first);
-        for (int k = 0; k < b->nshape; k++) {
-            double lo, hi;
-            re_range(b, k, omega, rho, mu, &lo, &hi);
-            first[k] = nj;
-            int k0 = (int)floor(log10(lo) * RE_PER_DECADE), k1 = (int)ceil(log10(hi) * RE_PER_DECADE);
-            for (int q = k0; q <= k1; q++) {
-                if (nj == cap)
-                    jobs = err_xrealloc(jobs, sizeof *jobs * (cap = cap ? 2 * cap : 16));
-                double re = pow(10, (double)q / RE_PER_DECADE);
-                /* Karman-Tsien where the section's speed passes Mach 0.3 */
-                double W = re * mu / (rho * b->chord75_m), M = W / c_mps;
-                memset(&jobs[nj], 0, sizeof jobs[nj]);
-                jobs[nj].name = b->shape[k].name;
-                jobs[nj].n = b->shape[k].n;
-                jobs[nj].x = b->shape[k].x;
-                jobs[nj].y = b->shape[k].y;
-                jobs[nj].re = re;
-                jobs[nj].mach = M > 0.3 ? round(fmin(M, 0.7) * 100) / 100 : 0;
-                nj++;
-            }
-        }
-        first[b->nshape] = nj;
-        struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
-                                .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
-        int runs = 0, nfailed = 0, nretried = 0;
-        if (xfoil_run(&xo, jobs, nj, &runs, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-        for (int q = 0; q < nj; q++) {
-            nretried += jobs[q].retried;
-            nfailed += jobs[q].failed;
-            if (jobs[q].retried && !jobs[q].failed && verbose > 0)
-                err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
-                         "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
-        }
-        /* a polar that cannot be computed is an error: the results must not
-         * depend on which runs failed (--allow-substitute accepts that) */
-        if (nfailed && !op->allow_substitute) {
-            for (int q = 0; q < nj; q++)
-                if (jobs[q].failed)
-                    fprintf(stderr, "%s: %s\n", err_prog(), jobs[q].why);
-            err_die(EXIT_DATA, "XFOIL could not compute %d of %d polars (each retried once); "
-                    "--allow-substitute takes the neighbours' instead", nfailed, nj);
-        }
-        for (int k = 0; k < b->nshape; k++) {
-            struct polar_set *s = &sets[k];
-            snprintf(s->name, sizeof s->name, "%s", b->shape[k].name);
-            s->p = calloc(first[k + 1] - first[k] + 1, sizeof *s->p);
-            for (int q = first[k]; q < first[k + 1]; q++) {
-                if (jobs[q].failed) {
-                    if (verbose > 0)
-                        err_warn("%s", jobs[q].why);
-                    continue;
-                }
-                s->p[s->n++] = jobs[q].polar;
-            }
-        }
-        if (verbose >= 0 && runs)
-            err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
-        if (verbose > 0 && runs)
-            err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
-                     "those succeeded", nretried, runs - nretried, nretried - nfailed);
-        if (nfailed && verbose >= 0)
-            err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
-                     "--allow-substitute: those Reynolds numbers take their neighbours', a "
-                     "shape without any takes the nearest shape's", nfailed, nj);
-        /* a shape XFOIL failed at every Re takes the polars of the shape at
-         * the nearest station */
-        for (int k = 0; k < b->nshape; k++) {
-            if (sets[k].n)
-                continue;
-            double rk = -1, best = INFINITY;
-            int pick = -1;
-            for (int i = 0; i < b->n; i++)
-                if (b->st[i].shape == k && rk < 0)
-                    rk = b->st[i].r_m;
-            for (int i = 0; i < b->n; i++)
-                if (sets[b->st[i].shape].n && fabs(b->st[i].r_m - rk) < best)
-                    best = fabs(b->st[i].r_m - rk), pick = b->st[i].shape;
-            if (pick < 0)
-                err_die(EXIT_DATA, "XFOIL: no polar for any airfoil of the blade: %s",
-                        jobs[first[k]].why);
-            err_warn("%s: no XFOIL polar; using those of %s", b->shape[k].name,
-                     b->shape[pick].name);
-            free(sets[k].p);
-            copy_set(&sets[k], &sets[pick]);
-        }
-        free(jobs);
-        free(first);
+        return sets;
     }
-    double ar = R / b->chord75_m;
-    for (int k = 0; k < b->nshape; k++)
-        for (int q = 0; q < sets[k].n; q++)
-            if (polar_extend(&sets[k].p[q], ar, &e))
-                err_die(EXIT_DATA, "polar of %s at Re %g: %s", sets[k].name, sets[k].p[q].re,
-                        e.msg);
+    for (int k = 0; k < b->nshape; k++) {
+        char file[1200];
+        snprintf(file, sizeof file, "%s/%s.csv", path, b->shape[k].name);
+        if (polar_read(file, &sets[k], &e))
+            err_die(EXIT_DATA, "--polars: %s", e.msg);
+    }
     return sets;
 }
 
-/* The waypoints/1 columns bemt reads. */
+/* What XFOIL did: the retries (-v), and a polar it could not compute is an
+ * error, for the results must not depend on which runs failed
+ * (--allow-substitute accepts that). */
+static void check_xfoil(const struct xfoil_job *jobs, int nj, int allow_substitute, int verbose,
+                        int *nfailed, int *nretried)
+{
+    *nfailed = *nretried = 0;
+    for (int q = 0; q < nj; q++) {
+        *nretried += jobs[q].retried;
+        *nfailed += jobs[q].failed;
+        if (jobs[q].retried && !jobs[q].failed && verbose > 0)
+            err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
+                     "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
+    }
+    if (*nfailed && !allow_substitute) {
+        for (int q = 0; q < nj; q++)
+            if (jobs[q].failed)
+                err_print("%s", jobs[q].why);
+        err_die(EXIT_DATA, "XFOIL could not compute %d of %d polars (each retried once); "
+                "--allow-substitute takes the neighbours' instead", *nfailed, nj);
+    }
+}
+
+/* --allow-substitute: a shape XFOIL failed at every Re takes the polars of
+ * the shape at the nearest station. */
+static void substitute_shapes(const struct blade *b, struct polar_set *sets,
+                              const struct xfoil_job *jobs, const int *first)
+{
+    for (int k = 0; k < b->nshape; k++) {
+        if (sets[k].n)
+            continue;
+        int pick = rotor_nearest_shape(b, sets, k);
+        if (pick < 0)
+            err_die(EXIT_DATA, "XFOIL: no polar for any airfoil of the blade: %s",
+                    jobs[first[k]].why);
+        err_warn("%s: no XFOIL polar; using those of %s", b->shape[k].name, b->shape[pick].name);
+        free(sets[k].p);
+        polar_set_copy(&sets[k], &sets[pick]);
+    }
+}
+
+/* The polars of every shape by XFOIL (cached), at the Reynolds numbers
+ * the blade sees in the given air. */
+static struct polar_set *polars_from_xfoil(const struct blade *b, const struct options *op,
+                                           double omega, double rho, double mu, double c_mps,
+                                           int verbose)
+{
+    struct err e;
+    struct xfoil_job *jobs;
+    int *first = err_xrealloc(NULL, sizeof *first * (size_t)(b->nshape + 1));
+    int nj = rotor_xfoil_jobs(b, omega, rho, mu, c_mps, &jobs, first);
+    struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
+                            .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
+    int runs = 0, nfailed, nretried;
+    if (xfoil_run(&xo, jobs, nj, &runs, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    check_xfoil(jobs, nj, op->allow_substitute, verbose, &nfailed, &nretried);
+    for (int q = 0; q < nj; q++)
+        if (jobs[q].failed && verbose > 0)
+            err_warn("%s", jobs[q].why);
+    struct polar_set *sets = err_xrealloc(NULL, sizeof *sets * (size_t)b->nshape);
+    memset(sets, 0, sizeof *sets * (size_t)b->nshape);
+    rotor_sets_from_jobs(b, jobs, first, sets);
+    if (verbose >= 0 && runs)
+        err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
+    if (verbose > 0 && runs)
+        err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
+                 "those succeeded", nretried, runs - nretried, nretried - nfailed);
+    if (nfailed && verbose >= 0)
+        err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
+                 "--allow-substitute: those Reynolds numbers take their neighbours', a "
+                 "shape without any takes the nearest shape's", nfailed, nj);
+    substitute_shapes(b, sets, jobs, first);
+    free(jobs);
+    free(first);
+    return sets;
+}
+
+/* The rotor's polars (from --polars, else XFOIL), extended and tabulated,
+ * and its stations, in the air and at the Omega given. */
+static void rotor_setup(struct rotor_aero *ra, const struct blade *b, const struct options *op,
+                        const struct vehicle *v, double omega, double rho, double mu, double cs,
+                        int verbose)
+{
+    struct err e;
+    struct polar_set *sets = op->polars ? polars_from_path(b, op->polars)
+                                        : polars_from_xfoil(b, op, omega, rho, mu, cs, verbose);
+    if (rotor_aero_make(ra, b, sets, v->R_m, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
+/* ---- waypoints in, loads or totals out ---- */
+
+/* The waypoints/1 columns bemt reads (units and types from the schema). */
 enum { C_WP, C_T, C_V, C_ALPHA, C_RHO, C_C, C_ROTOR, C_BLADES, C_R, C_SPIN, C_OMEGA, C_CT,
        C_COLL, NCOL };
-static const struct {
-    const char *name, *unit;
-    enum rec_type type;
-} incols[NCOL] = {
-    {"wp", "", REC_INT64},          {"t_s", "s", REC_FLOAT64},
-    {"V_mps", "m/s", REC_FLOAT64},  {"alpha_disk_deg", "deg", REC_FLOAT64},
-    {"rho_kgpm3", "kg/m3", REC_FLOAT64}, {"c_mps", "m/s", REC_FLOAT64},
-    {"rotor", "", REC_STRING},      {"blades", "", REC_INT64},
-    {"R_m", "m", REC_FLOAT64},      {"spin", "", REC_INT64},
-    {"omega_radps", "rad/s", REC_FLOAT64}, {"ct", "", REC_FLOAT64},
-    {"collective_deg", "deg", REC_FLOAT64},
+static const char *const in_cols[NCOL] = {
+    [C_WP] = "wp",         [C_T] = "t_s",           [C_V] = "V_mps",
+    [C_ALPHA] = "alpha_disk_deg", [C_RHO] = "rho_kgpm3", [C_C] = "c_mps",
+    [C_ROTOR] = "rotor",   [C_BLADES] = "blades",   [C_R] = "R_m",
+    [C_SPIN] = "spin",     [C_OMEGA] = "omega_radps", [C_CT] = "ct",
+    [C_COLL] = "collective_deg",
 };
 
-static const char *load_cols[] = {"station", "r_m", "dr_m", "chord_m", "tc", "twist_deg", "k",
-                                  "fx_re_Npm", "fx_im_Npm", "fphi_re_Npm", "fphi_im_Npm",
-                                  "aoa_deg", "cl", "cd", "re", "mach"};
-static const char *total_cols[] = {"thrust_N", "ct_bemt", "torque_Nm", "power_bemt_W", "cp", "fm",
-                                   "collective_bemt_deg"};
-#define NLOAD (int)(sizeof load_cols / sizeof *load_cols)
-#define NTOTAL (int)(sizeof total_cols / sizeof *total_cols)
+/* The columns of loads/1 and of totals/1 that bemt adds to the waypoints'. */
+enum { L_STATION, L_R, L_DR, L_CHORD, L_TC, L_TWIST, L_K, L_FX_RE, L_FX_IM, L_FPHI_RE,
+       L_FPHI_IM, L_AOA, L_CL, L_CD, L_RE, L_MACH, NLOAD };
+static const char *const load_cols[NLOAD] = {
+    [L_STATION] = "station",     [L_R] = "r_m",           [L_DR] = "dr_m",
+    [L_CHORD] = "chord_m",       [L_TC] = "tc",           [L_TWIST] = "twist_deg",
+    [L_K] = "k",                 [L_FX_RE] = "fx_re_Npm", [L_FX_IM] = "fx_im_Npm",
+    [L_FPHI_RE] = "fphi_re_Npm", [L_FPHI_IM] = "fphi_im_Npm", [L_AOA] = "aoa_deg",
+    [L_CL] = "cl",               [L_CD] = "cd",           [L_RE] = "re",
+    [L_MACH] = "mach",
+};
+enum { T_THRUST, T_CT, T_TORQUE, T_POWER, T_CP, T_FM, T_COLLECTIVE, NTOTAL };
+static const char *const total_cols[NTOTAL] = {
+    [T_THRUST] = "thrust_N", [T_CT] = "ct_bemt", [T_TORQUE] = "torque_Nm",
+    [T_POWER] = "power_bemt_W", [T_CP] = "cp", [T_FM] = "fm",
+    [T_COLLECTIVE] = "collective_bemt_deg",
+};
+
+/* The streams of a waypoints run, their columns bound. */
+struct streams {
+    struct rec_reader *r;
+    struct rec_writer *w;
+    int in[NCOL];
+    int out[NLOAD]; /* the columns L_* or T_* (NTOTAL < NLOAD) */
+};
+
+static void open_streams(struct streams *io, const struct options *op, const struct opt_state *st,
+                         const char *in)
+{
+    struct err e;
+    if (!(io->r = rec_open_path(in, "waypoints/1", 0, &e)))
+        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_bind_fields(io->r, in_cols, NCOL, REC_REQUIRED, io->in, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    io->w = rec_writer_new(stdout, "standard output", op->totals ? "totals/1" : "loads/1",
+                           st->header_mode);
+    rec_w_input_cols(io->w, io->r);
+    const char *const *cols = op->totals ? total_cols : load_cols;
+    int ncols = op->totals ? NTOTAL : NLOAD;
+    for (int k = 0; k < ncols; k++)
+        if ((io->out[k] = rec_w_schema_col(io->w, cols[k], &e)) < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+    rec_w_history(io->w, io->r, st->command);
+}
+
+static void write_totals(struct rec_writer *w, const int *oc, const struct rec_row *row,
+                         const struct blade *b, const struct rotor_row *j, double R)
+{
+    struct err e;
+    const struct disk_loads *L = &j->L;
+    double rho = j->f.rho_kgpm3, omega = j->f.omega_radps;
+    double A = M_PI * R * R, vt = omega * R;
+    double ctb = L->thrust_N / (rho * A * vt * vt), cp = L->power_W / (rho * A * vt * vt * vt);
+    double fm = fabs(j->f.V_mps) < 1e-6 && cp > 0 && ctb > 0 ? pow(ctb, 1.5) / sqrt(2) / cp : NAN;
+    double v[NTOTAL] = {[T_THRUST] = L->thrust_N, [T_CT] = ctb, [T_TORQUE] = L->torque_Nm,
+                        [T_POWER] = L->power_W, [T_CP] = cp, [T_FM] = fm,
+                        [T_COLLECTIVE] = (j->f.collective_rad + b->twist75_rad) * 180 / M_PI};
+    rec_w_copy_row(w, row);
+    for (int k = 0; k < NTOTAL; k++)
+        rec_w_num(w, oc[k], v[k]);
+    if (rec_w_row(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+}
+
+/* One loads/1 row per station and harmonic; the section's means on k = 0. */
+static void write_loads(struct rec_writer *w, const int *oc, const struct rec_row *row,
+                        const struct blade *b, const struct rotor_row *j, int steady)
+{
+    struct err e;
+    const struct disk_loads *L = &j->L;
+    int K = steady ? 0 : L->K;
+    for (int s = 0; s < b->n; s++) {
+        const struct blade_station *st = &b->st[s];
+        for (int k = 0; k <= K; k++) {
+            size_t i = (size_t)s * (L->K + 1) + k;
+            rec_w_copy_row(w, row);
+            rec_w_int(w, oc[L_STATION], s);
+            rec_w_num(w, oc[L_R], st->r_m);
+            rec_w_num(w, oc[L_DR], st->dr_m);
+            rec_w_num(w, oc[L_CHORD], st->chord_m);
+            rec_w_num(w, oc[L_TC], st->tc);
+            rec_w_num(w, oc[L_TWIST], (st->twist_rad + j->f.collective_rad) * 180 / M_PI);
+            rec_w_int(w, oc[L_K], k);
+            rec_w_num(w, oc[L_FX_RE], L->fx_re[i]);
+            rec_w_num(w, oc[L_FX_IM], L->fx_im[i]);
+            rec_w_num(w, oc[L_FPHI_RE], L->fphi_re[i]);
+            rec_w_num(w, oc[L_FPHI_IM], L->fphi_im[i]);
+            rec_w_num(w, oc[L_AOA], k == 0 ? L->aoa_rad[s] * 180 / M_PI : NAN);
+            rec_w_num(w, oc[L_CL], k == 0 ? L->cl[s] : NAN);
+            rec_w_num(w, oc[L_CD], k == 0 ? L->cd[s] : NAN);
+            rec_w_num(w, oc[L_RE], k == 0 ? L->re[s] : NAN);
+            rec_w_num(w, oc[L_MACH], k == 0 ? L->mach[s] : NAN);
+            if (rec_w_row(w, &e))
+                err_die(EXIT_DATA, "%s", e.msg);
+        }
+    }
+}
 
 static int find_rotor(const struct vehicle *v, const char *name)
 {
@@ -267,159 +309,115 @@ static int find_rotor(const struct vehicle *v, const char *name)
     return -1;
 }
 
+#define BATCH 256
+
+/* Rows read ahead, to be solved together: their input and their solution. */
+struct batch {
+    int n;
+    struct {
+        struct rec_row *row; /* the fields, for the output */
+        long line;
+        long long wp;
+        const char *rotor;   /* the vehicle's name of it */
+    } in[BATCH];
+    struct rotor_row rr[BATCH];
+};
+
+/* The current row of io->r into slot i of the batch, checked against the
+ * vehicle; *mu its air's viscosity. */
+static void read_row(const struct streams *io, const struct vehicle *v, const struct blade *b,
+                     const char *vfile, const struct options *op, struct batch *bt, int i,
+                     double *mu)
+{
+    const struct rec_reader *r = io->r;
+    const int *h = io->in;
+    long line = rec_line(r);
+    const char *name = rec_str(r, h[C_ROTOR]);
+    int ri = find_rotor(v, name);
+    if (ri < 0)
+        err_die(EXIT_DATA, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name, vfile);
+    double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]);
+    double rho = rec_num(r, h[C_RHO]), cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
+    if (fabs(R - v->R_m) > 1e-9 * v->R_m || rec_int(r, h[C_BLADES]) != v->blades)
+        err_die(EXIT_DATA,
+                "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
+                "the vehicle file",
+                rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
+    /* every column in the schema's range (lib/rec checks them as it reads:
+     * V in [0, c), a collective of 1e300 deg refused), the tip subsonic here */
+    if (!(omega * v->R_m < cs))
+        err_die(EXIT_DATA,
+                "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
+                "omega R must be below c_mps = %g m/s",
+                rec_filename(r), line, name, omega, cs);
+    *mu = viscosity_at(cs);
+    if (!(bt->in[i].row = rec_row_save(r, bt->in[i].row)))
+        err_die(EXIT_DATA, "out of memory");
+    bt->in[i].line = line;
+    bt->in[i].wp = rec_int(r, h[C_WP]);
+    bt->in[i].rotor = v->rotor[ri].name;
+    struct rotor_row *j = &bt->rr[i];
+    j->collective0_rad = rec_num(r, h[C_COLL]) * M_PI / 180 - b->twist75_rad;
+    j->f = (struct disk_flow){omega, rho, *mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
+                              (int)rec_int(r, h[C_SPIN]), j->collective0_rad, op->npsi,
+                              op->steady, op->totals ? 0 : op->K};
+    j->T_req_N = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
+}
+
+/* What the summary says: the largest trim and mismatch, reverse flow. */
 struct report {
     double worst_mismatch, worst_dtheta;
     long worst_line;
     int rows, reverse, unsolved;
 };
 
-static void write_row(struct rec_writer *w, const struct rec_row *row, const int *oc,
-                      const struct blade *b, const struct disk_loads *L, const struct options *op,
-                      double collective, double omega, double rho, double R, double V,
-                      struct err *e)
+/* A solved batch: the first failure stops bemt; else each row is counted
+ * in the report, said with -v, and written. */
+static void write_batch(const struct streams *io, const struct batch *bt, const struct blade *b,
+                        const struct options *op, int verbosity, double R, struct report *rep)
 {
-    if (op->totals) {
-        double A = M_PI * R * R, vt = omega * R;
-        double ctb = L->thrust_N / (rho * A * vt * vt), cp = L->power_W / (rho * A * vt * vt * vt);
-        double fm = fabs(V) < 1e-6 && cp > 0 && ctb > 0
-                        ? pow(ctb, 1.5) / sqrt(2) / cp
-                        : NAN;
-        double v[NTOTAL] = {L->thrust_N, ctb, L->torque_Nm, L->power_W, cp, fm,
-                            (collective + b->twist75_rad) * 180 / M_PI};
-        rec_w_copy_row(w, row);
-        for (int k = 0; k < NTOTAL; k++)
-            rec_w_num(w, oc[k], v[k]);
-        if (rec_w_row(w, e))
-            err_die(EXIT_DATA, "%s", e->msg);
-        return;
-    }
-    int K = op->steady ? 0 : L->K;
-    for (int s = 0; s < b->n; s++) {
-        const struct blade_station *st = &b->st[s];
-        for (int k = 0; k <= K; k++) {
-            size_t i = (size_t)s * (L->K + 1) + k;
-            rec_w_copy_row(w, row);
-            rec_w_int(w, oc[0], s);
-            rec_w_num(w, oc[1], st->r_m);
-            rec_w_num(w, oc[2], st->dr_m);
-            rec_w_num(w, oc[3], st->chord_m);
-            rec_w_num(w, oc[4], st->tc);
-            rec_w_num(w, oc[5], (st->twist_rad + collective) * 180 / M_PI);
-            rec_w_int(w, oc[6], k);
-            rec_w_num(w, oc[7], L->fx_re[i]);
-            rec_w_num(w, oc[8], L->fx_im[i]);
-            rec_w_num(w, oc[9], L->fphi_re[i]);
-            rec_w_num(w, oc[10], L->fphi_im[i]);
-            double k0[5] = {L->aoa_rad[s] * 180 / M_PI, L->cl[s], L->cd[s], L->re[s], L->mach[s]};
-            for (int j = 0; j < 5; j++)
-                rec_w_num(w, oc[11 + j], k == 0 ? k0[j] : NAN);
-            if (rec_w_row(w, e))
-                err_die(EXIT_DATA, "%s", e->msg);
-        }
+    for (int i = 0; i < bt->n; i++)
+        if (bt->rr[i].failed)
+            err_die(EXIT_DATA, "%s:%ld: wp %lld, rotor '%s': %s", rec_filename(io->r),
+                    bt->in[i].line, bt->in[i].wp, bt->in[i].rotor, bt->rr[i].why);
+    for (int i = 0; i < bt->n; i++) {
+        const struct rotor_row *j = &bt->rr[i];
+        if (fabs(j->mismatch) > fabs(rep->worst_mismatch))
+            rep->worst_mismatch = j->mismatch, rep->worst_line = bt->in[i].line;
+        double dth = j->f.collective_rad - j->collective0_rad;
+        rep->worst_dtheta = fabs(dth) > fabs(rep->worst_dtheta) ? dth : rep->worst_dtheta;
+        rep->reverse += j->L.reverse, rep->unsolved += j->L.unsolved, rep->rows++;
+        if (verbosity > 0 && op->trim)
+            err_info("wp %lld %s: thrust %.1f N as asked; collective %.3f deg (trajopt's "
+                     "%.3f deg), power %.2f kW",
+                     bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N,
+                     (j->f.collective_rad + b->twist75_rad) * 180 / M_PI,
+                     (j->collective0_rad + b->twist75_rad) * 180 / M_PI, j->L.power_W / 1e3);
+        else if (verbosity > 0)
+            err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
+                     bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N, j->T_req_N,
+                     100 * j->mismatch, j->L.power_W / 1e3);
+        if (op->totals)
+            write_totals(io->w, io->out, bt->in[i].row, b, j, R);
+        else
+            write_loads(io->w, io->out, bt->in[i].row, b, j, op->steady);
     }
 }
 
-/* The polars, airfoil tables and stations of the blade in the given air. */
-struct rotor_setup {
-    struct polar_set *sets;
-    struct airtab tabs[BLADE_MAX_SHAPES];
-    struct station stations[BLADE_MAX_STATIONS];
-};
-
-static void rotor_setup(struct rotor_setup *rs, const struct blade *b, const struct options *op,
-                        const struct vehicle *v, double omega, double rho, double mu, double cs,
-                        int verbose)
+static void print_summary(const struct report *rep, const struct options *op)
 {
-    struct err e;
-    rs->sets = make_polars(b, op, v->R_m, omega, rho, mu, cs, verbose);
-    for (int k = 0; k < b->nshape; k++)
-        if (airtab_make(&rs->sets[k], 0, &rs->tabs[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    for (int s = 0; s < b->n; s++)
-        rs->stations[s] = (struct station){b->st[s].r_m, b->st[s].dr_m, b->st[s].chord_m,
-                                           b->st[s].twist_rad, b->st[s].tc, airtab_eval,
-                                           &rs->tabs[b->st[s].shape]};
-}
-
-static void rotor_setup_free(struct rotor_setup *rs, const struct blade *b)
-{
-    for (int k = 0; rs->sets && k < b->nshape; k++) {
-        airtab_free(&rs->tabs[k]);
-        polar_set_free(&rs->sets[k]);
-    }
-    free(rs->sets);
-}
-
-/* ---- waypoints in, loads or totals out ---- */
-
-/* One rotor row of the waypoints, solved apart from the reader. */
-struct job {
-    struct rec_row *row;
-    long line;
-    long long wp;
-    const char *rotor; /* the vehicle's name of it */
-    struct disk_flow f; /* the row's air, speed, Omega and spin; its collective once solved */
-    double coll0, T_req;
-    struct disk_loads L;
-    double mismatch; /* thrust against T_req, before any trim */
-    int failed;
-    char why[320];
-};
-
-#define BATCH 256
-
-/* Solves (and trims) one job; a failure is kept in the job, for main to
- * report in the order of the rows. */
-static void solve_job(struct job *j, const struct disk *d, const struct options *op,
-                      struct disk_loads *scratch)
-{
-    struct err e;
-    /* the trim needs the steady part only (K = 0); where no harmonics are
-     * written, its last solve is the row's */
-    int harmonics = j->f.K > 0;
-    if (op->trim) {
-        struct disk_flow f0 = j->f;
-        f0.K = 0;
-        if (disk_trim(d, &f0, j->T_req, harmonics ? scratch : &j->L, &e)) {
-            snprintf(j->why, sizeof j->why,
-                     "ct %.6g (%.6g N) cannot be trimmed at V %.4g m/s, alpha_disk %.4g deg: %.150s "
-                     "(beyond the rotor's capability, or stalled)",
-                     j->T_req / (j->f.rho_kgpm3 * M_PI * j->f.omega_radps * j->f.omega_radps *
-                                 pow(d->R_m, 4)),
-                     j->T_req, j->f.V_mps, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
-            j->failed = 1;
-            return;
-        }
-        j->f.collective_rad = f0.collective_rad;
-    }
-    if ((harmonics || !op->trim) && disk_solve(d, &j->f, &j->L, &e)) {
-        snprintf(j->why, sizeof j->why, "%.300s", e.msg);
-        j->failed = 1;
-        return;
-    }
-    j->mismatch = j->T_req > 0 ? j->L.thrust_N / j->T_req - 1 : 0;
-    if (op->trim && fabs(j->L.thrust_N - j->T_req) > 1e-6 * fmax(j->T_req, 1)) {
-        snprintf(j->why, sizeof j->why, "the trim ends at %.6g N, not the %.6g N asked",
-                 j->L.thrust_N, j->T_req);
-        j->failed = 1;
-    }
-}
-
-static void solve_batch(struct job *jobs, int n, const struct disk *d, const struct options *op)
-{
-#pragma omp parallel
-    {
-        struct disk_loads scratch;
-        int ok = disk_loads_alloc(&scratch, d->n, 0) == 0;
-#pragma omp for schedule(dynamic)
-        for (int i = 0; i < n; i++) {
-            if (ok)
-                solve_job(&jobs[i], d, op, &scratch);
-            else
-                jobs[i].failed = 1, snprintf(jobs[i].why, sizeof jobs[i].why, "out of memory");
-        }
-        disk_loads_free(&scratch);
-    }
+    if (op->trim)
+        err_print("%d rotor rows trimmed to trajopt's ct; the collective moved by up to %+.3f deg "
+                  "from trajopt's estimate",
+                  rep->rows, rep->worst_dtheta * 180 / M_PI);
+    else
+        err_print("%d rotor rows at trajopt's collective (--no-trim); BEMT's thrust against "
+                  "trajopt's ct: largest mismatch %+.2f %% (line %ld)",
+                  rep->rows, 100 * rep->worst_mismatch, rep->worst_line);
+    if (rep->reverse || rep->unsolved)
+        err_warn("%d element evaluations in reverse flow and %d without a BEMT root were set "
+                 "to zero load",
+                 rep->reverse, rep->unsolved);
 }
 
 static void run_waypoints(const struct options *op, const struct opt_state *st,
@@ -427,144 +425,64 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
                           const char *in)
 {
     struct err e;
-    struct rec_reader *r = rec_open_path(in, "waypoints/1", 0, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
-    int h[NCOL];
-    for (int k = 0; k < NCOL; k++)
-        if (rec_bind(r, incols[k].name, incols[k].unit, incols[k].type, REC_REQUIRED, &h[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
-    struct rec_writer *w =
-        rec_writer_new(stdout, "standard output", op->totals ? "totals/1" : "loads/1",
-                       st->header_mode);
-    rec_w_input_cols(w, r);
-    int oc[NLOAD];
-    const char **cols = op->totals ? total_cols : load_cols;
-    int ncols = op->totals ? NTOTAL : NLOAD;
-    for (int k = 0; k < ncols; k++)
-        if ((oc[k] = rec_w_schema_col(w, cols[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(w, r, st->command);
-
-    static struct rotor_setup rs;
-    static struct job jobs[BATCH];
-    int K = op->totals ? 0 : op->K; /* the totals need no harmonics */
+    struct streams io;
+    open_streams(&io, op, st, in);
+    struct batch *bt = err_xrealloc(NULL, sizeof *bt);
+    memset(bt, 0, sizeof *bt);
     for (int i = 0; i < BATCH; i++)
-        if (disk_loads_alloc(&jobs[i].L, b->n, K))
+        if (disk_loads_alloc(&bt->rr[i].L, b->n, op->totals ? 0 : op->K))
             err_die(EXIT_DATA, "out of memory");
-    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, rs.stations, 1, 1};
+    struct rotor_aero ra = {0};
+    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, ra.stations, 1, 1};
     struct report rep = {0};
     int status = 1, have_setup = 0;
     while (status > 0) {
-        /* read a batch, checking every row */
-        int n = 0;
-        while (n < BATCH && (status = rec_next(r, &e)) > 0) {
-            long line = rec_line(r);
-            const char *name = rec_str(r, h[C_ROTOR]);
-            int ri = find_rotor(v, name);
-            if (ri < 0)
-                err_die(EXIT_DATA, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name,
-                        vfile);
-            double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]);
-            double rho = rec_num(r, h[C_RHO]), cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
-            if (fabs(R - v->R_m) > 1e-9 * v->R_m || rec_int(r, h[C_BLADES]) != v->blades)
-                err_die(EXIT_DATA,
-                        "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
-                        "the vehicle file",
-                        rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
-            /* every column in the schema's range (lib/rec checks them as it
-             * reads: V in [0, c), a collective of 1e300 deg refused), the tip
-             * subsonic here */
-            if (!(omega * v->R_m < cs))
-                err_die(EXIT_DATA,
-                        "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
-                        "omega R must be below c_mps = %g m/s",
-                        rec_filename(r), line, name, omega, cs);
-            double mu = viscosity_at(cs);
+        /* read a batch, checking every row; the polars once, from the first
+         * waypoint's air and Omega (the Reynolds numbers) */
+        for (bt->n = 0; bt->n < BATCH && (status = rec_next(io.r, &e)) > 0; bt->n++) {
+            double mu;
+            read_row(&io, v, b, vfile, op, bt, bt->n, &mu);
+            const struct disk_flow *f = &bt->rr[bt->n].f;
             if (!have_setup) {
-                /* the polars, once: the Reynolds numbers from the first waypoint's air and
-                 * Omega */
-                rotor_setup(&rs, b, op, v, omega, rho, mu, cs, st->verbosity);
+                rotor_setup(&ra, b, op, v, f->omega_radps, f->rho_kgpm3, mu, f->c_mps,
+                            st->verbosity);
                 have_setup = 1;
-                if (rec_w_begin(w, &e))
+                if (rec_w_begin(io.w, &e))
                     err_die(EXIT_DATA, "%s", e.msg);
             }
-            struct job *j = &jobs[n++];
-            if (!(j->row = rec_row_save(r, j->row)))
-                err_die(EXIT_DATA, "out of memory");
-            j->line = line;
-            j->wp = rec_int(r, h[C_WP]);
-            j->rotor = v->rotor[ri].name;
-            j->coll0 = rec_num(r, h[C_COLL]) * M_PI / 180 - b->twist75_rad;
-            j->f = (struct disk_flow){omega, rho, mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
-                                      (int)rec_int(r, h[C_SPIN]), j->coll0, op->npsi, op->steady,
-                                      K};
-            j->T_req = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
-            j->failed = 0;
         }
         if (status < 0)
             err_die(EXIT_DATA, "%s", e.msg);
-        solve_batch(jobs, n, &d, op);
-        for (int i = 0; i < n; i++)
-            if (jobs[i].failed)
-                err_die(EXIT_DATA, "%s:%ld: wp %lld, rotor '%s': %s", rec_filename(r),
-                        jobs[i].line, jobs[i].wp, jobs[i].rotor, jobs[i].why);
-        for (int i = 0; i < n; i++) {
-            struct job *j = &jobs[i];
-            if (fabs(j->mismatch) > fabs(rep.worst_mismatch))
-                rep.worst_mismatch = j->mismatch, rep.worst_line = j->line;
-            double dth = j->f.collective_rad - j->coll0;
-            rep.worst_dtheta = fabs(dth) > fabs(rep.worst_dtheta) ? dth : rep.worst_dtheta;
-            rep.reverse += j->L.reverse, rep.unsolved += j->L.unsolved, rep.rows++;
-            if (st->verbosity > 0 && op->trim)
-                err_info("wp %lld %s: thrust %.1f N as asked; collective %.3f deg (trajopt's "
-                         "%.3f deg), power %.2f kW",
-                         j->wp, j->rotor, j->L.thrust_N,
-                         (j->f.collective_rad + b->twist75_rad) * 180 / M_PI,
-                         (j->coll0 + b->twist75_rad) * 180 / M_PI, j->L.power_W / 1e3);
-            else if (st->verbosity > 0)
-                err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
-                         j->wp, j->rotor, j->L.thrust_N, j->T_req, 100 * j->mismatch,
-                         j->L.power_W / 1e3);
-            write_row(w, j->row, oc, b, &j->L, op, j->f.collective_rad, j->f.omega_radps,
-                      j->f.rho_kgpm3, v->R_m, j->f.V_mps, &e);
-        }
+        rows_solve(bt->rr, bt->n, &d, op->trim);
+        write_batch(&io, bt, b, op, st->verbosity, v->R_m, &rep);
     }
     if (!have_setup)
-        err_die(EXIT_DATA, "%s: no waypoints", rec_filename(r));
-    if (rec_w_end(w, &e))
+        err_die(EXIT_DATA, "%s: no waypoints", rec_filename(io.r));
+    if (rec_w_end(io.w, &e))
         err_die(EXIT_DATA, "%s", e.msg);
-    if (st->verbosity >= 0) {
-        if (op->trim)
-            fprintf(stderr,
-                    "bemt: %d rotor rows trimmed to trajopt's ct; the collective moved by up to "
-                    "%+.3f deg from trajopt's estimate\n",
-                    rep.rows, rep.worst_dtheta * 180 / M_PI);
-        else
-            fprintf(stderr,
-                    "bemt: %d rotor rows at trajopt's collective (--no-trim); BEMT's thrust "
-                    "against trajopt's ct: largest mismatch %+.2f %% (line %ld)\n",
-                    rep.rows, 100 * rep.worst_mismatch, rep.worst_line);
-        if (rep.reverse || rep.unsolved)
-            err_warn("%d element evaluations in reverse flow and %d without a BEMT root were set "
-                     "to zero load",
-                     rep.reverse, rep.unsolved);
-    }
+    if (st->verbosity >= 0)
+        print_summary(&rep, op);
     for (int i = 0; i < BATCH; i++) {
-        disk_loads_free(&jobs[i].L);
-        rec_row_free(jobs[i].row);
+        disk_loads_free(&bt->rr[i].L);
+        rec_row_free(bt->in[i].row);
     }
-    rotor_setup_free(&rs, b);
-    rec_close(r);
+    free(bt);
+    rotor_aero_free(&ra);
+    rec_close(io.r);
 }
 
 /* ---- the rotor map ---- */
 
-static const char *map_cols[] = {"u_mps",     "w_mps",       "ct",        "V_mps",
-                                 "alpha_disk_deg", "rho_kgpm3", "c_mps",  "blades",
-                                 "R_m",       "omega_radps", "thrust_N",  "power_W",
-                                 "torque_Nm", "cp",          "collective_deg"};
-#define NMAP (int)(sizeof map_cols / sizeof *map_cols)
+/* The rotormap/1 columns, in its order. */
+enum { M_U, M_W, M_CT, M_V, M_ALPHA, M_RHO, M_C, M_BLADES, M_R, M_OMEGA, M_THRUST, M_POWER,
+       M_TORQUE, M_CP, M_COLLECTIVE, NMAP };
+static const char *const map_cols[NMAP] = {
+    [M_U] = "u_mps",          [M_W] = "w_mps",           [M_CT] = "ct",
+    [M_V] = "V_mps",          [M_ALPHA] = "alpha_disk_deg", [M_RHO] = "rho_kgpm3",
+    [M_C] = "c_mps",          [M_BLADES] = "blades",     [M_R] = "R_m",
+    [M_OMEGA] = "omega_radps", [M_THRUST] = "thrust_N",  [M_POWER] = "power_W",
+    [M_TORQUE] = "torque_Nm", [M_CP] = "cp",             [M_COLLECTIVE] = "collective_deg",
+};
 
 /* The mission's air (ISA at its altitude with its offset, as trajopt flies
  * it) and its bounds, which set the default grid. */
@@ -585,25 +503,65 @@ static void mission_air(const char *path, const struct vehicle *v, struct option
         err_die(EXIT_DATA, "%s: u_max_mps and pitch_max_deg must be positive (and the pitch "
                            "below 90 deg) for the map's default grid",
                 path);
-    /* Default grid: u every 3 m/s to 10 % past the speed bound; w every 2
-     * m/s to the body-z speed of the pitch limit at that speed (level flight
-     * at |alpha_disk| <= pitch_max) and 2 m/s past it; ct every 0.001 from 0
-     * to ct_max or just past it.  The spacing keeps the interpolation within
-     * 0.3 % and 0.03 deg of direct BEMT along both manoeuvres
-     * (tests/case/chain.sh). */
-    if (!op->grid_set[0]) {
-        double hi = 3 * ceil(1.1 * umax / 3);
-        op->grid.u = (struct map_axis){0, hi, (int)lround(hi / 3) + 1};
-    }
-    if (!op->grid_set[1]) {
-        double hi = 2 * ceil((1.1 * umax * sin(pmax * M_PI / 180) + 2) / 2);
-        op->grid.w = (struct map_axis){-hi, hi, (int)lround(hi) + 1};
-    }
-    if (!op->grid_set[2]) {
-        double hi = 1e-3 * ceil(v->ct_max / 1e-3 - 1e-9);
-        op->grid.ct = (struct map_axis){0, hi, (int)lround(hi / 1e-3) + 1};
-    }
+    map_default_grid(umax, pmax, v->ct_max, op->grid_set, &op->grid);
     kv_free(kv);
+}
+
+/* Points whose trim ended on a jump of BEMT's thrust with the collective
+ * (another branch of the inflow's solution, in axial descent or climb)
+ * keep the nearer side: said, not hidden. */
+static void warn_off_thrust(const struct map_grid *g, const struct map_point *pts, double kT)
+{
+    double worst;
+    size_t iworst, np = (size_t)g->u.n * g->w.n * g->ct.n;
+    int off = (int)map_off_thrust(g, pts, kT, &worst, &iworst);
+    if (!off)
+        return;
+    int iu = (int)(iworst / ((size_t)g->w.n * g->ct.n)), iw = (int)(iworst / g->ct.n % g->w.n);
+    int ic = (int)(iworst % g->ct.n);
+    err_warn("--map: %d of %zu points end off their thrust, where BEMT's thrust jumps with the "
+             "collective (another branch of the inflow); the worst %.3g %% at u = %g m/s, "
+             "w = %g m/s, ct %g (%.6g N for %.6g N): they keep the nearer side",
+             off, np, 100 * worst, map_value(&g->u, iu), map_value(&g->w, iw),
+             map_value(&g->ct, ic), pts[iworst].thrust_N, kT * map_value(&g->ct, ic));
+}
+
+static void write_map(const struct opt_state *st, const struct map_grid *g,
+                      const struct map_point *pts, const struct vehicle *v, const struct blade *b,
+                      const struct atmos_state *air, double kT)
+{
+    struct err e;
+    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
+                                          st->header_mode);
+    int oc[NMAP];
+    for (int k = 0; k < NMAP; k++)
+        if ((oc[k] = rec_w_schema_col(w, map_cols[k], &e)) < 0)
+            err_die(EXIT_DATA, "%s", e.msg);
+    rec_w_history(w, NULL, st->command);
+    if (rec_w_begin(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    double omega = v->omega_radps, kP = kT * omega * v->R_m;
+    for (int iu = 0; iu < g->u.n; iu++)
+        for (int iw = 0; iw < g->w.n; iw++)
+            for (int ic = 0; ic < g->ct.n; ic++) {
+                const struct map_point *p = &pts[((size_t)iu * g->w.n + iw) * g->ct.n + ic];
+                double u = map_value(&g->u, iu), wv = map_value(&g->w, iw), V = hypot(u, wv);
+                double val[NMAP] = {
+                    [M_U] = u, [M_W] = wv, [M_CT] = map_value(&g->ct, ic), [M_V] = V,
+                    [M_ALPHA] = V > 0 ? atan2(wv, u) * 180 / M_PI : 0,
+                    [M_RHO] = air->rho_kgpm3, [M_C] = air->c_mps, [M_R] = v->R_m,
+                    [M_OMEGA] = omega, [M_THRUST] = p->thrust_N, [M_POWER] = p->power_W,
+                    [M_TORQUE] = p->torque_Nm, [M_CP] = p->power_W / kP,
+                    [M_COLLECTIVE] = (p->collective_rad + b->twist75_rad) * 180 / M_PI};
+                for (int k = 0; k < NMAP; k++)
+                    if (k != M_BLADES)
+                        rec_w_num(w, oc[k], val[k]);
+                rec_w_int(w, oc[M_BLADES], v->blades);
+                if (rec_w_row(w, &e))
+                    err_die(EXIT_DATA, "%s", e.msg);
+            }
+    if (rec_w_end(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
 }
 
 static void run_map(struct options *op, const struct opt_state *st, const struct vehicle *v,
@@ -616,15 +574,13 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
     if (g->u.lo < 0)
         err_die(EXIT_DATA, "--map-u: the edgewise speed u is >= 0 (the map is even in u)");
     double mu = viscosity_at(air.c_mps), omega = v->omega_radps;
-    static struct rotor_setup rs;
-    rotor_setup(&rs, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps, st->verbosity);
-    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, rs.stations, 1, 1};
+    struct rotor_aero ra;
+    rotor_setup(&ra, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps, st->verbosity);
+    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, ra.stations, 1, 1};
     struct disk_flow f = {omega, air.rho_kgpm3, mu, air.c_mps, 0, 0, 1, 0, op->npsi, op->steady, 0};
     double kT = air.rho_kgpm3 * M_PI * omega * omega * pow(v->R_m, 4);
     size_t np = (size_t)g->u.n * g->w.n * g->ct.n;
-    struct map_point *pts = malloc(sizeof *pts * np);
-    if (!pts)
-        err_die(EXIT_DATA, "out of memory");
+    struct map_point *pts = err_xrealloc(NULL, sizeof *pts * np);
     if (st->verbosity > 0)
         err_info("map: %d x %d x %d points: u %g..%g m/s, w %g..%g m/s, ct %g..%g; rho %.6g "
                  "kg/m3, c %.6g m/s, Omega %g rad/s",
@@ -632,75 +588,14 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
                  air.rho_kgpm3, air.c_mps, omega);
     if (map_compute(&d, &f, kT, g, pts, &e))
         err_die(EXIT_DATA, "--map: %s", e.msg);
-    /* Points whose trim ended on a jump of BEMT's thrust with the collective
-     * (another branch of the inflow's solution, in axial descent or climb)
-     * keep the nearer side: said, not hidden. */
-    int off = 0;
-    double worst = 0;
-    size_t iworst = 0;
-    for (size_t i = 0; i < np; i++) {
-        double want = kT * map_value(&g->ct, (int)(i % g->ct.n));
-        double miss = fabs(pts[i].thrust_N - want) / fmax(want, 1);
-        if (miss > 1e-6) {
-            off++;
-            if (miss > worst)
-                worst = miss, iworst = i;
-        }
-    }
-    if (off && st->verbosity >= 0) {
-        int iu = (int)(iworst / ((size_t)g->w.n * g->ct.n)), iw = (int)(iworst / g->ct.n % g->w.n);
-        int ic = (int)(iworst % g->ct.n);
-        err_warn("--map: %d of %zu points end off their thrust, where BEMT's thrust jumps with the "
-                 "collective (another branch of the inflow); the worst %.3g %% at u = %g m/s, "
-                 "w = %g m/s, ct %g (%.6g N for %.6g N): they keep the nearer side",
-                 off, np, 100 * worst, map_value(&g->u, iu), map_value(&g->w, iw),
-                 map_value(&g->ct, ic), pts[iworst].thrust_N, kT * map_value(&g->ct, ic));
-    }
-
-    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
-                                          st->header_mode);
-    int oc[NMAP];
-    for (int k = 0; k < NMAP; k++)
-        if ((oc[k] = rec_w_schema_col(w, map_cols[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(w, NULL, st->command);
-    if (rec_w_begin(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    double kP = kT * omega * v->R_m;
-    for (int iu = 0; iu < g->u.n; iu++)
-        for (int iw = 0; iw < g->w.n; iw++)
-            for (int ic = 0; ic < g->ct.n; ic++) {
-                const struct map_point *p = &pts[((size_t)iu * g->w.n + iw) * g->ct.n + ic];
-                double u = map_value(&g->u, iu), wv = map_value(&g->w, iw);
-                double V = hypot(u, wv);
-                double val[NMAP] = {u,
-                                    wv,
-                                    map_value(&g->ct, ic),
-                                    V,
-                                    V > 0 ? atan2(wv, u) * 180 / M_PI : 0,
-                                    air.rho_kgpm3,
-                                    air.c_mps,
-                                    0,
-                                    v->R_m,
-                                    omega,
-                                    p->thrust_N,
-                                    p->power_W,
-                                    p->torque_Nm,
-                                    p->power_W / kP,
-                                    (p->collective_rad + b->twist75_rad) * 180 / M_PI};
-                for (int k = 0; k < NMAP; k++)
-                    if (k == 7)
-                        rec_w_int(w, oc[k], v->blades);
-                    else
-                        rec_w_num(w, oc[k], val[k]);
-                if (rec_w_row(w, &e))
-                    err_die(EXIT_DATA, "%s", e.msg);
-            }
-    if (rec_w_end(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (st->verbosity >= 0)
+        warn_off_thrust(g, pts, kT);
+    write_map(st, g, pts, v, b, &air, kT);
     free(pts);
-    rotor_setup_free(&rs, b);
+    rotor_aero_free(&ra);
 }
+
+static const char *const map_axis_opt[3] = {"--map-u", "--map-w", "--map-ct"};
 
 int main(int argc, char **argv)
 {
@@ -723,7 +618,7 @@ int main(int argc, char **argv)
         case OPT_MAP_CT:
             gi = c - OPT_MAP_U;
             if (map_axis_parse(arg, gi == 0 ? &op.grid.u : gi == 1 ? &op.grid.w : &op.grid.ct, &e))
-                opt_usage_error(&st, "--%s: %s", specs[6 + gi].lng, e.msg);
+                opt_usage_error(&st, "%s: %s", map_axis_opt[gi], e.msg);
             op.grid_set[gi] = 1;
             break;
         case 'n': op.nst = (int)opt_int(&st, "--stations", arg, 2, BLADE_MAX_STATIONS); break;
@@ -750,12 +645,12 @@ int main(int argc, char **argv)
         op.K = op.npsi / 2 - 1 > 32 ? 32 : op.npsi / 2 - 1;
     if (op.steady)
         op.K = 0;
-    static struct vehicle v;
+    struct vehicle v;
     if (vehicle_load(argv[optind], &v, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     if (!v.blade_file[0])
         err_die(EXIT_DATA, "%s: no blade_file: bemt needs the blade's geometry", argv[optind]);
-    static struct blade b;
+    struct blade b;
     if (blade_load(v.blade_file, v.blade_scale, v.R_m, v.hub_radius_m, op.nst, &b, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     if (op.map)

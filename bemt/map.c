@@ -10,6 +10,46 @@ double map_value(const struct map_axis *a, int i)
     return a->n > 1 ? a->lo + (a->hi - a->lo) * i / (a->n - 1) : a->lo;
 }
 
+void map_default_grid(double u_max_mps, double pitch_max_deg, double ct_max, const int set[3],
+                      struct map_grid *g)
+{
+    /* u every 3 m/s to 10 % past the speed bound; w every 2 m/s to the
+     * body-z speed of the pitch limit at that speed (level flight at
+     * |alpha_disk| <= pitch_max) and 2 m/s past it; ct every 0.001 from 0
+     * to ct_max or just past it.  The spacing keeps the interpolation
+     * within 0.3 % and 0.03 deg of direct BEMT along both manoeuvres
+     * (tests/case/chain.sh). */
+    if (!set[0]) {
+        double hi = 3 * ceil(1.1 * u_max_mps / 3);
+        g->u = (struct map_axis){0, hi, (int)lround(hi / 3) + 1};
+    }
+    if (!set[1]) {
+        double hi = 2 * ceil((1.1 * u_max_mps * sin(pitch_max_deg * M_PI / 180) + 2) / 2);
+        g->w = (struct map_axis){-hi, hi, (int)lround(hi) + 1};
+    }
+    if (!set[2]) {
+        double hi = 1e-3 * ceil(ct_max / 1e-3 - 1e-9);
+        g->ct = (struct map_axis){0, hi, (int)lround(hi / 1e-3) + 1};
+    }
+}
+
+size_t map_off_thrust(const struct map_grid *g, const struct map_point *pts, double kT_N,
+                      double *worst, size_t *iworst)
+{
+    size_t np = (size_t)g->u.n * g->w.n * g->ct.n, off = 0;
+    *worst = 0, *iworst = 0;
+    for (size_t i = 0; i < np; i++) {
+        double want = kT_N * map_value(&g->ct, (int)(i % g->ct.n));
+        double miss = fabs(pts[i].thrust_N - want) / fmax(want, 1);
+        if (miss > 1e-6) {
+            off++;
+            if (miss > *worst)
+                *worst = miss, *iworst = i;
+        }
+    }
+    return off;
+}
+
 int map_axis_parse(const char *s, struct map_axis *a, struct err *e)
 {
     char *end;

@@ -44,6 +44,22 @@ void polar_alloc(struct polar *p, int n)
     p->cd = err_xrealloc(NULL, (size_t)(n > 0 ? n : 1) * sizeof(double));
 }
 
+void polar_set_copy(struct polar_set *dst, const struct polar_set *src)
+{
+    dst->n = src->n;
+    dst->p = err_xrealloc(NULL, (size_t)(src->n ? src->n : 1) * sizeof *dst->p);
+    memset(dst->p, 0, (size_t)(src->n ? src->n : 1) * sizeof *dst->p);
+    for (int q = 0; q < src->n; q++) {
+        const struct polar *from = &src->p[q];
+        struct polar *to = &dst->p[q];
+        polar_alloc(to, from->n);
+        to->re = from->re, to->mach = from->mach;
+        memcpy(to->alpha_rad, from->alpha_rad, sizeof(double) * from->n);
+        memcpy(to->cl, from->cl, sizeof(double) * from->n);
+        memcpy(to->cd, from->cd, sizeof(double) * from->n);
+    }
+}
+
 /* The columns of polar/1 that bemt reads and writes, in the cache's order. */
 enum { P_RE, P_ALPHA, P_CL, P_CD, P_MACH, NPOLAR_COLS };
 static const char *const polar_cols[NPOLAR_COLS] = {

@@ -51,5 +51,7 @@ void polar_eval(const struct polar_set *s, double re, double alpha_rad, double *
 void polar_alloc(struct polar *p, int n);
 void polar_free(struct polar *p);
 void polar_set_free(struct polar_set *s);
+/* dst gets its own copy of src's polars (dst's name is left as it is). */
+void polar_set_copy(struct polar_set *dst, const struct polar_set *src);
 
 #endif
