@@ -285,6 +285,21 @@ static int annulus_solve(struct annulus *an, int have_guess, double *v, double *
     return 1;
 }
 
+/* cos, sin of the azimuths psi_j = 2 pi j / npsi, and the harmonics' weights
+ * cos(k psi_j) / npsi, sin(k psi_j) / npsi at [j * (K + 1) + k]. */
+static void azimuth_tables(int npsi, int K, double *cpsi, double *spsi, double *ck, double *sk)
+{
+    for (int j = 0; j < npsi; j++) {
+        double psi = 2 * M_PI * j / npsi;
+        cpsi[j] = cos(psi);
+        spsi[j] = sin(psi);
+        for (int k = 0; k <= K; k++) {
+            ck[j * (K + 1) + k] = cos(k * psi) / npsi;
+            sk[j * (K + 1) + k] = sin(k * psi) / npsi;
+        }
+    }
+}
+
 int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_loads *L,
                struct err *e)
 {
@@ -307,15 +322,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     double cpsi[MAX_PSI], spsi[MAX_PSI];
     double *ck = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
     double *sk = err_xrealloc(NULL, sizeof(double) * npsi * (L->K + 1));
-    for (int j = 0; j < npsi; j++) {
-        double psi = 2 * M_PI * j / npsi;
-        cpsi[j] = cos(psi);
-        spsi[j] = sin(psi);
-        for (int k = 0; k <= L->K; k++) {
-            ck[j * (L->K + 1) + k] = cos(k * psi) / npsi;
-            sk[j * (L->K + 1) + k] = sin(k * psi) / npsi;
-        }
-    }
+    azimuth_tables(npsi, L->K, cpsi, spsi, ck, sk);
     int have_prev = 0;
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
