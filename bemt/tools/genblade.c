@@ -47,12 +47,18 @@ struct table {
     int n;
 };
 
+/* The blade/1 columns, their units and types from the schema. */
+enum { B_R, B_CHORD, B_TWIST, B_TC, B_AIRFOIL, NB };
+static const char *const blade_cols[NB] = {[B_R] = "r_m", [B_CHORD] = "chord_m",
+                                           [B_TWIST] = "twist_deg", [B_TC] = "tc",
+                                           [B_AIRFOIL] = "airfoil"};
+
 static int read_row(const struct rec_reader *r, const int *h, int npts, struct table *tb,
                     struct err *e)
 {
-    const char *file = rec_filename(r), *foil = rec_str(r, h[4]);
+    const char *file = rec_filename(r), *foil = rec_str(r, h[B_AIRFOIL]);
     long line = rec_line(r);
-    double rm = rec_num(r, h[0]), chord = rec_num(r, h[1]), tc = rec_num(r, h[3]);
+    double rm = rec_num(r, h[B_R]), chord = rec_num(r, h[B_CHORD]), tc = rec_num(r, h[B_TC]);
     double cm, cp, ct;
     struct err why;
     if (naca4_parse(foil, &cm, &cp, &ct, &why))
@@ -69,21 +75,17 @@ static int read_row(const struct rec_reader *r, const int *h, int npts, struct t
     tb->coords = err_xrealloc(tb->coords, (size_t)(tb->n + 1) * 2 * npts * sizeof *tb->coords);
     double *xy = tb->coords + (size_t)tb->n * 2 * npts;
     if (naca4_coords(foil, npts, xy, xy + npts, e)) return err_prefix(e, "%s:%ld", file, line);
-    tb->st[tb->n++] = (struct loft_station){rm, chord, rec_num(r, h[2]) * M_PI / 180, NULL, NULL};
+    tb->st[tb->n++] = (struct loft_station){rm, chord, rec_num(r, h[B_TWIST]) * M_PI / 180, NULL, NULL};
     return 0;
 }
 
 static int read_table(const char *path, int npts, struct table *tb, struct err *e)
 {
-    static const char *const cols[5] = {"r_m", "chord_m", "twist_deg", "tc", "airfoil"};
-    static const char *const units[5] = {"m", "m", "deg", "", ""};
     memset(tb, 0, sizeof *tb);
     struct rec_reader *r = rec_open_path(path, "blade/1", 0, e);
     if (!r) return -1;
-    int h[5], st = 0;
-    for (int i = 0; i < 5 && st == 0; i++)
-        st = rec_bind(r, cols[i], units[i], i == 4 ? REC_STRING : REC_FLOAT64, REC_REQUIRED, &h[i],
-                      e);
+    int h[NB];
+    int st = rec_bind_fields(r, blade_cols, NB, REC_REQUIRED, h, e);
     while (st == 0 && (st = rec_next(r, e)) > 0)
         st = read_row(r, h, npts, tb, e);
     if (st == 0 && tb->n < 2) st = err_set(e, "%s: %d rows: a blade needs at least 2", path, tb->n);
