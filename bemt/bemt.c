@@ -1,12 +1,11 @@
 /* bemt: the blade loads of every rotor at every waypoint by blade element
  * momentum theory; reads waypoints/1, writes loads/1 (or totals/1). */
-#include "airtab.h"
 #include "atmos.h"
 #include "blade.h"
 #include "disk.h"
 #include "err.h"
-#include "kv.h"
 #include "map.h"
+#include "mapfile.h"
 #include "opt.h"
 #include "polar.h"
 #include "rec.h"
@@ -99,93 +98,21 @@ static struct polar_set *polars_from_path(const struct blade *b, const char *pat
     return sets;
 }
 
-/* What XFOIL did: the retries (-v), and a polar it could not compute is an
- * error, for the results must not depend on which runs failed
- * (--allow-substitute accepts that). */
-static void check_xfoil(const struct xfoil_job *jobs, int nj, int allow_substitute, int verbose,
-                        int *nfailed, int *nretried)
-{
-    *nfailed = *nretried = 0;
-    for (int q = 0; q < nj; q++) {
-        *nretried += jobs[q].retried;
-        *nfailed += jobs[q].failed;
-        if (jobs[q].retried && !jobs[q].failed && verbose > 0)
-            err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
-                     "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
-    }
-    if (*nfailed && !allow_substitute) {
-        for (int q = 0; q < nj; q++)
-            if (jobs[q].failed)
-                err_print("%s", jobs[q].why);
-        err_die(EXIT_DATA, "XFOIL could not compute %d of %d polars (each retried once); "
-                "--allow-substitute takes the neighbours' instead", *nfailed, nj);
-    }
-}
-
-/* --allow-substitute: a shape XFOIL failed at every Re takes the polars of
- * the shape at the nearest station. */
-static void substitute_shapes(const struct blade *b, struct polar_set *sets,
-                              const struct xfoil_job *jobs, const int *first)
-{
-    for (int k = 0; k < b->nshape; k++) {
-        if (sets[k].n)
-            continue;
-        int pick = rotor_nearest_shape(b, sets, k);
-        if (pick < 0)
-            err_die(EXIT_DATA, "XFOIL: no polar for any airfoil of the blade: %s",
-                    jobs[first[k]].why);
-        err_warn("%s: no XFOIL polar; using those of %s", b->shape[k].name, b->shape[pick].name);
-        free(sets[k].p);
-        polar_set_copy(&sets[k], &sets[pick]);
-    }
-}
-
-/* The polars of every shape by XFOIL (cached), at the Reynolds numbers
- * the blade sees in the given air. */
-static struct polar_set *polars_from_xfoil(const struct blade *b, const struct options *op,
-                                           double omega, double rho, double mu, double c_mps,
-                                           int verbose)
-{
-    struct err e;
-    struct xfoil_job *jobs;
-    int *first = err_xrealloc(NULL, sizeof *first * (size_t)(b->nshape + 1));
-    int nj = rotor_xfoil_jobs(b, omega, rho, mu, c_mps, &jobs, first);
-    struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
-                            .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
-    int runs = 0, nfailed, nretried;
-    if (xfoil_run(&xo, jobs, nj, &runs, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    check_xfoil(jobs, nj, op->allow_substitute, verbose, &nfailed, &nretried);
-    for (int q = 0; q < nj; q++)
-        if (jobs[q].failed && verbose > 0)
-            err_warn("%s", jobs[q].why);
-    struct polar_set *sets = err_xrealloc(NULL, sizeof *sets * (size_t)b->nshape);
-    memset(sets, 0, sizeof *sets * (size_t)b->nshape);
-    rotor_sets_from_jobs(b, jobs, first, sets);
-    if (verbose >= 0 && runs)
-        err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
-    if (verbose > 0 && runs)
-        err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
-                 "those succeeded", nretried, runs - nretried, nretried - nfailed);
-    if (nfailed && verbose >= 0)
-        err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
-                 "--allow-substitute: those Reynolds numbers take their neighbours', a "
-                 "shape without any takes the nearest shape's", nfailed, nj);
-    substitute_shapes(b, sets, jobs, first);
-    free(jobs);
-    free(first);
-    return sets;
-}
-
 /* The rotor's polars (from --polars, else XFOIL), extended and tabulated,
  * and its stations, in the air and at the Omega given. */
 static void rotor_setup(struct rotor_aero *ra, const struct blade *b, const struct options *op,
-                        const struct vehicle *v, double omega, double rho, double mu, double cs,
-                        int verbose)
+                        const struct vehicle *v, double omega, double rho, double mu, double cs)
 {
     struct err e;
-    struct polar_set *sets = op->polars ? polars_from_path(b, op->polars)
-                                        : polars_from_xfoil(b, op, omega, rho, mu, cs, verbose);
+    struct polar_set *sets;
+    if (op->polars) {
+        sets = polars_from_path(b, op->polars);
+    } else {
+        struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
+                                .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
+        if (!(sets = rotor_polars_xfoil(b, &xo, op->allow_substitute, omega, rho, mu, cs, &e)))
+            err_die(EXIT_DATA, "%s", e.msg);
+    }
     if (rotor_aero_make(ra, b, sets, v->R_m, &e))
         err_die(EXIT_DATA, "%s", e.msg);
 }
@@ -323,47 +250,6 @@ struct batch {
     struct rotor_row rr[BATCH];
 };
 
-/* The current row of io->r into slot i of the batch, checked against the
- * vehicle; *mu its air's viscosity. */
-static void read_row(const struct streams *io, const struct vehicle *v, const struct blade *b,
-                     const char *vfile, const struct options *op, struct batch *bt, int i,
-                     double *mu)
-{
-    const struct rec_reader *r = io->r;
-    const int *h = io->in;
-    long line = rec_line(r);
-    const char *name = rec_str(r, h[C_ROTOR]);
-    int ri = find_rotor(v, name);
-    if (ri < 0)
-        err_die(EXIT_DATA, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name, vfile);
-    double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]);
-    double rho = rec_num(r, h[C_RHO]), cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
-    if (fabs(R - v->R_m) > 1e-9 * v->R_m || rec_int(r, h[C_BLADES]) != v->blades)
-        err_die(EXIT_DATA,
-                "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
-                "the vehicle file",
-                rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
-    /* every column in the schema's range (lib/rec checks them as it reads:
-     * V in [0, c), a collective of 1e300 deg refused), the tip subsonic here */
-    if (!(omega * v->R_m < cs))
-        err_die(EXIT_DATA,
-                "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
-                "omega R must be below c_mps = %g m/s",
-                rec_filename(r), line, name, omega, cs);
-    *mu = viscosity_at(cs);
-    if (!(bt->in[i].row = rec_row_save(r, bt->in[i].row)))
-        err_die(EXIT_DATA, "out of memory");
-    bt->in[i].line = line;
-    bt->in[i].wp = rec_int(r, h[C_WP]);
-    bt->in[i].rotor = v->rotor[ri].name;
-    struct rotor_row *j = &bt->rr[i];
-    j->collective0_rad = rec_num(r, h[C_COLL]) * M_PI / 180 - b->twist75_rad;
-    j->f = (struct disk_flow){omega, rho, *mu, cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
-                              (int)rec_int(r, h[C_SPIN]), j->collective0_rad, op->npsi,
-                              op->steady, op->totals ? 0 : op->K};
-    j->T_req_N = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
-}
-
 /* What the summary says: the largest trim and mismatch, reverse flow. */
 struct report {
     double worst_mismatch, worst_dtheta;
@@ -371,15 +257,100 @@ struct report {
     int rows, reverse, unsolved;
 };
 
-/* A solved batch: the first failure stops bemt; else each row is counted
- * in the report, said with -v, and written. */
-static void write_batch(const struct streams *io, const struct batch *bt, const struct blade *b,
-                        const struct options *op, int verbosity, double R, struct report *rep)
+/* A waypoints run: its inputs, its streams, the rotor once set up. */
+struct run {
+    const struct options *op;
+    const struct opt_state *st;
+    const struct vehicle *v;
+    const struct blade *b;
+    const char *vfile;
+    struct streams io;
+    struct rotor_aero ra;
+    struct disk d;
+    int have_setup;
+    struct report rep;
+};
+
+/* The current row of the reader into slot i of the batch, checked against
+ * the vehicle; 0, or -1 with e set. */
+static int read_row(struct run *run, struct batch *bt, int i, struct err *e)
+{
+    const struct rec_reader *r = run->io.r;
+    const struct vehicle *v = run->v;
+    const int *h = run->io.in;
+    long line = rec_line(r);
+    const char *name = rec_str(r, h[C_ROTOR]);
+    int ri = find_rotor(v, name);
+    if (ri < 0)
+        return err_set(e, "%s:%ld: rotor '%s' is not in %s", rec_filename(r), line, name,
+                       run->vfile);
+    double R = rec_num(r, h[C_R]), omega = rec_num(r, h[C_OMEGA]);
+    double rho = rec_num(r, h[C_RHO]), cs = rec_num(r, h[C_C]), V = rec_num(r, h[C_V]);
+    if (fabs(R - v->R_m) > 1e-9 * v->R_m || rec_int(r, h[C_BLADES]) != v->blades)
+        return err_set(e,
+                       "%s:%ld: rotor '%s' has R = %g m and %lld blades here, %g m and %d in "
+                       "the vehicle file",
+                       rec_filename(r), line, name, R, rec_int(r, h[C_BLADES]), v->R_m, v->blades);
+    /* every column in the schema's range (lib/rec checks them as it reads:
+     * V in [0, c), a collective of 1e300 deg refused), the tip subsonic here */
+    if (!(omega * v->R_m < cs))
+        return err_set(e,
+                       "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
+                       "omega R must be below c_mps = %g m/s",
+                       rec_filename(r), line, name, omega, cs);
+    if (!(bt->in[i].row = rec_row_save(r, bt->in[i].row)))
+        err_die(EXIT_DATA, "out of memory");
+    bt->in[i].line = line;
+    bt->in[i].wp = rec_int(r, h[C_WP]);
+    bt->in[i].rotor = v->rotor[ri].name;
+    const struct options *op = run->op;
+    struct rotor_row *j = &bt->rr[i];
+    j->collective0_rad = rec_num(r, h[C_COLL]) * M_PI / 180 - run->b->twist75_rad;
+    j->f = (struct disk_flow){omega, rho, viscosity_at(cs), cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
+                              (int)rec_int(r, h[C_SPIN]), j->collective0_rad, op->npsi,
+                              op->steady, op->totals ? 0 : op->K};
+    j->T_req_N = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
+    return 0;
+}
+
+/* Up to BATCH rows into bt, each checked; the rotor's polars at the first
+ * row of the stream, from its air and Omega (the Reynolds numbers).
+ * Returns rec_next's last status: 1 (the batch is full), 0 (the stream
+ * ended), or -1 with e set (a bad row). */
+static int read_batch(struct run *run, struct batch *bt, struct err *e)
+{
+    int status = 1;
+    for (bt->n = 0; bt->n < BATCH && (status = rec_next(run->io.r, e)) > 0; bt->n++) {
+        if (read_row(run, bt, bt->n, e))
+            return -1;
+        const struct disk_flow *f = &bt->rr[bt->n].f;
+        if (!run->have_setup) {
+            rotor_setup(&run->ra, run->b, run->op, run->v, f->omega_radps, f->rho_kgpm3,
+                        f->mu_Pas, f->c_mps);
+            run->have_setup = 1;
+            if (rec_w_begin(run->io.w, e))
+                err_die(EXIT_DATA, "%s", e->msg);
+        }
+    }
+    return status;
+}
+
+/* A solved batch: its first failure, in the order of the rows, stops bemt. */
+static void check_batch(const struct run *run, const struct batch *bt)
 {
     for (int i = 0; i < bt->n; i++)
         if (bt->rr[i].failed)
-            err_die(EXIT_DATA, "%s:%ld: wp %lld, rotor '%s': %s", rec_filename(io->r),
+            err_die(EXIT_DATA, "%s:%ld: wp %lld, rotor '%s': %s", rec_filename(run->io.r),
                     bt->in[i].line, bt->in[i].wp, bt->in[i].rotor, bt->rr[i].why);
+}
+
+/* A solved and checked batch: each row counted in the report, said with
+ * -v, and written. */
+static void write_batch(struct run *run, const struct batch *bt)
+{
+    const struct options *op = run->op;
+    const struct blade *b = run->b;
+    struct report *rep = &run->rep;
     for (int i = 0; i < bt->n; i++) {
         const struct rotor_row *j = &bt->rr[i];
         if (fabs(j->mismatch) > fabs(rep->worst_mismatch))
@@ -387,21 +358,34 @@ static void write_batch(const struct streams *io, const struct batch *bt, const 
         double dth = j->f.collective_rad - j->collective0_rad;
         rep->worst_dtheta = fabs(dth) > fabs(rep->worst_dtheta) ? dth : rep->worst_dtheta;
         rep->reverse += j->L.reverse, rep->unsolved += j->L.unsolved, rep->rows++;
-        if (verbosity > 0 && op->trim)
+        if (run->st->verbosity > 0 && op->trim)
             err_info("wp %lld %s: thrust %.1f N as asked; collective %.3f deg (trajopt's "
                      "%.3f deg), power %.2f kW",
                      bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N,
                      (j->f.collective_rad + b->twist75_rad) * 180 / M_PI,
                      (j->collective0_rad + b->twist75_rad) * 180 / M_PI, j->L.power_W / 1e3);
-        else if (verbosity > 0)
+        else if (run->st->verbosity > 0)
             err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
                      bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N, j->T_req_N,
                      100 * j->mismatch, j->L.power_W / 1e3);
         if (op->totals)
-            write_totals(io->w, io->out, bt->in[i].row, b, j, R);
+            write_totals(run->io.w, run->io.out, bt->in[i].row, b, j, run->v->R_m);
         else
-            write_loads(io->w, io->out, bt->in[i].row, b, j, op->steady);
+            write_loads(run->io.w, run->io.out, bt->in[i].row, b, j, op->steady);
     }
+}
+
+/* rows_solve's meanwhile: the batch before, written while this one is solved. */
+struct pending {
+    struct run *run;
+    const struct batch *bt;
+};
+
+static void write_pending(void *ctx)
+{
+    const struct pending *p = ctx;
+    if (p->bt)
+        write_batch(p->run, p->bt);
 }
 
 static void print_summary(const struct report *rep, const struct options *op)
@@ -420,92 +404,61 @@ static void print_summary(const struct report *rep, const struct options *op)
                  rep->reverse, rep->unsolved);
 }
 
-static void run_waypoints(const struct options *op, const struct opt_state *st,
-                          const struct vehicle *v, const struct blade *b, const char *vfile,
-                          const char *in)
+static struct batch *batch_new(int nst, int K)
 {
-    struct err e;
-    struct streams io;
-    open_streams(&io, op, st, in);
     struct batch *bt = err_xrealloc(NULL, sizeof *bt);
     memset(bt, 0, sizeof *bt);
     for (int i = 0; i < BATCH; i++)
-        if (disk_loads_alloc(&bt->rr[i].L, b->n, op->totals ? 0 : op->K))
+        if (disk_loads_alloc(&bt->rr[i].L, nst, K))
             err_die(EXIT_DATA, "out of memory");
-    struct rotor_aero ra = {0};
-    struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, ra.stations, 1, 1};
-    struct report rep = {0};
-    int status = 1, have_setup = 0;
-    while (status > 0) {
-        /* read a batch, checking every row; the polars once, from the first
-         * waypoint's air and Omega (the Reynolds numbers) */
-        for (bt->n = 0; bt->n < BATCH && (status = rec_next(io.r, &e)) > 0; bt->n++) {
-            double mu;
-            read_row(&io, v, b, vfile, op, bt, bt->n, &mu);
-            const struct disk_flow *f = &bt->rr[bt->n].f;
-            if (!have_setup) {
-                rotor_setup(&ra, b, op, v, f->omega_radps, f->rho_kgpm3, mu, f->c_mps,
-                            st->verbosity);
-                have_setup = 1;
-                if (rec_w_begin(io.w, &e))
-                    err_die(EXIT_DATA, "%s", e.msg);
-            }
-        }
-        if (status < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-        rows_solve(bt->rr, bt->n, &d, op->trim);
-        write_batch(&io, bt, b, op, st->verbosity, v->R_m, &rep);
-    }
-    if (!have_setup)
-        err_die(EXIT_DATA, "%s: no waypoints", rec_filename(io.r));
-    if (rec_w_end(io.w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (st->verbosity >= 0)
-        print_summary(&rep, op);
+    return bt;
+}
+
+static void batch_free(struct batch *bt)
+{
     for (int i = 0; i < BATCH; i++) {
         disk_loads_free(&bt->rr[i].L);
         rec_row_free(bt->in[i].row);
     }
     free(bt);
-    rotor_aero_free(&ra);
-    rec_close(io.r);
+}
+
+/* Batches of rows in turn: each read, then solved while the one before it
+ * is written (the output in the rows' order, whatever the threads). */
+static void run_waypoints(const struct options *op, const struct opt_state *st,
+                          const struct vehicle *v, const struct blade *b, const char *vfile,
+                          const char *in)
+{
+    struct err e;
+    struct run run = {.op = op, .st = st, .v = v, .b = b, .vfile = vfile};
+    open_streams(&run.io, op, st, in);
+    run.d = (struct disk){v->blades, v->R_m, v->hub_radius_m, b->n, run.ra.stations, 1, 1};
+    struct batch *bt[2] = {batch_new(b->n, op->totals ? 0 : op->K),
+                           batch_new(b->n, op->totals ? 0 : op->K)};
+    struct pending done = {&run, NULL};
+    for (int cur = 0, status = 1; status > 0; cur = !cur) {
+        if ((status = read_batch(&run, bt[cur], &e)) < 0) {
+            write_pending(&done); /* what was solved before the bad row */
+            err_die(EXIT_DATA, "%s", e.msg);
+        }
+        rows_solve(bt[cur]->rr, bt[cur]->n, &run.d, op->trim, write_pending, &done);
+        check_batch(&run, bt[cur]);
+        done.bt = bt[cur];
+    }
+    write_pending(&done);
+    if (!run.have_setup)
+        err_die(EXIT_DATA, "%s: no waypoints", rec_filename(run.io.r));
+    if (rec_w_end(run.io.w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
+    if (st->verbosity >= 0)
+        print_summary(&run.rep, op);
+    batch_free(bt[0]);
+    batch_free(bt[1]);
+    rotor_aero_free(&run.ra);
+    rec_close(run.io.r);
 }
 
 /* ---- the rotor map ---- */
-
-/* The rotormap/1 columns, in its order. */
-enum { M_U, M_W, M_CT, M_V, M_ALPHA, M_RHO, M_C, M_BLADES, M_R, M_OMEGA, M_THRUST, M_POWER,
-       M_TORQUE, M_CP, M_COLLECTIVE, NMAP };
-static const char *const map_cols[NMAP] = {
-    [M_U] = "u_mps",          [M_W] = "w_mps",           [M_CT] = "ct",
-    [M_V] = "V_mps",          [M_ALPHA] = "alpha_disk_deg", [M_RHO] = "rho_kgpm3",
-    [M_C] = "c_mps",          [M_BLADES] = "blades",     [M_R] = "R_m",
-    [M_OMEGA] = "omega_radps", [M_THRUST] = "thrust_N",  [M_POWER] = "power_W",
-    [M_TORQUE] = "torque_Nm", [M_CP] = "cp",             [M_COLLECTIVE] = "collective_deg",
-};
-
-/* The mission's air (ISA at its altitude with its offset, as trajopt flies
- * it) and its bounds, which set the default grid. */
-static void mission_air(const char *path, const struct vehicle *v, struct options *op,
-                        struct atmos_state *air)
-{
-    struct err e;
-    struct kv *kv = kv_load(path, "mission/1", &e);
-    if (!kv)
-        err_die(EXIT_DATA, "%s", e.msg);
-    double h = kv_num(kv, "altitude_m", 0, 0);
-    double dT = kv_lines(kv, "temperature_offset_K") ? kv_num(kv, "temperature_offset_K", 0, 0) : 0;
-    double umax = kv_lines(kv, "u_max_mps") ? kv_num(kv, "u_max_mps", 0, 0) : 40;
-    double pmax = kv_lines(kv, "pitch_max_deg") ? kv_num(kv, "pitch_max_deg", 0, 0) : 15;
-    if (atmos_isa(h, dT, air, &e))
-        err_die(EXIT_DATA, "%s:%ld: altitude_m: %s", path, kv_line(kv, "altitude_m", 0), e.msg);
-    if (!(umax > 0) || !(pmax > 0) || !(pmax < 90))
-        err_die(EXIT_DATA, "%s: u_max_mps and pitch_max_deg must be positive (and the pitch "
-                           "below 90 deg) for the map's default grid",
-                path);
-    map_default_grid(umax, pmax, v->ct_max, op->grid_set, &op->grid);
-    kv_free(kv);
-}
 
 /* Points whose trim ended on a jump of BEMT's thrust with the collective
  * (another branch of the inflow's solution, in axial descent or climb)
@@ -526,71 +479,39 @@ static void warn_off_thrust(const struct map_grid *g, const struct map_point *pt
              map_value(&g->ct, ic), pts[iworst].thrust_N, kT * map_value(&g->ct, ic));
 }
 
-static void write_map(const struct opt_state *st, const struct map_grid *g,
-                      const struct map_point *pts, const struct vehicle *v, const struct blade *b,
-                      const struct atmos_state *air, double kT)
-{
-    struct err e;
-    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
-                                          st->header_mode);
-    int oc[NMAP];
-    for (int k = 0; k < NMAP; k++)
-        if ((oc[k] = rec_w_schema_col(w, map_cols[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(w, NULL, st->command);
-    if (rec_w_begin(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    double omega = v->omega_radps, kP = kT * omega * v->R_m;
-    for (int iu = 0; iu < g->u.n; iu++)
-        for (int iw = 0; iw < g->w.n; iw++)
-            for (int ic = 0; ic < g->ct.n; ic++) {
-                const struct map_point *p = &pts[((size_t)iu * g->w.n + iw) * g->ct.n + ic];
-                double u = map_value(&g->u, iu), wv = map_value(&g->w, iw), V = hypot(u, wv);
-                double val[NMAP] = {
-                    [M_U] = u, [M_W] = wv, [M_CT] = map_value(&g->ct, ic), [M_V] = V,
-                    [M_ALPHA] = V > 0 ? atan2(wv, u) * 180 / M_PI : 0,
-                    [M_RHO] = air->rho_kgpm3, [M_C] = air->c_mps, [M_R] = v->R_m,
-                    [M_OMEGA] = omega, [M_THRUST] = p->thrust_N, [M_POWER] = p->power_W,
-                    [M_TORQUE] = p->torque_Nm, [M_CP] = p->power_W / kP,
-                    [M_COLLECTIVE] = (p->collective_rad + b->twist75_rad) * 180 / M_PI};
-                for (int k = 0; k < NMAP; k++)
-                    if (k != M_BLADES)
-                        rec_w_num(w, oc[k], val[k]);
-                rec_w_int(w, oc[M_BLADES], v->blades);
-                if (rec_w_row(w, &e))
-                    err_die(EXIT_DATA, "%s", e.msg);
-            }
-    if (rec_w_end(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-}
-
+/* The rotor map over the grid (the mission's default where not given), in
+ * the mission's air at the vehicle's Omega. */
 static void run_map(struct options *op, const struct opt_state *st, const struct vehicle *v,
                     const struct blade *b, const char *mission)
 {
     struct err e;
     struct atmos_state air;
-    mission_air(mission, v, op, &air);
+    if (mapfile_mission(mission, v->ct_max, op->grid_set, &op->grid, &air, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
     const struct map_grid *g = &op->grid;
     if (g->u.lo < 0)
         err_die(EXIT_DATA, "--map-u: the edgewise speed u is >= 0 (the map is even in u)");
     double mu = viscosity_at(air.c_mps), omega = v->omega_radps;
     struct rotor_aero ra;
-    rotor_setup(&ra, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps, st->verbosity);
+    rotor_setup(&ra, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps);
     struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, ra.stations, 1, 1};
     struct disk_flow f = {omega, air.rho_kgpm3, mu, air.c_mps, 0, 0, 1, 0, op->npsi, op->steady, 0};
-    double kT = air.rho_kgpm3 * M_PI * omega * omega * pow(v->R_m, 4);
-    size_t np = (size_t)g->u.n * g->w.n * g->ct.n;
-    struct map_point *pts = err_xrealloc(NULL, sizeof *pts * np);
+    struct map_rotor mr = {v->blades, v->R_m, omega, b->twist75_rad, air.rho_kgpm3, air.c_mps,
+                           air.rho_kgpm3 * M_PI * omega * omega * pow(v->R_m, 4)};
+    struct map_point *pts = err_xrealloc(NULL, sizeof *pts * (size_t)g->u.n * g->w.n * g->ct.n);
     if (st->verbosity > 0)
         err_info("map: %d x %d x %d points: u %g..%g m/s, w %g..%g m/s, ct %g..%g; rho %.6g "
                  "kg/m3, c %.6g m/s, Omega %g rad/s",
                  g->u.n, g->w.n, g->ct.n, g->u.lo, g->u.hi, g->w.lo, g->w.hi, g->ct.lo, g->ct.hi,
                  air.rho_kgpm3, air.c_mps, omega);
-    if (map_compute(&d, &f, kT, g, pts, &e))
+    if (map_compute(&d, &f, mr.kT_N, g, pts, &e))
         err_die(EXIT_DATA, "--map: %s", e.msg);
     if (st->verbosity >= 0)
-        warn_off_thrust(g, pts, kT);
-    write_map(st, g, pts, v, b, &air, kT);
+        warn_off_thrust(g, pts, mr.kT_N);
+    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
+                                          st->header_mode);
+    if (mapfile_write(w, st->command, g, pts, &mr, &e) || rec_w_end(w, &e))
+        err_die(EXIT_DATA, "%s", e.msg);
     free(pts);
     rotor_aero_free(&ra);
 }

@@ -83,6 +83,93 @@ int rotor_nearest_shape(const struct blade *b, const struct polar_set *sets, int
     return pick;
 }
 
+/* What XFOIL did: the retries (-v), and a polar it could not compute is an
+ * error, for the results must not depend on which runs failed
+ * (allow_substitute accepts that). */
+static int check_xfoil(const struct xfoil_job *jobs, int nj, int allow_substitute, int *nfailed,
+                       int *nretried, struct err *e)
+{
+    *nfailed = *nretried = 0;
+    for (int q = 0; q < nj; q++) {
+        *nretried += jobs[q].retried;
+        *nfailed += jobs[q].failed;
+        if (jobs[q].retried && !jobs[q].failed && err_is_verbose())
+            err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
+                     "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
+    }
+    if (*nfailed && !allow_substitute) {
+        for (int q = 0; q < nj; q++)
+            if (jobs[q].failed)
+                err_print("%s", jobs[q].why);
+        return err_set(e, "XFOIL could not compute %d of %d polars (each retried once); "
+                       "--allow-substitute takes the neighbours' instead", *nfailed, nj);
+    }
+    return 0;
+}
+
+/* A shape XFOIL failed at every Re takes the polars of the shape at the
+ * nearest station. */
+static int substitute_shapes(const struct blade *b, struct polar_set *sets,
+                             const struct xfoil_job *jobs, const int *first, struct err *e)
+{
+    for (int k = 0; k < b->nshape; k++) {
+        if (sets[k].n)
+            continue;
+        int pick = rotor_nearest_shape(b, sets, k);
+        if (pick < 0)
+            return err_set(e, "XFOIL: no polar for any airfoil of the blade: %s",
+                           jobs[first[k]].why);
+        err_warn("%s: no XFOIL polar; using those of %s", b->shape[k].name, b->shape[pick].name);
+        free(sets[k].p);
+        polar_set_copy(&sets[k], &sets[pick]);
+    }
+    return 0;
+}
+
+static void say_xfoil(const struct blade *b, const struct xfoil_job *jobs, int nj, int runs,
+                      int nfailed, int nretried)
+{
+    for (int q = 0; q < nj; q++)
+        if (jobs[q].failed && err_is_verbose())
+            err_warn("%s", jobs[q].why);
+    if (runs)
+        err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
+    if (runs && err_is_verbose())
+        err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
+                 "those succeeded", nretried, runs - nretried, nretried - nfailed);
+    if (nfailed)
+        err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
+                 "--allow-substitute: those Reynolds numbers take their neighbours', a "
+                 "shape without any takes the nearest shape's", nfailed, nj);
+}
+
+struct polar_set *rotor_polars_xfoil(const struct blade *b, const struct xfoil_opts *xo,
+                                     int allow_substitute, double omega, double rho, double mu,
+                                     double c_mps, struct err *e)
+{
+    struct xfoil_job *jobs;
+    int *first = err_xrealloc(NULL, sizeof *first * (size_t)(b->nshape + 1));
+    int nj = rotor_xfoil_jobs(b, omega, rho, mu, c_mps, &jobs, first);
+    int runs = 0, nfailed, nretried;
+    struct polar_set *sets = NULL;
+    if (xfoil_run(xo, jobs, nj, &runs, e) == 0 &&
+        check_xfoil(jobs, nj, allow_substitute, &nfailed, &nretried, e) == 0) {
+        sets = err_xrealloc(NULL, sizeof *sets * (size_t)b->nshape);
+        memset(sets, 0, sizeof *sets * (size_t)b->nshape);
+        rotor_sets_from_jobs(b, jobs, first, sets);
+        say_xfoil(b, jobs, nj, runs, nfailed, nretried);
+        if (substitute_shapes(b, sets, jobs, first, e)) {
+            for (int k = 0; k < b->nshape; k++)
+                polar_set_free(&sets[k]);
+            free(sets);
+            sets = NULL;
+        }
+    }
+    free(jobs);
+    free(first);
+    return sets;
+}
+
 int rotor_aero_make(struct rotor_aero *ra, const struct blade *b, struct polar_set *sets,
                     double R_m, struct err *e)
 {

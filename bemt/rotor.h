@@ -29,6 +29,18 @@ void rotor_sets_from_jobs(const struct blade *b, struct xfoil_job *jobs, const i
  * nearest shape k's first station (the root's first on a tie), or -1. */
 int rotor_nearest_shape(const struct blade *b, const struct polar_set *sets, int k);
 
+/* The polars of every shape of b by XFOIL (xfoil_run with xo, from its
+ * cache where it can), at the Reynolds numbers of rotor_xfoil_jobs.  A polar
+ * XFOIL cannot compute is an error (each failure said first, "prog: why"),
+ * unless allow_substitute: then its Re takes its neighbours' polars and a
+ * shape without any those of the shape at the nearest station
+ * (rotor_nearest_shape), with warnings.  Warns how many runs XFOIL made;
+ * -v says the failures and the retries.  Returns b->nshape sets (free each
+ * with polar_set_free, then the array), or NULL with e set. */
+struct polar_set *rotor_polars_xfoil(const struct blade *b, const struct xfoil_opts *xo,
+                                     int allow_substitute, double omega, double rho, double mu,
+                                     double c_mps, struct err *e);
+
 /* The polars, airfoil tables and stations of a blade. */
 struct rotor_aero {
     int nshape;

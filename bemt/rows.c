@@ -38,10 +38,14 @@ static void solve_row(struct rotor_row *j, const struct disk *d, int trim,
     }
 }
 
-void rows_solve(struct rotor_row *rows, int n, const struct disk *d, int trim)
+void rows_solve(struct rotor_row *rows, int n, const struct disk *d, int trim,
+                void (*meanwhile)(void *), void *ctx)
 {
 #pragma omp parallel
     {
+#pragma omp single nowait
+        if (meanwhile)
+            meanwhile(ctx);
         struct disk_loads scratch;
         int ok = disk_loads_alloc(&scratch, d->n, 0) == 0;
 #pragma omp for schedule(dynamic)

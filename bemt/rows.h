@@ -22,7 +22,11 @@ struct rotor_row {
  * harmonics are asked for), then the row is solved with its harmonics;
  * without, solved at its collective.  A failure (no trim, a trim that ends
  * off the thrust, out of memory) is kept in its row, for the caller to
- * report in the order of the rows. */
-void rows_solve(struct rotor_row *rows, int n, const struct disk *d, int trim);
+ * report in the order of the rows.  meanwhile (if not NULL) runs on one of
+ * the threads, which then joins the others (the caller's serial work, such
+ * as writing the batch before; it must not touch rows); it has returned
+ * when rows_solve does. */
+void rows_solve(struct rotor_row *rows, int n, const struct disk *d, int trim,
+                void (*meanwhile)(void *), void *ctx);
 
 #endif

@@ -62,7 +62,7 @@ static void test_against_one_at_a_time(void)
     struct disk d = make_disk();
     static struct rotor_row rows[NROW];
     make_rows(rows, K);
-    rows_solve(rows, NROW, &d, 1);
+    rows_solve(rows, NROW, &d, 1, NULL, NULL);
     int ok = 1, met = 1, same = 1;
     struct disk_loads L;
     disk_loads_alloc(&L, NS, K);
@@ -89,7 +89,7 @@ static void test_against_one_at_a_time(void)
     CHECK(same, "trim: the collective of disk_trim and the loads of disk_solve there, to the bit");
 
     make_rows(rows, K);
-    rows_solve(rows, NROW, &d, 0);
+    rows_solve(rows, NROW, &d, 0, NULL, NULL);
     int kept = 1, mism = 1;
     disk_loads_alloc(&L, NS, K);
     for (int i = 0; i < NROW; i++) {
@@ -106,6 +106,11 @@ static void test_against_one_at_a_time(void)
         disk_loads_free(&rows[i].L);
 }
 
+static void count_call(void *ctx)
+{
+    ++*(int *)ctx;
+}
+
 static void test_threads(void)
 {
 #ifdef _OPENMP
@@ -115,10 +120,12 @@ static void test_threads(void)
     make_rows(two, K);
     int n0 = omp_get_max_threads();
     omp_set_num_threads(1);
-    rows_solve(one, NROW, &d, 1);
+    rows_solve(one, NROW, &d, 1, NULL, NULL);
     omp_set_num_threads(3);
-    rows_solve(two, NROW, &d, 1);
+    int calls = 0;
+    rows_solve(two, NROW, &d, 1, count_call, &calls);
     omp_set_num_threads(n0);
+    CHECK(calls == 1, "threads: the caller's work meanwhile runs once, done on return");
     int same = 1;
     for (int i = 0; i < NROW; i++)
         same &= one[i].f.collective_rad == two[i].f.collective_rad && same_loads(&one[i].L, &two[i].L);
@@ -136,7 +143,7 @@ static void test_failure(void)
     static struct rotor_row rows[NROW];
     make_rows(rows, 0);
     rows[4].T_req_N = 1e6; /* far beyond the rotor */
-    rows_solve(rows, NROW, &d, 1);
+    rows_solve(rows, NROW, &d, 1, NULL, NULL);
     int others = 1;
     for (int i = 0; i < NROW; i++)
         if (i != 4)
