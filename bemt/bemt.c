@@ -416,7 +416,7 @@ static struct batch *batch_new(int nst, int K)
 
 static void batch_free(struct batch *bt)
 {
-    for (int i = 0; i < BATCH; i++) {
+    for (int i = 0; bt && i < BATCH; i++) {
         disk_loads_free(&bt->rr[i].L);
         rec_row_free(bt->in[i].row);
     }
@@ -433,10 +433,11 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
     struct run run = {.op = op, .st = st, .v = v, .b = b, .vfile = vfile};
     open_streams(&run.io, op, st, in);
     run.d = (struct disk){v->blades, v->R_m, v->hub_radius_m, b->n, run.ra.stations, 1, 1};
-    struct batch *bt[2] = {batch_new(b->n, op->totals ? 0 : op->K),
-                           batch_new(b->n, op->totals ? 0 : op->K)};
+    struct batch *bt[2] = {NULL, NULL}; /* the second only for a stream of more rows */
     struct pending done = {&run, NULL};
     for (int cur = 0, status = 1; status > 0; cur = !cur) {
+        if (!bt[cur])
+            bt[cur] = batch_new(b->n, op->totals ? 0 : op->K);
         if ((status = read_batch(&run, bt[cur], &e)) < 0) {
             write_pending(&done); /* what was solved before the bad row */
             err_die(EXIT_DATA, "%s", e.msg);
