@@ -1,30 +1,19 @@
 #include "mapfile.h"
 
-#include "kv.h"
+#include "mission.h"
 
 #include <math.h>
 
 int mapfile_mission(const char *path, double ct_max, const int set[3], struct map_grid *g,
                     struct atmos_state *air, struct err *e)
 {
-    struct kv *kv = kv_load(path, "mission/1", e);
-    if (!kv)
+    struct mission m;
+    if (mission_load(path, &m, e))
         return -1;
-    double h = kv_num(kv, "altitude_m", 0, 0);
-    double dT = kv_lines(kv, "temperature_offset_K") ? kv_num(kv, "temperature_offset_K", 0, 0) : 0;
-    double umax = kv_lines(kv, "u_max_mps") ? kv_num(kv, "u_max_mps", 0, 0) : 40;
-    double pmax = kv_lines(kv, "pitch_max_deg") ? kv_num(kv, "pitch_max_deg", 0, 0) : 15;
-    int rc = 0;
-    if (atmos_isa(h, dT, air, e))
-        rc = err_prefix(e, "%s:%ld: altitude_m", path, kv_line(kv, "altitude_m", 0));
-    else if (!(umax > 0) || !(pmax > 0) || !(pmax < 90))
-        rc = err_set(e, "%s: u_max_mps and pitch_max_deg must be positive (and the pitch "
-                        "below 90 deg) for the map's default grid",
-                     path);
-    else
-        map_default_grid(umax, pmax, ct_max, set, g);
-    kv_free(kv);
-    return rc;
+    if (atmos_isa(m.altitude_m, m.temperature_offset_K, air, e))
+        return err_prefix(e, "%s: altitude_m", path);
+    map_default_grid(m.u_max_mps, m.pitch_max_deg, ct_max, set, g);
+    return 0;
 }
 
 /* The rotormap/1 columns, in its order. */

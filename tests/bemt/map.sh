@@ -62,6 +62,6 @@ t_fail "--map-u below 0" 1 "the edgewise speed u is >= 0" bemt --polars "$P" --m
 t_fail "a grid point no collective can trim: named" 1 "--map: no trim at u = 0 m/s, w = 0 m/s .*ct = 0.08" \
     bemt --polars "$P" --map --map-u 0:0:1 --map-w 0:0:1 --map-ct 0.01:0.08:2 "$V" "$M"
 sed 's/^altitude_m.*/altitude_m = 90000/' "$M" > "$T/high.mission"
-t_fail "a mission whose altitude ISA does not cover: file and line" 1 "high.mission:[0-9]+: key 'altitude_m': 90000 is outside \[0, 2e4\]" \
+t_fail "a mission whose altitude ISA does not cover: file and line" 1 "high.mission:[0-9]+: key 'altitude_m': 90000 is outside \[0, 11000\]" \
     bemt --polars "$P" --map "$V" "$T/high.mission"
 t_fail "a mission file that is not one" 1 "wp1.ecsv:[0-9]+" bemt --polars "$P" --map "$V" "$T/wp1.ecsv"

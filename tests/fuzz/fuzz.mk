@@ -25,8 +25,6 @@ FUZZ_TARGETS ?= $(FUZZ_NAMES)
 # What a target links besides lib/: the stage folder it draws on (for its
 # headers, flags and libraries) and the sources there; a stage's main
 # (<stage>/<stage>.c) is built with main renamed <stage>_main.
-fuzz_DIR_mission := trajopt
-fuzz_SRCS_mission := trajopt/mission.c
 fuzz_DIR_scene := beamtrace
 fuzz_SRCS_scene := $(wildcard beamtrace/scene*.c) beamtrace/material.c
 fuzz_DIR_dem := beamtrace

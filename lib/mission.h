@@ -1,6 +1,7 @@
-/* mission: the mission file (schema mission/1) as trajopt uses it. */
-#ifndef TRAJOPT_MISSION_H
-#define TRAJOPT_MISSION_H
+/* mission: the mission file (schema mission/1), for trajopt (the manoeuvre)
+ * and bemt --map (its air and bounds). */
+#ifndef VTOL_MISSION_H
+#define VTOL_MISSION_H
 
 #include "err.h"
 
@@ -12,6 +13,7 @@ struct mission {
     double altitude_m, cruise_speed_mps;
     double x_end_m, x_start_m;
     double u_max_mps, q_max_radps, pitch_max_rad, ct_rate_max_ps, t_max_s;
+    double pitch_max_deg; /* pitch_max_rad as the file gives it */
     enum cost_kind cost;
     double energy_weight_pJ, rate_weight;
     int nodes;
