@@ -1,5 +1,7 @@
 #include "blade.h"
 
+#include "bladetab.h"
+
 #include "naca.h"
 #include "rec.h"
 #include "stl.h"
@@ -119,60 +121,6 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
     return 0;
 }
 
-#define TABLE_MAX 1000
-
-struct row {
-    double r, chord, twist_deg, tc;
-    char airfoil[128];
-    long line;
-};
-
-static int read_table(const char *path, struct row *rows, int *nrows, struct err *e)
-{
-    struct rec_reader *r = rec_open_path(path, "blade/1", 0, e);
-    if (!r)
-        return -1;
-    /* the columns of blade/1, their units and types from the schema */
-    enum { H_R, H_CHORD, H_TWIST, H_TC, H_AIRFOIL, NH };
-    static const char *const names[NH] = {[H_R] = "r_m", [H_CHORD] = "chord_m",
-                                          [H_TWIST] = "twist_deg", [H_TC] = "tc",
-                                          [H_AIRFOIL] = "airfoil"};
-    int h[NH], n = 0, rc = 0;
-    if (rec_bind_fields(r, names, NH, REC_REQUIRED, h, e)) {
-        rec_close(r);
-        return -1;
-    }
-    int st;
-    while ((st = rec_next(r, e)) > 0) {
-        if (n == TABLE_MAX) {
-            rc = err_set(e, "%s:%ld: more than %d rows", path, rec_line(r), TABLE_MAX);
-            break;
-        }
-        struct row *w = &rows[n];
-        w->r = rec_num(r, h[H_R]), w->chord = rec_num(r, h[H_CHORD]);
-        w->twist_deg = rec_num(r, h[H_TWIST]), w->tc = rec_num(r, h[H_TC]);
-        w->line = rec_line(r);
-        snprintf(w->airfoil, sizeof w->airfoil, "%s", rec_str(r, h[H_AIRFOIL]));
-        if (!(w->chord > 0) || !(w->tc > 0 && w->tc < 1) || !isfinite(w->twist_deg)) {
-            rc = err_set(e, "%s:%ld: chord, tc and twist must be positive, in (0, 1) and finite",
-                         path, w->line);
-            break;
-        }
-        if (n > 0 && !(w->r > rows[n - 1].r)) {
-            rc = err_set(e, "%s:%ld: r_m %g is not above the row before", path, w->line, w->r);
-            break;
-        }
-        n++;
-    }
-    if (st < 0)
-        rc = -1;
-    rec_close(r);
-    *nrows = n;
-    if (!rc && n < 2)
-        rc = err_set(e, "%s: a blade table needs at least two rows", path);
-    return rc;
-}
-
 /* A coordinate file: "x y" lines (a first label line allowed), normalised,
  * XFOIL order. */
 static int read_coords(const char *path, double *x, double *y, int *n, struct err *e)
@@ -207,7 +155,7 @@ static int read_coords(const char *path, double *x, double *y, int *n, struct er
 
 /* The scratch of from_table: the table's rows and one airfoil's outline. */
 struct table_work {
-    struct row rows[TABLE_MAX];
+    struct bladetab_row *rows;
     double x[SECTION_MAX_POINTS], y[SECTION_MAX_POINTS];
 };
 
@@ -242,19 +190,19 @@ static int table_shape(struct blade *b, const char *table, const char *airfoil, 
 static int stations_from_rows(const char *path, struct table_work *w, int nr, struct blade *b,
                               struct err *e)
 {
-    const struct row *rows = w->rows;
+    const struct bladetab_row *rows = w->rows;
     const double lo = b->st[0].r_m - b->st[0].dr_m / 2, hi = b->st[b->n - 1].r_m + b->st[0].dr_m / 2;
-    if (rows[0].r > lo + 1e-9 || rows[nr - 1].r < hi - 1e-9)
+    if (rows[0].r_m > lo + 1e-9 || rows[nr - 1].r_m < hi - 1e-9)
         return err_set(e, "%s: the rows cover r = %g to %g m, the blade runs from %g to %g m", path,
-                       rows[0].r, rows[nr - 1].r, lo, hi);
+                       rows[0].r_m, rows[nr - 1].r_m, lo, hi);
     for (int i = 0; i < b->n; i++) {
         struct blade_station *st = &b->st[i];
         int j = 0;
-        while (j + 2 < nr && rows[j + 1].r <= st->r_m)
+        while (j + 2 < nr && rows[j + 1].r_m <= st->r_m)
             j++;
-        const struct row *a = &rows[j], *c = &rows[j + 1];
-        double t = (st->r_m - a->r) / (c->r - a->r);
-        st->chord_m = a->chord + t * (c->chord - a->chord);
+        const struct bladetab_row *a = &rows[j], *c = &rows[j + 1];
+        double t = (st->r_m - a->r_m) / (c->r_m - a->r_m);
+        st->chord_m = a->chord_m + t * (c->chord_m - a->chord_m);
         st->twist_rad = (a->twist_deg + t * (c->twist_deg - a->twist_deg)) * M_PI / 180;
         st->tc = a->tc + t * (c->tc - a->tc);
         int k = table_shape(b, path, a->airfoil, w->x, w->y, e);
@@ -267,10 +215,11 @@ static int stations_from_rows(const char *path, struct table_work *w, int nr, st
 
 static int from_table(const char *path, struct blade *b, struct err *e)
 {
-    struct table_work *w = err_xrealloc(NULL, sizeof *w); /* 200 kB: not on the stack */
-    int nr, rc = read_table(path, w->rows, &nr, e);
+    struct table_work *w = err_xrealloc(NULL, sizeof *w); /* not on the stack */
+    int nr, rc = bladetab_read(path, &w->rows, &nr, e);
     if (rc == 0)
         rc = stations_from_rows(path, w, nr, b, e);
+    free(w->rows);
     free(w);
     return rc;
 }

@@ -11,7 +11,8 @@ $(BEMT_SHIM): bemt/shim/nofpe.c | $(DEPSTAMP)
 
 # The case-study blades: generated from their tables by bemt-genblade (the
 # seed's quad1 and quad1_tw10, twisted for hover).
-$(BUILD)/bin/bemt-genblade: $(BUILD)/bemt/tools/genblade.o $(BUILD)/bemt/naca.o $(BUILD)/bemt/loft.o $(LIBA)
+$(BUILD)/bin/bemt-genblade: $(BUILD)/bemt/tools/genblade.o $(BUILD)/bemt/bladetab.o $(BUILD)/bemt/naca.o \
+    $(BUILD)/bemt/loft.o $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
 data/blades/quad1.stl data/blades/quad1_tw10.stl: data/blades/%.stl: data/blades/%.blade $(BUILD)/bin/bemt-genblade

@@ -9,6 +9,7 @@
  * capped (loft.h).  The output is deterministic: the same table gives the
  * same bytes. */
 #include "../loft.h"
+#include "../bladetab.h"
 #include "../naca.h"
 
 #include "err.h"
@@ -47,54 +48,40 @@ struct table {
     int n;
 };
 
-/* The blade/1 columns, their units and types from the schema. */
-enum { B_R, B_CHORD, B_TWIST, B_TC, B_AIRFOIL, NB };
-static const char *const blade_cols[NB] = {[B_R] = "r_m", [B_CHORD] = "chord_m",
-                                           [B_TWIST] = "twist_deg", [B_TC] = "tc",
-                                           [B_AIRFOIL] = "airfoil"};
-
-static int read_row(const struct rec_reader *r, const int *h, int npts, struct table *tb,
-                    struct err *e)
+/* Row k of the table as a lofting station, its outline at xy (2 npts). */
+static int station(const char *file, const struct bladetab_row *w, int npts, double *xy,
+                   struct loft_station *st, struct err *e)
 {
-    const char *file = rec_filename(r), *foil = rec_str(r, h[B_AIRFOIL]);
-    long line = rec_line(r);
-    double rm = rec_num(r, h[B_R]), chord = rec_num(r, h[B_CHORD]), tc = rec_num(r, h[B_TC]);
     double cm, cp, ct;
     struct err why;
-    if (naca4_parse(foil, &cm, &cp, &ct, &why))
+    if (naca4_parse(w->airfoil, &cm, &cp, &ct, &why))
         return err_set(e, "%s:%ld: airfoil: %s (only NACA 4-digit sections are generated)", file,
-                       line, why.msg);
-    if (fabs(tc - ct) > 1e-6)
-        return err_set(e, "%s:%ld: tc %g does not match airfoil '%s' (thickness %g)", file, line,
-                       tc, foil, ct);
-    if (!(rm > 0) || !(chord > 0))
-        return err_set(e, "%s:%ld: r_m and chord_m must be positive", file, line);
-    if (tb->n > 0 && !(rm > tb->st[tb->n - 1].r_m))
-        return err_set(e, "%s:%ld: r_m %g: radii must increase from root to tip", file, line, rm);
-    tb->st = err_xrealloc(tb->st, (size_t)(tb->n + 1) * sizeof *tb->st);
-    tb->coords = err_xrealloc(tb->coords, (size_t)(tb->n + 1) * 2 * npts * sizeof *tb->coords);
-    double *xy = tb->coords + (size_t)tb->n * 2 * npts;
-    if (naca4_coords(foil, npts, xy, xy + npts, e)) return err_prefix(e, "%s:%ld", file, line);
-    tb->st[tb->n++] = (struct loft_station){rm, chord, rec_num(r, h[B_TWIST]) * M_PI / 180, NULL, NULL};
+                       w->line, why.msg);
+    if (fabs(w->tc - ct) > 1e-6)
+        return err_set(e, "%s:%ld: tc %g does not match airfoil '%s' (thickness %g)", file,
+                       w->line, w->tc, w->airfoil, ct);
+    if (!(w->r_m > 0))
+        return err_set(e, "%s:%ld: r_m and chord_m must be positive", file, w->line);
+    if (naca4_coords(w->airfoil, npts, xy, xy + npts, e))
+        return err_prefix(e, "%s:%ld", file, w->line);
+    *st = (struct loft_station){w->r_m, w->chord_m, w->twist_deg * M_PI / 180, xy, xy + npts};
     return 0;
 }
 
 static int read_table(const char *path, int npts, struct table *tb, struct err *e)
 {
     memset(tb, 0, sizeof *tb);
-    struct rec_reader *r = rec_open_path(path, "blade/1", 0, e);
-    if (!r) return -1;
-    int h[NB];
-    int st = rec_bind_fields(r, blade_cols, NB, REC_REQUIRED, h, e);
-    while (st == 0 && (st = rec_next(r, e)) > 0)
-        st = read_row(r, h, npts, tb, e);
-    if (st == 0 && tb->n < 2) st = err_set(e, "%s: %d rows: a blade needs at least 2", path, tb->n);
-    rec_close(r);
-    /* the coordinates array has moved while growing: point at it now */
-    for (int k = 0; k < tb->n; k++) {
-        tb->st[k].x = tb->coords + (size_t)k * 2 * npts;
-        tb->st[k].y = tb->st[k].x + npts;
-    }
+    struct bladetab_row *rows;
+    int n;
+    if (bladetab_read(path, &rows, &n, e))
+        return -1;
+    tb->st = err_xrealloc(NULL, (size_t)n * sizeof *tb->st);
+    tb->coords = err_xrealloc(NULL, (size_t)n * 2 * npts * sizeof *tb->coords);
+    int st = 0;
+    for (int k = 0; k < n && st == 0; k++)
+        st = station(path, &rows[k], npts, tb->coords + (size_t)k * 2 * npts, &tb->st[k], e);
+    tb->n = st ? 0 : n;
+    free(rows);
     return st;
 }
 
