@@ -1,8 +1,6 @@
 /* xfoil: polars from XFOIL in batch, one process per (airfoil, Re, Mach),
  * several at once, cached on disk as polar/1 tables (docs/physics.md §3.4). */
-#include "xfoil.h"
-
-#include "num.h"
+#include "xfoil_int.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -10,7 +8,6 @@
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,8 +20,6 @@
 
 extern char **environ;
 
-#define DEG (M_PI / 180)
-#define MIN_POINTS 5
 #define MAX_COORDS 1480 /* XFOIL's buffer */
 #define SHIM_NAME "xfoil_nofpe.so"
 /* A bad contour can make XFOIL loop printing NaN (TRCHEK2) at ~16 MB/s; a
@@ -40,17 +35,6 @@ extern char **environ;
  * from a nearer converged one); the polar keeps the sweep's own alphas. */
 #define RETRY_ITER 2
 #define RETRY_SUBSTEPS 2
-/* Part of the cache key: change it whenever the script or the parsing
- * changes what a polar holds. */
-#define SCRIPT_VERSION                                                                             \
-    "vtolnoise xfoil script 1: PLOP G F, LOAD, PANE, OPER, VISC, MACH, "                           \
-    "VPAR N, ITER, PACC, ASEQ 0..max, INIT, ASEQ -step..min"
-
-struct settings {
-    char exe[PATH_MAX], shim[PATH_MAX], cache[PATH_MAX];
-    double ncrit, timeout_s, wall_s, amin, amax, astep;
-    int iter, jobs;
-};
 
 /* ---- paths ---- */
 
@@ -150,84 +134,6 @@ static int resolve_numbers(const struct xfoil_opts *o, struct settings *st, stru
     return 0;
 }
 
-/* ---- cache key: 64-bit FNV-1a ---- */
-
-static uint64_t fnv_bytes(uint64_t h, const void *p, size_t n)
-{
-    const unsigned char *b = p;
-    for (size_t i = 0; i < n; i++)
-        h = (h ^ b[i]) * 0x100000001b3ULL;
-    return h;
-}
-
-/* the exact bits, byte by byte from the low end, whatever the host order */
-static uint64_t fnv_u64(uint64_t h, uint64_t u)
-{
-    for (int k = 0; k < 8; k++)
-        h = (h ^ ((u >> (8 * k)) & 0xff)) * 0x100000001b3ULL;
-    return h;
-}
-
-static uint64_t fnv_double(uint64_t h, double x)
-{
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return fnv_u64(h, u);
-}
-
-static uint64_t job_key(const struct settings *st, const struct xfoil_job *j)
-{
-    uint64_t h = fnv_bytes(0xcbf29ce484222325ULL, SCRIPT_VERSION, sizeof SCRIPT_VERSION);
-    h = fnv_u64(h, (uint64_t)j->n);
-    for (int i = 0; i < j->n; i++)
-        h = fnv_double(fnv_double(h, j->x[i]), j->y[i]);
-    double v[] = {j->re, j->mach, st->ncrit, st->iter, st->amin, st->amax, st->astep};
-    for (size_t k = 0; k < sizeof v / sizeof *v; k++)
-        h = fnv_double(h, v[k]);
-    return h;
-}
-
-static void sanitize(const char *name, char *out, size_t size)
-{
-    size_t n = 0;
-    for (const char *p = name ? name : ""; *p && n + 1 < size; p++)
-        out[n++] = (*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') ||
-                           (*p >= '0' && *p <= '9') || *p == '-' || *p == '_' || *p == '.'
-                       ? *p
-                       : '_';
-    out[n] = 0;
-    if (n == 0) snprintf(out, size, "airfoil");
-}
-
-static void cache_path(const struct settings *st, const struct xfoil_job *j, char *out, size_t size)
-{
-    char san[41];
-    sanitize(j->name, san, sizeof san);
-    snprintf(out, size, "%s/%s.re%.6g.%016llx.ecsv", st->cache, san, j->re,
-             (unsigned long long)job_key(st, j));
-}
-
-/* 1 with j->polar filled if the cache holds this job's polar */
-static int cache_read(const char *path, struct xfoil_job *j)
-{
-    if (access(path, R_OK) != 0) return 0;
-    struct polar_set s;
-    struct err e;
-    if (polar_read(path, &s, &e) != 0) {
-        err_warn("%s (ignored: XFOIL runs again)", e.msg);
-        return 0;
-    }
-    if (s.n != 1 || s.p[0].re != j->re || s.p[0].mach != j->mach) {
-        err_warn("%s: not the polar of %s at Re %g (ignored: XFOIL runs again)", path, j->name,
-                 j->re);
-        polar_set_free(&s);
-        return 0;
-    }
-    j->polar = s.p[0];
-    free(s.p);
-    return 1;
-}
-
 /* ---- one XFOIL process ---- */
 
 struct proc {
@@ -245,12 +151,6 @@ static double now_s(void)
     return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-static int sweep_points(const struct settings *st)
-{
-    return (int)lround(st->amax / st->astep) + 1 +
-           (int)lround((-st->amin - st->astep) / st->astep) + 1;
-}
-
 /* The coordinates with a name line (a labelled file; the prefix keeps a
  * numeric name such as "4412" from being read as coordinates), and the
  * script of docs/physics.md §3.4, every empty line a Return. */
@@ -264,7 +164,7 @@ static int write_inputs(const char *dir, const struct settings *st, const struct
     FILE *fp = fopen(path, "w");
     if (!fp) return err_set(e, "%s: %s", path, strerror(errno));
     char label[64];
-    sanitize(j->name, label, sizeof label);
+    xfoil_sanitize(j->name, label, sizeof label);
     fprintf(fp, "vtolnoise %s\n", label);
     for (int i = 0; i < j->n; i++)
         fprintf(fp, "%.12f %.12f\n", j->x[i], j->y[i]);
@@ -347,99 +247,6 @@ static int start_job(const struct settings *st, const struct xfoil_job *j, int a
     return 0;
 }
 
-/* ---- reading XFOIL's polar file ---- */
-
-struct point {
-    double alpha_deg, cl, cd;
-};
-
-static int cmp_point(const void *a, const void *b)
-{
-    const struct point *x = a, *y = b;
-    return (x->alpha_deg > y->alpha_deg) - (x->alpha_deg < y->alpha_deg);
-}
-
-/* Rows after the "------" line: alpha CL CD CDp CM ... */
-static int parse_pol(const char *path, struct point **pts, int *npts, struct err *e)
-{
-    FILE *fp = fopen(path, "r");
-    if (!fp) return err_set(e, "XFOIL wrote no polar file");
-    char line[512];
-    int table = 0, n = 0, cap = 0, rc = 0;
-    struct point *p = NULL;
-    while (rc == 0 && fgets(line, sizeof line, fp)) {
-        char *s = line + strspn(line, " \t");
-        if (!table) {
-            table = strncmp(s, "------", 6) == 0;
-            continue;
-        }
-        char copy[80];
-        snprintf(copy, sizeof copy, "%.*s", (int)strcspn(s, "\r\n"), s);
-        if (!*copy) continue;
-        double v[3];
-        int k = 0;
-        for (char *save, *tok = strtok_r(s, " \t\r\n", &save); tok && k < 3;
-             tok = strtok_r(NULL, " \t\r\n", &save), k++)
-            if (num_parse_double(tok, strlen(tok), &v[k]) != NUM_OK) break;
-        if (k < 3)
-            rc = err_set(e, "unreadable polar row '%s'", copy);
-        else if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2]))
-            rc = err_set(e, "NaN in XFOIL's polar (alpha %g: CL %g, CD %g; bad geometry?)", v[0],
-                         v[1], v[2]);
-        else {
-            if (n == cap) p = err_xrealloc(p, (size_t)(cap = cap ? 2 * cap : 64) * sizeof *p);
-            p[n++] = (struct point){v[0], v[1], v[2]};
-        }
-    }
-    fclose(fp);
-    if (rc == 0 && !table) rc = err_set(e, "XFOIL's polar file has no table");
-    if (rc) {
-        free(p);
-        return -1;
-    }
-    *pts = p;
-    *npts = n;
-    return 0;
-}
-
-/* Sorted, duplicates dropped, then: enough points, CL rising through the
- * linear range around 0 (a bad contour converges to nonsense there). */
-static int make_polar(const struct settings *st, struct point *p, int n, struct xfoil_job *j,
-                      struct err *e)
-{
-    qsort(p, (size_t)n, sizeof *p, cmp_point);
-    int m = 0;
-    for (int i = 0; i < n; i++) {
-        double k = p[i].alpha_deg / st->astep; /* the retry's half steps are dropped */
-        if (fabs(k - round(k)) > 1e-3) continue;
-        if (m == 0 || p[i].alpha_deg != p[m - 1].alpha_deg) p[m++] = p[i];
-    }
-    int want = sweep_points(st);
-    if (m < MIN_POINTS)
-        return err_set(e, "only %d of %d points converged (at least %d needed)", m, want,
-                       MIN_POINTS);
-    double lin = fmax(5, st->astep) + 1e-9;
-    int in_range = 0;
-    for (int i = 0; i < m; i++) {
-        if (fabs(p[i].alpha_deg) > lin) continue;
-        if (in_range++ && !(p[i].cl > p[i - 1].cl))
-            return err_set(e, "CL falls from %g to %g between %g and %g deg", p[i - 1].cl, p[i].cl,
-                           p[i - 1].alpha_deg, p[i].alpha_deg);
-    }
-    if (in_range < 2)
-        return err_set(e, "%d converged points within +-%g deg (2 needed)", in_range, lin);
-    polar_alloc(&j->polar, m);
-    j->polar.re = j->re;
-    j->polar.mach = j->mach;
-    for (int i = 0; i < m; i++) {
-        j->polar.alpha_rad[i] = p[i].alpha_deg * DEG;
-        j->polar.cl[i] = p[i].cl;
-        j->polar.cd[i] = p[i].cd;
-    }
-    j->failed_points = want - m;
-    return 0;
-}
-
 /* The last non-empty line of XFOIL's log, for messages. */
 static void log_tail(const char *dir, char *out, size_t size)
 {
@@ -495,20 +302,20 @@ static int check_status(const struct proc *pr, int status, int timed_out, const 
 static int finish_job(const struct settings *st, struct xfoil_job *j, const struct proc *pr,
                       int status, int timed_out, struct err *e)
 {
-    struct point *pts = NULL;
+    struct xfoil_point *pts = NULL;
     int n = 0;
     char pol[PATH_MAX + 8];
     snprintf(pol, sizeof pol, "%s/p.pol", pr->dir);
     int rc = check_status(pr, status, timed_out, st, e);
-    if (rc == 0) rc = parse_pol(pol, &pts, &n, e);
-    if (rc == 0) rc = make_polar(st, pts, n, j, e);
+    if (rc == 0) rc = xfoil_parse_pol(pol, &pts, &n, e);
+    if (rc == 0) rc = xfoil_make_polar(st, pts, n, j, e);
     free(pts);
     remove_dir(pr->dir);
     if (rc == 0) {
         char path[PATH_MAX + 128];
         struct polar_set s = {.n = 1, .p = &j->polar};
         snprintf(s.name, sizeof s.name, "%s", j->name ? j->name : "airfoil");
-        cache_path(st, j, path, sizeof path);
+        xfoil_cache_path(st, j, path, sizeof path);
         struct err we;
         if (polar_write(path, &s, &we) != 0) /* the polar itself is good */
             err_warn("%s (not cached)", we.msg);
@@ -723,9 +530,9 @@ int xfoil_run(const struct xfoil_opts *o, struct xfoil_job *jobs, int njobs, int
     int *pend = err_xrealloc(NULL, (size_t)(njobs > 0 ? njobs : 1) * sizeof *pend), npend = 0;
     for (int i = 0; i < njobs; i++) {
         char path[PATH_MAX + 128];
-        cache_path(&st, &jobs[i], path, sizeof path);
-        if ((jobs[i].cache_hit = cache_read(path, &jobs[i])))
-            jobs[i].failed_points = sweep_points(&st) - jobs[i].polar.n;
+        xfoil_cache_path(&st, &jobs[i], path, sizeof path);
+        if ((jobs[i].cache_hit = xfoil_cache_read(path, &jobs[i])))
+            jobs[i].failed_points = xfoil_sweep_points(&st) - jobs[i].polar.n;
         else
             pend[npend++] = i;
     }
