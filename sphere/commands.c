@@ -32,8 +32,7 @@ static struct sph_reader *open_input(const char *file)
 {
     struct err e;
     struct sph_reader *rd = sphr_open(file, &e);
-    if (!rd)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!rd) err_die(EXIT_DATA, "%s", e.msg);
     return rd;
 }
 
@@ -44,10 +43,8 @@ static int next_set(struct sph_reader *rd, const struct sel *sel, struct sph_set
     double t0 = now_s();
     int st = sphr_next(rd, sel, set, &e);
     spent.read += now_s() - t0;
-    if (st < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (st == 0 && sphr_check_end(rd, sel, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (st < 0) err_die(EXIT_DATA, "%s", e.msg);
+    if (st == 0 && sphr_check_end(rd, sel, &e)) err_die(EXIT_DATA, "%s", e.msg);
     return st;
 }
 
@@ -56,12 +53,9 @@ static unsigned flags_of(const struct sph_set *set)
 {
     unsigned f = W_PHASOR | W_SPLA | W_DELTA;
     for (int i = 0; i < set->n; i++) {
-        if (!set->s[i].pre)
-            f &= ~(unsigned)W_PHASOR;
-        if (!set->s[i].spla)
-            f &= ~(unsigned)W_SPLA;
-        if (!set->s[i].delta)
-            f &= ~(unsigned)W_DELTA;
+        if (!set->s[i].pre) f &= ~(unsigned)W_PHASOR;
+        if (!set->s[i].spla) f &= ~(unsigned)W_SPLA;
+        if (!set->s[i].delta) f &= ~(unsigned)W_DELTA;
     }
     return set->n ? f : 0;
 }
@@ -79,8 +73,8 @@ struct out {
     int nkeep;
 };
 
-static void out_init(struct out *out, const struct options *o, struct sph_reader *const *rd,
-                     int n, const char *history)
+static void out_init(struct out *out, const struct options *o, struct sph_reader *const *rd, int n,
+                     const char *history)
 {
     memset(out, 0, sizeof *out);
     out->o = o;
@@ -92,11 +86,9 @@ static void out_init(struct out *out, const struct options *o, struct sph_reader
 static void out_open(struct out *out, unsigned flags)
 {
     struct err e;
-    if (out->w || out->o->output)
-        return;
+    if (out->w || out->o->output) return;
     out->w = sphw_open(stdout, out->o->header_mode, flags, out->in, out->nin, out->history, &e);
-    if (!out->w)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!out->w) err_die(EXIT_DATA, "%s", e.msg);
 }
 
 /* Keeps the spheres of set for the picture. */
@@ -105,12 +97,16 @@ static void keep_for_picture(struct out *out, const struct sph_set *set)
     for (int i = 0; i < set->n; i++) {
         const struct sph *s = &set->s[i];
         if (out->nkeep == RENDER_MAX_PANELS)
-            err_die(EXIT_DATA, "%s:%ld: more than %d spheres to draw: select fewer (--wp, -H, "
-                               "--source)", s->file, s->line, RENDER_MAX_PANELS);
+            err_die(EXIT_DATA,
+                    "%s:%ld: more than %d spheres to draw: select fewer (--wp, -H, "
+                    "--source)",
+                    s->file, s->line, RENDER_MAX_PANELS);
         if (out->nkeep && !out->o->grid)
-            err_die(EXIT_DATA, "%s:%ld: a second sphere (waypoint %lld, source '%s', harmonic "
-                               "%lld): select one with --wp, -H and --source, or draw them all "
-                               "with --grid", s->file, s->line, set->st.wp, s->source, s->m);
+            err_die(EXIT_DATA,
+                    "%s:%ld: a second sphere (waypoint %lld, source '%s', harmonic "
+                    "%lld): select one with --wp, -H and --source, or draw them all "
+                    "with --grid",
+                    s->file, s->line, set->st.wp, s->source, s->m);
         sph_copy(&out->keep[out->nkeep], s);
         out->states[out->nkeep++] = set->st;
     }
@@ -125,8 +121,7 @@ static void out_set(struct out *out, const struct sph_set *set, unsigned flags)
     }
     double t0 = now_s();
     out_open(out, flags);
-    if (sphw_set(out->w, set, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (sphw_set(out->w, set, &e)) err_die(EXIT_DATA, "%s", e.msg);
     spent.write += now_s() - t0;
 }
 
@@ -135,21 +130,18 @@ static void draw_picture(struct out *out)
     const struct options *o = out->o;
     const struct sph *s[RENDER_MAX_PANELS];
     const struct sph_state *st[RENDER_MAX_PANELS];
-    if (out->nkeep == 0)
-        err_die(EXIT_DATA, "%s: no sphere to draw", o->output);
+    if (out->nkeep == 0) err_die(EXIT_DATA, "%s: no sphere to draw", o->output);
     for (int i = 0; i < out->nkeep; i++)
         s[i] = &out->keep[i], st[i] = &out->states[i];
-    struct render_opts ro = {o->output, o->value, o->range_given, o->range, o->cols,
-                             o->width, o->height, o->title};
+    struct render_opts ro = {o->output, o->value, o->range_given, o->range,
+                             o->cols,   o->width, o->height,      o->title};
     /* a difference draws its delta, unless --value says otherwise (diff's
      * --value is what it differences) */
-    if ((!o->value_given || o->cmd == CMD_DIFF) && out->keep[0].delta)
-        ro.value = V_DELTA;
+    if ((!o->value_given || o->cmd == CMD_DIFF) && out->keep[0].delta) ro.value = V_DELTA;
     struct render_layout lay;
     struct err e;
     double t0 = now_s();
-    if (render_spheres(&ro, s, st, out->nkeep, &lay, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (render_spheres(&ro, s, st, out->nkeep, &lay, &e)) err_die(EXIT_DATA, "%s", e.msg);
     spent.draw += now_s() - t0;
     plot_release();
     for (int i = 0; i < out->nkeep; i++)
@@ -181,8 +173,7 @@ static char *history_with_air(const struct options *o)
 
 static void die_if(int rc, const struct err *e)
 {
-    if (rc)
-        err_die(EXIT_DATA, "%s", e->msg);
+    if (rc) err_die(EXIT_DATA, "%s", e->msg);
 }
 
 /* ---- select, weight, resample: sphere by sphere ---- */
@@ -199,23 +190,18 @@ static void run_each(const struct options *o, const char *file)
     while (next_set(rd, &o->sel, &set)) {
         for (int i = 0; i < set.n; i++) {
             struct sph *s = &set.s[i];
-            if (o->cmd == CMD_WEIGHT)
-                die_if(weight_sphere(s, &e), &e);
-            if (o->cmd != CMD_RESAMPLE)
-                continue;
-            if (o->rotate_given)
-                resample_rotate(s, o->rotate);
+            if (o->cmd == CMD_WEIGHT) die_if(weight_sphere(s, &e), &e);
+            if (o->cmd != CMD_RESAMPLE) continue;
+            if (o->rotate_given) resample_rotate(s, o->rotate);
             if (o->step_given) {
                 struct sph g;
                 resample_grid(&g, s, (int)lround(180 / o->step) + 1, (int)lround(360 / o->step));
                 sph_free(s);
                 *s = g;
             }
-            if (o->radius_given)
-                die_if(resample_radius(s, o->radius, &o->air, &e), &e);
+            if (o->radius_given) die_if(resample_radius(s, o->radius, &o->air, &e), &e);
         }
-        if (o->cmd == CMD_RESAMPLE && o->heading_given)
-            set.st.heading_deg = o->heading;
+        if (o->cmd == CMD_RESAMPLE && o->heading_given) set.st.heading_deg = o->heading;
         out_set(&out, &set, flags_of(&set) | (o->cmd == CMD_WEIGHT ? W_SPLA : 0));
     }
     out_close(&out);
@@ -244,12 +230,10 @@ static void run_oaspl(const struct options *o, const char *file)
             int seen = 0;
             for (int k = 0; k < res.n; k++)
                 seen |= strcmp(res.s[k].source, set.s[i].source) == 0;
-            if (seen)
-                continue;
+            if (seen) continue;
             int n = 0;
             for (int j = i; j < set.n; j++)
-                if (strcmp(set.s[j].source, set.s[i].source) == 0)
-                    group[n++] = &set.s[j];
+                if (strcmp(set.s[j].source, set.s[i].source) == 0) group[n++] = &set.s[j];
             die_if(overall_spheres(set_add(&res), group, n, &e), &e);
         }
         out_set(&out, &res, W_SPLA);
@@ -278,7 +262,7 @@ static void run_spectrum(const struct options *o, const char *file)
                 const struct sph *s = &set.s[i];
                 double lat = o->dirs[d][0], lon = o->dirs[d][1];
                 double p = sqrt(sph_sample_p2(s, lat, lon));
-                double spla = s->m ? db_from_prms(p) + weight_a_dB(s->f_Hz)
+                double spla = s->m      ? db_from_prms(p) + weight_a_dB(s->f_Hz)
                               : s->spla ? sph_sample(s->spla, s->nlat, s->nlon, lat, lon, 1)
                                         : NAN;
                 if (isnan(spla))
@@ -293,6 +277,88 @@ static void run_spectrum(const struct options *o, const char *file)
 
 /* ---- stats ---- */
 
+/* The spherestats/1 columns, then one a region. */
+enum {
+    S_WP,
+    S_T,
+    S_SOURCE,
+    S_M,
+    S_F,
+    S_RADIUS,
+    S_VALUE,
+    S_LMIN,
+    S_LMIN_LAT,
+    S_LMIN_LON,
+    S_LMAX,
+    S_LMAX_LAT,
+    S_LMAX_LON,
+    S_LMEAN,
+    S_LW,
+    S_DI,
+    NSTAT
+};
+static const char *const stat_names[NSTAT] = {
+    "wp",           "t_s",          "source",  "m",
+    "f_Hz",         "radius_m",     "value",   "lmin_dB",
+    "lmin_lat_deg", "lmin_lon_deg", "lmax_dB", "lmax_lat_deg",
+    "lmax_lon_deg", "lmean_dB",     "lw_dB",   "di_dB"};
+
+/* The spherestats/1 writer, its columns in c[] (NSTAT, then the nrg
+ * regions'), begun. */
+static struct rec_writer *stats_writer(const struct options *o, struct sph_reader *rd,
+                                       const struct region *rg, int nrg, int *c)
+{
+    struct err e;
+    struct rec_writer *w =
+        rec_writer_new(stdout, "standard output", "spherestats/1", (enum rec_header)o->header_mode);
+    for (int k = 0; k < NSTAT; k++)
+        die_if((c[k] = rec_w_schema_col(w, stat_names[k], &e)) < 0, &e);
+    for (int q = 0; q < nrg; q++) {
+        char col[48];
+        snprintf(col, sizeof col, "%.31s_dB", rg[q].name);
+        char desc[160];
+        snprintf(desc, sizeof desc, "%s mean level in region %.31s: lat %g..%g, lon %g..%g",
+                 o->value == V_DELTA ? "arithmetic" : "energy", rg[q].name, rg[q].lat0, rg[q].lat1,
+                 rg[q].lon0, rg[q].lon1);
+        if (rec_w_find(w, col) >= 0)
+            err_die(EXIT_USAGE, "--region %s: a region of that name is given already", rg[q].name);
+        c[NSTAT + q] = rec_w_col(w, col, "dB", "float64", desc);
+    }
+    char *hist = history_with_air(o);
+    struct rec_reader *in = sphr_rec(rd);
+    history_of(w, &in, 1, hist);
+    die_if(rec_w_begin(w, &e), &e);
+    free(hist);
+    return w;
+}
+
+/* The row of sphere s's statistics r. */
+static void stats_row(struct rec_writer *w, const int *c, const struct options *o,
+                      const struct sph_set *set, const struct sph *s, const struct sph_stats *r,
+                      int nrg)
+{
+    rec_w_int(w, c[S_WP], set->st.wp);
+    rec_w_num(w, c[S_T], set->st.t_s);
+    rec_w_str(w, c[S_SOURCE], s->source);
+    rec_w_int(w, c[S_M], s->m);
+    rec_w_num(w, c[S_F], s->f_Hz);
+    rec_w_num(w, c[S_RADIUS], s->radius_m);
+    rec_w_str(w, c[S_VALUE], sph_value_name(o->value));
+    double v[NSTAT] = {[S_LMIN] = r->lmin,
+                       [S_LMIN_LAT] = r->lmin_lat,
+                       [S_LMIN_LON] = r->lmin_lon,
+                       [S_LMAX] = r->lmax,
+                       [S_LMAX_LAT] = r->lmax_lat,
+                       [S_LMAX_LON] = r->lmax_lon,
+                       [S_LMEAN] = r->lmean,
+                       [S_LW] = r->lw,
+                       [S_DI] = r->di};
+    for (int k = S_LMIN; k < NSTAT; k++)
+        rec_w_num(w, c[k], v[k]);
+    for (int q = 0; q < nrg; q++)
+        rec_w_num(w, c[NSTAT + q], r->region[q]);
+}
+
 static void run_stats(const struct options *o, const char *file)
 {
     struct sph_reader *rd = open_input(file);
@@ -302,33 +368,9 @@ static void run_stats(const struct options *o, const char *file)
     rg[nrg++] = region_R;
     for (int i = 0; i < o->nregions && nrg < MAX_REGIONS; i++)
         rg[nrg++] = o->regions[i];
-    struct err e;
-    struct rec_writer *w = rec_writer_new(stdout, "standard output", "spherestats/1",
-                                          (enum rec_header)o->header_mode);
-    enum { S_WP, S_T, S_SOURCE, S_M, S_F, S_RADIUS, S_VALUE, S_LMIN, S_LMIN_LAT, S_LMIN_LON,
-           S_LMAX, S_LMAX_LAT, S_LMAX_LON, S_LMEAN, S_LW, S_DI, NSTAT }; /* then the regions */
-    static const char *names[NSTAT] = {"wp", "t_s", "source", "m", "f_Hz", "radius_m", "value",
-                                       "lmin_dB", "lmin_lat_deg", "lmin_lon_deg", "lmax_dB",
-                                       "lmax_lat_deg", "lmax_lon_deg", "lmean_dB", "lw_dB",
-                                       "di_dB"};
     int c[NSTAT + MAX_REGIONS];
-    for (int k = 0; k < NSTAT; k++)
-        die_if((c[k] = rec_w_schema_col(w, names[k], &e)) < 0, &e);
-    for (int q = 0; q < nrg; q++) {
-        char col[48];
-        snprintf(col, sizeof col, "%.31s_dB", rg[q].name);
-        char desc[160];
-        snprintf(desc, sizeof desc, "%s mean level in region %.31s: lat %g..%g, lon %g..%g",
-                 o->value == V_DELTA ? "arithmetic" : "energy", rg[q].name, rg[q].lat0,
-                 rg[q].lat1, rg[q].lon0, rg[q].lon1);
-        if (rec_w_find(w, col) >= 0)
-            err_die(EXIT_USAGE, "--region %s: a region of that name is given already", rg[q].name);
-        c[NSTAT + q] = rec_w_col(w, col, "dB", "float64", desc);
-    }
-    char *hist = history_with_air(o);
-    struct rec_reader *in = sphr_rec(rd);
-    history_of(w, &in, 1, hist);
-    die_if(rec_w_begin(w, &e), &e);
+    struct rec_writer *w = stats_writer(o, rd, rg, nrg, c);
+    struct err e;
     double rhoc = air_rho(&o->air) * air_c(&o->air);
     struct sph_set set;
     set_init(&set);
@@ -341,31 +383,13 @@ static void run_stats(const struct options *o, const char *file)
             struct sph_stats r;
             if (sphere_stats(L, s->nlat, s->nlon, s->radius_m, rhoc, o->value != V_DELTA, rg, nrg,
                              &r, &e))
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: %s",
-                        s->file, s->line, set.st.wp, s->source, s->m, e.msg);
-            rec_w_int(w, c[S_WP], set.st.wp);
-            rec_w_num(w, c[S_T], set.st.t_s);
-            rec_w_str(w, c[S_SOURCE], s->source);
-            rec_w_int(w, c[S_M], s->m);
-            rec_w_num(w, c[S_F], s->f_Hz);
-            rec_w_num(w, c[S_RADIUS], s->radius_m);
-            rec_w_str(w, c[S_VALUE], sph_value_name(o->value));
-            rec_w_num(w, c[S_LMIN], r.lmin);
-            rec_w_num(w, c[S_LMIN_LAT], r.lmin_lat);
-            rec_w_num(w, c[S_LMIN_LON], r.lmin_lon);
-            rec_w_num(w, c[S_LMAX], r.lmax);
-            rec_w_num(w, c[S_LMAX_LAT], r.lmax_lat);
-            rec_w_num(w, c[S_LMAX_LON], r.lmax_lon);
-            rec_w_num(w, c[S_LMEAN], r.lmean);
-            rec_w_num(w, c[S_LW], r.lw);
-            rec_w_num(w, c[S_DI], r.di);
-            for (int q = 0; q < nrg; q++)
-                rec_w_num(w, c[NSTAT + q], r.region[q]);
+                err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: %s", s->file,
+                        s->line, set.st.wp, s->source, s->m, e.msg);
+            stats_row(w, c, o, &set, s, &r, nrg);
             die_if(rec_w_row(w, &e), &e);
         }
     die_if(rec_w_end(w, &e), &e);
     free(L);
-    free(hist);
     set_free(&set);
     sphr_close(rd);
 }
@@ -379,21 +403,22 @@ static void check_harmonics(const struct sph_set *sets, int nin)
     for (int a = 0; a < nin; a++)
         for (int i = 0; i < sets[a].n; i++) {
             const struct sph *s = &sets[a].s[i];
-            if (!ref)
-                ref = s;
+            if (!ref) ref = s;
             /* each harmonic of any unit is in every unit */
             for (int b = 0; b < nin; b++)
                 for (int j = 0; j < sets[b].n; j++) {
                     const struct sph *u = &sets[b].s[j];
                     int found = 0;
                     for (int k = 0; k < sets[b].n && !found; k++)
-                        found = sets[b].s[k].m == s->m && strcmp(sets[b].s[k].source, u->source) == 0;
+                        found =
+                            sets[b].s[k].m == s->m && strcmp(sets[b].s[k].source, u->source) == 0;
                     if (!found)
-                        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s' has no harmonic "
-                                           "%lld, which %s:%ld (source '%s') has: the spheres "
-                                           "of a sum must hold the same harmonics",
-                                u->file, u->line, sets[b].st.wp, u->source, s->m, s->file,
-                                s->line, s->source);
+                        err_die(EXIT_DATA,
+                                "%s:%ld: waypoint %lld, source '%s' has no harmonic "
+                                "%lld, which %s:%ld (source '%s') has: the spheres "
+                                "of a sum must hold the same harmonics",
+                                u->file, u->line, sets[b].st.wp, u->source, s->m, s->file, s->line,
+                                s->source);
                 }
         }
 }
@@ -416,8 +441,7 @@ static void run_sum(const struct options *o, char *const *files, int nin)
         int got = 0;
         for (int a = 0; a < nin; a++)
             got += next_set(rd[a], &o->sel, &sets[a]);
-        if (got == 0)
-            break;
+        if (got == 0) break;
         int r0 = 0;
         while (!sets[r0].n)
             r0++;
@@ -427,10 +451,12 @@ static void run_sum(const struct options *o, char *const *files, int nin)
                 err_die(EXIT_DATA, "%s: the stream ends before %s's waypoint %lld",
                         sphr_file(rd[a]), ref->file, ref->st.wp);
             if (sets[a].st.wp != ref->st.wp || fabs(sets[a].st.t_s - ref->st.t_s) > 1e-6)
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld at t = %g s, where %s:%ld has "
-                                   "waypoint %lld at t = %g s: a sum adds spheres of one "
-                                   "waypoint", sets[a].file, sets[a].line, sets[a].st.wp,
-                        sets[a].st.t_s, ref->file, ref->line, ref->st.wp, ref->st.t_s);
+                err_die(EXIT_DATA,
+                        "%s:%ld: waypoint %lld at t = %g s, where %s:%ld has "
+                        "waypoint %lld at t = %g s: a sum adds spheres of one "
+                        "waypoint",
+                        sets[a].file, sets[a].line, sets[a].st.wp, sets[a].st.t_s, ref->file,
+                        ref->line, ref->st.wp, ref->st.t_s);
         }
         check_harmonics(sets, nin);
         set_clear(&res);
@@ -445,19 +471,17 @@ static void run_sum(const struct options *o, char *const *files, int nin)
             int done = 0;
             for (int k = 0; k < res.n; k++)
                 done |= res.s[k].m == m;
-            if (done)
-                continue;
+            if (done) continue;
             int n = 0;
             for (int a = 0; a < nin; a++)
                 for (int j = 0; j < sets[a].n; j++)
-                    if (sets[a].s[j].m == m)
-                        group[n++] = &sets[a].s[j];
+                    if (sets[a].s[j].m == m) group[n++] = &sets[a].s[j];
             for (int k = 1; k < n && !o->coherent; k++)
                 if (fabs(group[k]->f_Hz - group[0]->f_Hz) > 1e-9 * group[0]->f_Hz)
                     err_warn("%s:%ld: harmonic %lld is at %g Hz here and %g Hz in %s:%ld; the "
-                             "sum keeps %g Hz", group[k]->file, group[k]->line, m,
-                             group[k]->f_Hz, group[0]->f_Hz, group[0]->file, group[0]->line,
-                             group[0]->f_Hz);
+                             "sum keeps %g Hz",
+                             group[k]->file, group[k]->line, m, group[k]->f_Hz, group[0]->f_Hz,
+                             group[0]->file, group[0]->line, group[0]->f_Hz);
             die_if(sum_spheres(set_add(&res), group, n, o->coherent, name, &e), &e);
         }
         out_set(&out, &res, flags_of(&res));
@@ -486,8 +510,7 @@ static void run_diff(const struct options *o, char *const *files)
     struct err e;
     for (;;) {
         int ga = next_set(rd[0], &o->sel, &a), gb = next_set(rd[1], &o->sel, &b);
-        if (!ga && !gb)
-            break;
+        if (!ga && !gb) break;
         if (ga != gb)
             err_die(EXIT_DATA, "%s: the stream ends before %s's waypoint %lld",
                     ga ? files[1] : files[0], ga ? a.file : b.file, ga ? a.st.wp : b.st.wp);
@@ -495,15 +518,14 @@ static void run_diff(const struct options *o, char *const *files)
         res.st = a.st;
         for (int i = 0; i < a.n; i++) {
             const struct sph *sa = &a.s[i], *sb = NULL;
-            if (a.n == 1 && b.n == 1)
-                sb = &b.s[0];
+            if (a.n == 1 && b.n == 1) sb = &b.s[0];
             for (int j = 0; j < b.n && !sb; j++)
-                if (b.s[j].m == sa->m && strcmp(b.s[j].source, sa->source) == 0)
-                    sb = &b.s[j];
+                if (b.s[j].m == sa->m && strcmp(b.s[j].source, sa->source) == 0) sb = &b.s[j];
             if (!sb)
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld has no "
-                                   "counterpart in %s's waypoint %lld", sa->file, sa->line,
-                        a.st.wp, sa->source, sa->m, b.file, b.st.wp);
+                err_die(EXIT_DATA,
+                        "%s:%ld: waypoint %lld, source '%s', harmonic %lld has no "
+                        "counterpart in %s's waypoint %lld",
+                        sa->file, sa->line, a.st.wp, sa->source, sa->m, b.file, b.st.wp);
             die_if(diff_spheres(set_add(&res), sa, sb, v, &e), &e);
         }
         if (b.n > a.n)
@@ -582,12 +604,10 @@ static void run_import(const struct options *o, const char *file)
     struct rec_reader *r;
     struct err e;
     struct sph *s = set_add(&set);
-    if (import_table(file, &o->imp, s, &r, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (import_table(file, &o->imp, s, &r, &e)) err_die(EXIT_DATA, "%s", e.msg);
     set.st = o->imp.st;
     struct sph_writer *w = sphw_open(stdout, o->header_mode, 0, &r, r ? 1 : 0, o->history, &e);
-    if (!w)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!w) err_die(EXIT_DATA, "%s", e.msg);
     die_if(sphw_set(w, &set, &e), &e);
     die_if(sphw_close(w, &e), &e);
     rec_close(r);

@@ -21,16 +21,16 @@ double render_alpha_disk_deg(const struct sph_state *st)
 
 static const char *bar_label(enum sph_value v)
 {
-    return v == V_SPLA ? "A-weighted level [dB(A) re 20 " MICRO "Pa]"
+    return v == V_SPLA    ? "A-weighted level [dB(A) re 20 " MICRO "Pa]"
            : v == V_DELTA ? DELTA_UC "L = L1 " MINUS " L2 [dB]"
                           : "SPL [dB re 20 " MICRO "Pa]";
 }
 
 /* The two title lines of a panel. */
-static void panel_title(const struct sph *s, const struct sph_state *st, enum sph_value v,
-                        char *l1, char *l2, size_t size)
+static void panel_title(const struct sph *s, const struct sph_state *st, enum sph_value v, char *l1,
+                        char *l2, size_t size)
 {
-    const char *what = v == V_SPLA ? (s->m ? "A-weighted" : "OASPL(A)")
+    const char *what = v == V_SPLA    ? (s->m ? "A-weighted" : "OASPL(A)")
                        : v == V_DELTA ? "difference"
                                       : (s->m ? "SPL" : "OASPL");
     if (s->m)
@@ -59,8 +59,7 @@ static int draw_panel(struct plot *p, const struct plot_axes *a, const struct sp
             W[(size_t)i * nc + c] = L[(size_t)i * s->nlon + (js + c) % s->nlon];
     int rc = plot_raster(p, a, W, nc, s->nlat, js * dlon - 360, dlon, -90, dlat, cmap, r, e);
     free(W);
-    if (rc)
-        return -1;
+    if (rc) return -1;
     struct plot_ticks xt, yt;
     plot_ticks_step(-180, 180, a->width > 500 ? 45 : 90, &xt);
     plot_ticks_step(-90, 90, a->height > 250 ? 30 : 45, &yt);
@@ -73,7 +72,10 @@ static int draw_panel(struct plot *p, const struct plot_axes *a, const struct sp
     for (int q = 0; q < 5; q++) {
         double px, py;
         plot_axes_page(a, side[q].lon, 90, &px, &py);
-        plot_text(p, px, py - 0.3 * fs, 0.85 * fs, side[q].lon < -179 ? 0 : side[q].lon > 179 ? 1 : 0.5,
+        plot_text(p, px, py - 0.3 * fs, 0.85 * fs,
+                  side[q].lon < -179  ? 0
+                  : side[q].lon > 179 ? 1
+                                      : 0.5,
                   1, 0, side[q].lon == 0, side[q].name);
     }
     plot_marker(p, a, 0, 90, PLOT_MARK_TRIANGLE_DOWN, 0.8 * fs, (struct plot_rgb){0, 0, 0},
@@ -85,14 +87,11 @@ static int draw_panel(struct plot *p, const struct plot_axes *a, const struct sp
     return 0;
 }
 
-int render_spheres(const struct render_opts *o, const struct sph *const *s,
-                   const struct sph_state *const *st, int n, struct render_layout *lay,
-                   struct err *e)
+/* The levels of every panel, one after the other (malloc'd), and one range
+ * for all in *r; NULL with e set. */
+static double *panel_levels(const struct render_opts *o, const struct sph *const *s, int n,
+                            struct plot_range *r, struct err *e)
 {
-    if (n < 1 || n > RENDER_MAX_PANELS)
-        return err_set(e, "%s: %d spheres to draw; a figure holds 1 to %d", o->path, n,
-                       RENDER_MAX_PANELS);
-    /* the levels of every panel, and one range for all */
     size_t total = 0;
     for (int i = 0; i < n; i++)
         total += sph_ndir(s[i]);
@@ -101,25 +100,38 @@ int render_spheres(const struct render_opts *o, const struct sph *const *s,
     for (int i = 0; i < n; i++) {
         if (sph_levels(s[i], o->value, L + off, e)) {
             free(L);
-            return -1;
+            return NULL;
         }
         off += sph_ndir(s[i]);
     }
-    enum plot_cmap cmap = o->value == V_DELTA ? PLOT_CMAP_DIVERGING : PLOT_CMAP_SEQUENTIAL;
-    struct plot_range r = o->range;
+    *r = o->range;
     if (!o->fixed_range) {
-        int rc = o->value == V_DELTA ? plot_range_symmetric(L, total, &r)
-                                     : plot_range_auto(L, total, 60, &r);
-        if (o->value == V_DELTA && r.hi > 20) /* nulls differ by hundreds of dB */
-            r = (struct plot_range){-20, 20};
+        int rc = o->value == V_DELTA ? plot_range_symmetric(L, total, r)
+                                     : plot_range_auto(L, total, 60, r);
+        if (o->value == V_DELTA && r->hi > 20) /* nulls differ by hundreds of dB */
+            *r = (struct plot_range){-20, 20};
         if (rc) {
             free(L);
-            return err_set(e, "%s: no finite level to draw", o->path);
+            err_set(e, "%s: no finite level to draw", o->path);
+            return NULL;
         }
     }
+    return L;
+}
+
+int render_spheres(const struct render_opts *o, const struct sph *const *s,
+                   const struct sph_state *const *st, int n, struct render_layout *lay,
+                   struct err *e)
+{
+    if (n < 1 || n > RENDER_MAX_PANELS)
+        return err_set(e, "%s: %d spheres to draw; a figure holds 1 to %d", o->path, n,
+                       RENDER_MAX_PANELS);
+    struct plot_range r;
+    double *L = panel_levels(o, s, n, &r, e);
+    if (!L) return -1;
+    enum plot_cmap cmap = o->value == V_DELTA ? PLOT_CMAP_DIVERGING : PLOT_CMAP_SEQUENTIAL;
     int cols = o->cols > 0 ? o->cols : (int)ceil(sqrt((double)n));
-    if (cols > n)
-        cols = n;
+    if (cols > n) cols = n;
     int rows = (n + cols - 1) / cols;
     /* panel: a 2:1 map with room for its title above and labels left/below */
     double fs = n == 1 ? 13 : 11;
@@ -138,11 +150,17 @@ int render_spheres(const struct render_opts *o, const struct sph *const *s,
     double sx = (W - bar_w) / (cols * pw), sy = (H - head) / (rows * ph);
     double sc = fmin(sx, sy);
     lay->n = n;
-    off = 0;
+    size_t off = 0;
     for (int i = 0; i < n; i++) {
         int c = i % cols, rw = i / cols;
-        struct plot_axes a = {c * pw * sc + pad_l * sc, head + rw * ph * sc + pad_t * sc, mw * sc,
-                              mh * sc, -180, 180, -90, 90};
+        struct plot_axes a = {c * pw * sc + pad_l * sc,
+                              head + rw * ph * sc + pad_t * sc,
+                              mw * sc,
+                              mh * sc,
+                              -180,
+                              180,
+                              -90,
+                              90};
         plot_axes_equal(&a);
         lay->map[i] = a;
         if (draw_panel(p, &a, s[i], st[i], L + off, cmap, r, o->value, fs * sc, e)) {
@@ -158,8 +176,7 @@ int render_spheres(const struct render_opts *o, const struct sph *const *s,
     lay->bar[0] = bx, lay->bar[1] = by, lay->bar[2] = bw, lay->bar[3] = bh;
     lay->range = r;
     lay->cmap = cmap;
-    if (o->title)
-        plot_text(p, W / 2, 0.6 * fs, 1.25 * fs, 0.5, 0, 0, 1, o->title);
+    if (o->title) plot_text(p, W / 2, 0.6 * fs, 1.25 * fs, 0.5, 0, 0, 1, o->title);
     free(L);
     return plot_close(p, e);
 }

@@ -17,8 +17,17 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_DT = 256, OPT_AT, OPT_NODES, OPT_STATES, OPT_N, OPT_TOL, OPT_MAXREF, OPT_MAP,
-       OPT_DERIV };
+enum {
+    OPT_DT = 256,
+    OPT_AT,
+    OPT_NODES,
+    OPT_STATES,
+    OPT_N,
+    OPT_TOL,
+    OPT_MAXREF,
+    OPT_MAP,
+    OPT_DERIV
+};
 
 static const struct opt_spec specs[] = {
     {"mission", 'm', "FILE", "the mission file (mission/1); required"},
@@ -27,10 +36,14 @@ static const struct opt_spec specs[] = {
     {"nodes", OPT_NODES, NULL, "waypoints at the collocation nodes instead"},
     {"states", OPT_STATES, NULL, "write the state history (states/1) instead of waypoints"},
     {"intervals", 'N', "N", "collocation intervals (default: the mission's nodes, 100)"},
-    {"check-tol", OPT_TOL, "X", "largest forward-integration error allowed, in state scales (default 5e-3)"},
+    {"check-tol", OPT_TOL, "X",
+     "largest forward-integration error allowed, in state scales (default 5e-3)"},
     {"refine", OPT_MAXREF, "K", "mesh doublings allowed when the check fails (default 2)"},
-    {"check-derivatives", OPT_DERIV, "FILE", "run Ipopt's derivative checker first, its report into FILE; fail if it flags an entry"},
-    {"rotor-map", OPT_MAP, "FILE", "rotor power and collective from this rotormap/1 stream (default: the vehicle's rotor_map, else the momentum model)"},
+    {"check-derivatives", OPT_DERIV, "FILE",
+     "run Ipopt's derivative checker first, its report into FILE; fail if it flags an entry"},
+    {"rotor-map", OPT_MAP, "FILE",
+     "rotor power and collective from this rotormap/1 stream (default: the vehicle's rotor_map, "
+     "else the momentum model)"},
     {0, 0, 0, 0},
 };
 
@@ -45,9 +58,13 @@ static const struct opt_spec specs[] = {
 #define TRAJOPT_WORK_LIMIT 5e5
 
 static const struct opt_prog prog = {
-    "trajopt", "[options] VEHICLE -m MISSION",
-    "Optimal approach or departure of the quadrotor; writes waypoints/1.", specs, 1,
-    COLLOC_WORK_UNIT, TRAJOPT_WORK_LIMIT,
+    "trajopt",
+    "[options] VEHICLE -m MISSION",
+    "Optimal approach or departure of the quadrotor; writes waypoints/1.",
+    specs,
+    1,
+    COLLOC_WORK_UNIT,
+    TRAJOPT_WORK_LIMIT,
 };
 
 #define MAX_AT 10000
@@ -60,7 +77,10 @@ struct options {
     double tol;
 };
 
-static double deg(double rad) { return rad * 180 / M_PI; }
+static double deg(double rad)
+{
+    return rad * 180 / M_PI;
+}
 
 /* The state, controls and consistent induced velocities at time t. */
 static void sample(const struct flight *fl, const struct ocp *o, const struct colloc *c, double t,
@@ -72,38 +92,179 @@ static void sample(const struct flight *fl, const struct ocp *o, const struct co
     const int ct[2] = {X_CTF, X_CTR}, wi[2] = {NX + F_WIF, NX + F_WIR};
     for (int g = 0; g < 2; g++) {
         double w;
-        if (rotor_inflow(&fl->rp, fmax(z[ct[g]], 0), z[X_U], z[X_W], &w, &e) == 0)
-            z[wi[g]] = w;
+        if (rotor_inflow(&fl->rp, fmax(z[ct[g]], 0), z[X_U], z[X_W], &w, &e) == 0) z[wi[g]] = w;
     }
 }
+
+/* The states/1 columns, in its order. */
+enum {
+    S_T,
+    S_NODE,
+    S_U,
+    S_W,
+    S_Q,
+    S_X,
+    S_H,
+    S_PITCH,
+    S_V,
+    S_CTF,
+    S_CTR,
+    S_DCTF,
+    S_DCTR,
+    S_WIF,
+    S_WIR,
+    S_POWER,
+    NS
+};
+static const char *const state_names[NS] = {[S_T] = "t_s",
+                                            [S_NODE] = "node",
+                                            [S_U] = "u_mps",
+                                            [S_W] = "w_mps",
+                                            [S_Q] = "q_degps",
+                                            [S_X] = "x_m",
+                                            [S_H] = "h_m",
+                                            [S_PITCH] = "pitch_deg",
+                                            [S_V] = "V_mps",
+                                            [S_CTF] = "ct_front",
+                                            [S_CTR] = "ct_rear",
+                                            [S_DCTF] = "ct_rate_front_ps",
+                                            [S_DCTR] = "ct_rate_rear_ps",
+                                            [S_WIF] = "w_in_front_mps",
+                                            [S_WIR] = "w_in_rear_mps",
+                                            [S_POWER] = "power_W"};
 
 static int write_states(struct rec_writer *w, const struct flight *fl, const struct ocp *o,
                         const struct colloc *c, const double *ts, const int *node, int n,
                         struct err *e)
 {
-    static const char *const names[] = {
-        "t_s", "node", "u_mps", "w_mps", "q_degps", "x_m", "h_m", "pitch_deg", "V_mps",
-        "ct_front", "ct_rear", "ct_rate_front_ps", "ct_rate_rear_ps", "w_in_front_mps",
-        "w_in_rear_mps", "power_W"};
-    int col[16];
-    for (int k = 0; k < 16; k++)
-        if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0)
-            return -1;
-    if (rec_w_begin(w, e))
-        return -1;
+    int col[NS];
+    for (int k = 0; k < NS; k++)
+        if ((col[k] = rec_w_schema_col(w, state_names[k], e)) < 0) return -1;
+    if (rec_w_begin(w, e)) return -1;
     for (int i = 0; i < n; i++) {
         double z[FZ];
         sample(fl, o, c, ts[i], z);
-        double v[16] = {ts[i], 0, z[X_U], z[X_W], deg(z[X_Q]), z[X_XE], z[X_H], deg(z[X_TH]),
-                        hypot(z[X_U], z[X_W]), z[X_CTF], z[X_CTR], z[NX + F_DCTF],
-                        z[NX + F_DCTR], z[NX + F_WIF], z[NX + F_WIR], flight_power(fl, z)};
-        for (int k = 0; k < 16; k++)
-            if (k == 1)
+        double v[NS] = {[S_T] = ts[i],
+                        [S_U] = z[X_U],
+                        [S_W] = z[X_W],
+                        [S_Q] = deg(z[X_Q]),
+                        [S_X] = z[X_XE],
+                        [S_H] = z[X_H],
+                        [S_PITCH] = deg(z[X_TH]),
+                        [S_V] = hypot(z[X_U], z[X_W]),
+                        [S_CTF] = z[X_CTF],
+                        [S_CTR] = z[X_CTR],
+                        [S_DCTF] = z[NX + F_DCTF],
+                        [S_DCTR] = z[NX + F_DCTR],
+                        [S_WIF] = z[NX + F_WIF],
+                        [S_WIR] = z[NX + F_WIR],
+                        [S_POWER] = flight_power(fl, z)};
+        for (int k = 0; k < NS; k++)
+            if (k == S_NODE)
                 rec_w_int(w, col[k], node[i]);
             else
                 rec_w_num(w, col[k], v[k]);
-        if (rec_w_row(w, e))
-            return -1;
+        if (rec_w_row(w, e)) return -1;
+    }
+    return 0;
+}
+
+/* The waypoints/1 columns, in its order. */
+enum {
+    W_WP,
+    W_T,
+    W_X,
+    W_Y,
+    W_Z,
+    W_HEADING,
+    W_PITCH,
+    W_GAMMA,
+    W_V,
+    W_ALPHA,
+    W_RHO,
+    W_C,
+    W_ROTOR,
+    W_BLADES,
+    W_R,
+    W_HUB_X,
+    W_HUB_Y,
+    W_HUB_Z,
+    W_SPIN,
+    W_OMEGA,
+    W_CT,
+    W_WIN,
+    W_COLL,
+    W_POWER,
+    NW
+};
+static const char *const wp_names[NW] = {[W_WP] = "wp",
+                                         [W_T] = "t_s",
+                                         [W_X] = "x_m",
+                                         [W_Y] = "y_m",
+                                         [W_Z] = "z_m",
+                                         [W_HEADING] = "heading_deg",
+                                         [W_PITCH] = "pitch_deg",
+                                         [W_GAMMA] = "gamma_deg",
+                                         [W_V] = "V_mps",
+                                         [W_ALPHA] = "alpha_disk_deg",
+                                         [W_RHO] = "rho_kgpm3",
+                                         [W_C] = "c_mps",
+                                         [W_ROTOR] = "rotor",
+                                         [W_BLADES] = "blades",
+                                         [W_R] = "R_m",
+                                         [W_HUB_X] = "hub_x_m",
+                                         [W_HUB_Y] = "hub_y_m",
+                                         [W_HUB_Z] = "hub_z_m",
+                                         [W_SPIN] = "spin",
+                                         [W_OMEGA] = "omega_radps",
+                                         [W_CT] = "ct",
+                                         [W_WIN] = "w_in_mps",
+                                         [W_COLL] = "collective_deg",
+                                         [W_POWER] = "power_W"};
+
+/* The rows of waypoint i at the solution's state z (and rates f) in the air a. */
+static int write_rows(struct rec_writer *w, const int *col, const struct vehicle *v,
+                      const struct flight *fl, int i, double t, const double *z, const double *f,
+                      const struct atmos_state *a, struct err *e)
+{
+    double gamma = model_path_angle(f[X_XE], f[X_H]); /* continuous through hover */
+    double th = z[X_TH];
+    for (int r = 0; r < v->nrotors; r++) {
+        const struct vehicle_rotor *ro = &v->rotor[r];
+        double ct = ro->front ? z[X_CTF] : z[X_CTR];
+        double wi = ro->front ? z[NX + F_WIF] : z[NX + F_WIR];
+        double power_W, coll;
+        flight_rotor(fl, a->rho_kgpm3, ct, z[X_U], z[X_W], wi, &power_W, &coll);
+        double num[NW] = {[W_T] = t,
+                          [W_X] = z[X_XE],
+                          [W_Y] = 0,
+                          [W_Z] = z[X_H],
+                          [W_HEADING] = 0,
+                          [W_PITCH] = deg(th),
+                          [W_GAMMA] = deg(gamma),
+                          [W_V] = hypot(z[X_U], z[X_W]),
+                          [W_ALPHA] = deg(th - gamma),
+                          [W_RHO] = a->rho_kgpm3,
+                          [W_C] = a->c_mps,
+                          [W_R] = v->R_m,
+                          [W_HUB_X] = ro->hub_x_m,
+                          [W_HUB_Y] = ro->hub_y_m,
+                          [W_HUB_Z] = ro->hub_z_m,
+                          [W_OMEGA] = v->omega_radps,
+                          [W_CT] = ct,
+                          [W_WIN] = wi,
+                          [W_COLL] = deg(coll),
+                          [W_POWER] = power_W};
+        for (int k = 0; k < NW; k++) {
+            switch (k) {
+            case W_WP: rec_w_int(w, col[k], i); break;
+            case W_ROTOR: rec_w_str(w, col[k], ro->name); break;
+            case W_BLADES: rec_w_int(w, col[k], v->blades); break;
+            case W_SPIN: rec_w_int(w, col[k], ro->spin); break;
+            default: rec_w_num(w, col[k], num[k]);
+            }
+        }
+        if (rec_w_row(w, e)) return -1;
     }
     return 0;
 }
@@ -112,66 +273,17 @@ static int write_waypoints(struct rec_writer *w, const struct vehicle *v, const 
                            const struct ocp *o, const struct colloc *c, const double *ts, int n,
                            double dT, struct err *e)
 {
-    static const char *const names[] = {
-        "wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg", "gamma_deg", "V_mps",
-        "alpha_disk_deg", "rho_kgpm3", "c_mps", "rotor", "blades", "R_m", "hub_x_m", "hub_y_m",
-        "hub_z_m", "spin", "omega_radps", "ct", "w_in_mps", "collective_deg", "power_W"};
-    enum { NC = sizeof names / sizeof *names };
-    int col[NC];
-    for (int k = 0; k < NC; k++)
-        if ((col[k] = rec_w_schema_col(w, names[k], e)) < 0)
-            return -1;
-    if (rec_w_begin(w, e))
-        return -1;
+    int col[NW];
+    for (int k = 0; k < NW; k++)
+        if ((col[k] = rec_w_schema_col(w, wp_names[k], e)) < 0) return -1;
+    if (rec_w_begin(w, e)) return -1;
     for (int i = 0; i < n; i++) {
         double z[FZ], f[NX];
         sample(fl, o, c, ts[i], z);
         model_f(&fl->m, z, z + NX, f);
         struct atmos_state a;
-        if (atmos_isa(z[X_H], dT, &a, e))
+        if (atmos_isa(z[X_H], dT, &a, e) || write_rows(w, col, v, fl, i, ts[i], z, f, &a, e))
             return -1;
-        double V = hypot(z[X_U], z[X_W]);
-        double gamma = model_path_angle(f[X_XE], f[X_H]); /* continuous through hover */
-        double th = z[X_TH];
-        for (int r = 0; r < v->nrotors; r++) {
-            const struct vehicle_rotor *ro = &v->rotor[r];
-            double ct = ro->front ? z[X_CTF] : z[X_CTR];
-            double wi = ro->front ? z[NX + F_WIF] : z[NX + F_WIR];
-            double power_W, coll;
-            flight_rotor(fl, a.rho_kgpm3, ct, z[X_U], z[X_W], wi, &power_W, &coll);
-            double num[NC] = {0};
-            num[1] = ts[i];
-            num[2] = z[X_XE];
-            num[3] = 0;
-            num[4] = z[X_H];
-            num[5] = 0;
-            num[6] = deg(th);
-            num[7] = deg(gamma);
-            num[8] = V;
-            num[9] = deg(th - gamma);
-            num[10] = a.rho_kgpm3;
-            num[11] = a.c_mps;
-            num[14] = v->R_m;
-            num[15] = ro->hub_x_m;
-            num[16] = ro->hub_y_m;
-            num[17] = ro->hub_z_m;
-            num[19] = v->omega_radps;
-            num[20] = ct;
-            num[21] = wi;
-            num[22] = deg(coll);
-            num[23] = power_W;
-            for (int k = 0; k < NC; k++) {
-                switch (k) {
-                case 0: rec_w_int(w, col[k], i); break;
-                case 12: rec_w_str(w, col[k], ro->name); break;
-                case 13: rec_w_int(w, col[k], v->blades); break;
-                case 18: rec_w_int(w, col[k], ro->spin); break;
-                default: rec_w_num(w, col[k], num[k]);
-                }
-            }
-            if (rec_w_row(w, e))
-                return -1;
-        }
     }
     return 0;
 }
@@ -206,16 +318,14 @@ static const char *parse_options(struct opt_state *st, struct options *op, int a
         case OPT_AT: {
             char *copy = strdup(arg), *save = NULL;
             for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-                if (op->nat == MAX_AT)
-                    opt_usage_error(st, "--at: at most %d times", MAX_AT);
+                if (op->nat == MAX_AT) opt_usage_error(st, "--at: at most %d times", MAX_AT);
                 if (num_parse_double(tok, strlen(tok), &op->at[op->nat]) != NUM_OK ||
                     !isfinite(op->at[op->nat]))
                     opt_usage_error(st, "--at: '%s' is not a time in seconds", tok);
                 op->nat++;
             }
             free(copy);
-            if (!op->nat)
-                opt_usage_error(st, "--at: no times");
+            if (!op->nat) opt_usage_error(st, "--at: no times");
             break;
         }
         case 'm': op->mission = arg; break;
@@ -228,12 +338,9 @@ static const char *parse_options(struct opt_state *st, struct options *op, int a
         case OPT_DERIV: op->derivative_test = arg; break;
         }
     }
-    if (argc - optind == 0)
-        opt_usage_error(st, "need a vehicle file");
-    if (argc - optind > 1)
-        opt_usage_error(st, "one vehicle file, not %d operands", argc - optind);
-    if (!op->mission)
-        opt_usage_error(st, "need a mission file (-m FILE)");
+    if (argc - optind == 0) opt_usage_error(st, "need a vehicle file");
+    if (argc - optind > 1) opt_usage_error(st, "one vehicle file, not %d operands", argc - optind);
+    if (!op->mission) opt_usage_error(st, "need a mission file (-m FILE)");
     if ((op->dt > 0) + (op->nat > 0) + op->nodes > 1)
         opt_usage_error(st, "--dt, --at and --nodes exclude each other");
     return argv[optind];
@@ -246,18 +353,18 @@ static const char *load_map(const struct options *op, const struct vehicle *v,
                             const struct mission *mis, struct rotormap *map)
 {
     const char *map_path = op->map ? op->map : *v->rotor_map ? v->rotor_map : NULL;
-    if (!map_path)
-        return NULL;
+    if (!map_path) return NULL;
     struct err e;
     struct atmos_state air;
     if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &air, &e))
         err_die(EXIT_DATA, "%s: %s", op->mission, e.msg);
-    struct mapfile_expect x = {.blades = v->blades, .R_m = v->R_m,
-                               .omega_radps = v->omega_radps, .rho_kgpm3 = air.rho_kgpm3,
+    struct mapfile_expect x = {.blades = v->blades,
+                               .R_m = v->R_m,
+                               .omega_radps = v->omega_radps,
+                               .rho_kgpm3 = air.rho_kgpm3,
                                .altitude_m = mis->altitude_m,
                                .temperature_offset_K = mis->temperature_offset_K};
-    if (mapfile_load(map_path, &x, map, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (mapfile_load(map_path, &x, map, &e)) err_die(EXIT_DATA, "%s", e.msg);
     return map_path;
 }
 
@@ -284,8 +391,7 @@ static int sample_times(const struct options *op, const struct mission *mis,
     } else {
         double dt = op->dt > 0 ? op->dt : mis->dt_s;
         long m = (long)floor(col->tf / dt * (1 + 1e-12)) + 2;
-        if (m > 10000000)
-            err_die(EXIT_DATA, "--dt %g s gives more than 1e7 waypoints", dt);
+        if (m > 10000000) err_die(EXIT_DATA, "--dt %g s gives more than 1e7 waypoints", dt);
         *ts = err_xrealloc(NULL, sizeof(double) * m);
         for (long k = 0; k * dt < col->tf - 1e-9 * dt; k++)
             (*ts)[n++] = k * dt;
@@ -298,8 +404,7 @@ static int sample_times(const struct options *op, const struct mission *mis,
             (*node)[i] = i;
         else
             for (int k = 0; k <= col->N; k++)
-                if (fabs((*ts)[i] - col->tau[k] * col->tf) < 1e-9)
-                    (*node)[i] = k;
+                if (fabs((*ts)[i] - col->tau[k] * col->tf) < 1e-9) (*node)[i] = k;
     }
     return n;
 }
@@ -339,14 +444,12 @@ int main(int argc, char **argv)
     double *ts;
     int *node;
     int n = sample_times(&op, &mis, &col, &ts, &node);
-    struct rec_writer *w =
-        rec_writer_new(stdout, "standard output", op.states ? "states/1" : "waypoints/1",
-                       st.header_mode);
+    struct rec_writer *w = rec_writer_new(stdout, "standard output",
+                                          op.states ? "states/1" : "waypoints/1", st.header_mode);
     rec_w_history(w, NULL, st.command);
     int rc = op.states ? write_states(w, &fl, &o, &col, ts, node, n, &e)
                        : write_waypoints(w, &v, &fl, &o, &col, ts, n, mis.temperature_offset_K, &e);
-    if (rc || rec_w_end(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rc || rec_w_end(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     free(ts);
     free(node);
     colloc_free(&col);
