@@ -155,14 +155,12 @@ static int caustics(const struct bstate *a, const struct bstate *b)
     double qb[4] = {v3_dot(u1, b->r.dx[0]), v3_dot(u1, b->r.dx[1]), v3_dot(u2, b->r.dx[0]),
                     v3_dot(u2, b->r.dx[1])};
     double da = qa[0] * qa[3] - qa[1] * qa[2];
-    if (da == 0)
-        return 0;
+    if (da == 0) return 0;
     /* T = Qb adj(Qa) / det Qa */
     double t00 = (qb[0] * qa[3] - qb[1] * qa[2]) / da, t01 = (-qb[0] * qa[1] + qb[1] * qa[0]) / da;
     double t10 = (qb[2] * qa[3] - qb[3] * qa[2]) / da, t11 = (-qb[2] * qa[1] + qb[3] * qa[0]) / da;
     double tr = t00 + t11, det = t00 * t11 - t01 * t10, disc = tr * tr - 4 * det;
-    if (det < 0)
-        return 1;
+    if (det < 0) return 1;
     return det > 0 && tr < 0 && disc >= 0 ? 2 : 0;
 }
 
@@ -202,19 +200,16 @@ static void visit(void *vctx, int i)
     const struct bstate *s0 = c->s0, *s1 = c->s1;
     vec3 xr = env->ix->p[i];
     for (int k = 0; k < c->sd->n; k++)
-        if (v3_dot(v3_sub(xr, c->sd->p[k]), c->sd->N[k]) < -SIDE_TOL)
-            return;
+        if (v3_dot(v3_sub(xr, c->sd->p[k]), c->sd->N[k]) < -SIDE_TOL) return;
     vec3 d0 = v3_sub(xr, s0->r.x), d1 = v3_sub(xr, s1->r.x);
     double t0 = v3_dot(s0->inv[0], d0), t1 = v3_dot(s1->inv[0], d1);
-    if (!(t0 > 0 && t1 <= 0) || s0->J == 0 || s1->J == 0)
-        return;
+    if (!(t0 > 0 && t1 <= 0) || s0->J == 0 || s1->J == 0) return;
     double a0 = v3_dot(s0->inv[1], d0), b0 = v3_dot(s0->inv[2], d0);
     double a1 = v3_dot(s1->inv[1], d1), b1 = v3_dot(s1->inv[2], d1);
     /* the tube coordinates move monotonically between the ends of a step
      * (the tube grows or shrinks through it), so the crossing's lie beyond
      * the nearer end's (a fifth more for the curvature of the motion) */
-    if (fmin(a0 * a0 + b0 * b0, a1 * a1 + b1 * b1) > 1.2 * CUT2)
-        return;
+    if (fmin(a0 * a0 + b0 * b0, a1 * a1 + b1 * b1) > 1.2 * CUT2) return;
     /* the crossing: linear in t, then two Newton steps on the interpolated
      * state (t is linear along a straight ray up to the tube's growth) */
     double f = t0 / (t0 - t1);
@@ -222,25 +217,22 @@ static void visit(void *vctx, int i)
     vec3 d;
     for (int it = 0; it < 3; it++) {
         between(s0, s1, f, &m);
-        if (m.J == 0)
-            return;
+        if (m.J == 0) return;
         d = v3_sub(xr, m.r.x);
         double t = v3_dot(m.inv[0], d);
-        if (it == 2 || fabs(t) <= 1e-12 * (t0 - t1))
-            break;
+        if (it == 2 || fabs(t) <= 1e-12 * (t0 - t1)) break;
         f += t / (t0 - t1);
         f = f < 0 ? 0 : f > 1 ? 1 : f;
     }
     double a = v3_dot(m.inv[1], d), b = v3_dot(m.inv[2], d), q = a * a + b * b;
-    if (q > CUT2)
-        return;
+    if (q > CUT2) return;
     double W = exp(-0.5 * q) / (2 * M_PI);
     double amp = sqrt(lerp(s0->num, s1->num, f) / fabs(m.J) / tr->F0);
     const vec3 *dx = m.r.dx, *ds = m.r.ds;
-    double tau = lerp(s0->tau, s1->tau, f) +
-                 0.5 * (a * a * v3_dot(dx[0], ds[0]) +
-                        a * b * (v3_dot(dx[0], ds[1]) + v3_dot(dx[1], ds[0])) +
-                        b * b * v3_dot(dx[1], ds[1]));
+    double tau =
+        lerp(s0->tau, s1->tau, f) + 0.5 * (a * a * v3_dot(dx[0], ds[0]) +
+                                           a * b * (v3_dot(dx[0], ds[1]) + v3_dot(dx[1], ds[0])) +
+                                           b * b * v3_dot(dx[1], ds[1]));
     int nc = s0->nc + caustics(s0, &m);
     /* e^(-i pi nc / 2) */
     static const double complex kmah_of[4] = {1, -I, -1, I};
@@ -270,8 +262,7 @@ static void evaluate(struct tracer *tr, const struct bstate *s0, const struct bs
 {
     vec3 chord = v3_sub(s1->r.x, s0->r.x);
     double L = ray_norm(chord);
-    if (!(L > 0))
-        return;
+    if (!(L > 0)) return;
     vec3 u = v3_scale(chord, 1 / L);
     double R = fmax(s0->reach, s1->reach);
     vec3 w0 = v3_unit(v3_cross(s0->r.dx[0], s0->r.dx[1]));
@@ -300,8 +291,7 @@ static int leaving(const struct beam_env *env, const struct bstate *s, vec3 vel,
     vec3 x = s->r.x;
     if (!cont && (x.x < D[0] || x.x > D[1] || x.y < D[2] || x.y > D[3] || x.z < D[4] || x.z > D[5]))
         return 1;
-    if (fabs(s->path) > env->max_path_m)
-        return 1;
+    if (fabs(s->path) > env->max_path_m) return 1;
     double R = s->reach, g = s->reach_rate;
     int up = vel.z >= 0 && (cont || !profile_may_turn(env->atm, x.z, s->r.s.x, s->r.s.y, +1));
     int down = vel.z <= 0 && (cont || !profile_may_turn(env->atm, x.z, s->r.s.x, s->r.s.y, -1));
@@ -309,10 +299,8 @@ static int leaving(const struct beam_env *env, const struct bstate *s, vec3 vel,
     if (free_rules && ((x.x < B[0] - R && -vel.x >= g) || (x.x > B[1] + R && vel.x >= g) ||
                        (x.y < B[2] - R && -vel.y >= g) || (x.y > B[3] + R && vel.y >= g)))
         return 1;
-    if (x.z > B[5] + R && vel.z >= g && up)
-        return 1;
-    if ((cont || !env->scene) && x.z < B[4] - R && -vel.z >= g && down)
-        return 1;
+    if (x.z > B[5] + R && vel.z >= g && up) return 1;
+    if ((cont || !env->scene) && x.z < B[4] - R && -vel.z >= g && down) return 1;
     return 0;
 }
 
@@ -354,11 +342,9 @@ static void continuation(struct tracer *tr, const struct bstate *start, int dir,
         c1->nc = c0->nc + dir * (dir > 0 ? caustics(c0, c1) : caustics(c1, c0));
         const struct bstate *e0 = dir > 0 ? c0 : c1, *e1 = dir > 0 ? c1 : c0;
         evaluate(tr, e0, e1, &wall);
-        if (ground)
-            mirror_eval(tr, e0, e1, ground, &wall);
+        if (ground) mirror_eval(tr, e0, e1, ground, &wall);
         double depth = -v3_dot(v3_sub(c1->r.x, p), N);
-        if (depth > c1->reach || leaving(env, c1, v3_scale(c1->vg, dir), 1) || n > 100000)
-            break;
+        if (depth > c1->reach || leaving(env, c1, v3_scale(c1->vg, dir), 1) || n > 100000) break;
     }
     free(c);
 }
@@ -386,8 +372,7 @@ static void set_last(struct tracer *tr, const struct scene_hit *h, double cos_in
     cos_inc = fmin(1, cos_inc);
     for (int k = 0; k < env->nch; k++) {
         tr->Rb[k] = tr->R[k];
-        if (tr->last_rigid)
-            continue;
+        if (tr->last_rigid) continue;
         double complex Z = material_impedance(h->mat, env->omega[k] / (2 * M_PI));
         tr->Zl[k] = Z;
         tr->R[k] *= (Z * cos_inc - 1) / (Z * cos_inc + 1);
@@ -441,8 +426,7 @@ static void mirror_below(struct tracer *tr, const struct bstate *s0, const struc
     const struct beam_env *env = tr->env;
     struct scene_hit h;
     double R = fmax(s0->reach, s1->reach) + fmax(0, s0->r.x.z - s1->r.x.z);
-    if (!env->scene || !scene_intersect(env->scene, s0->r.x, v3(0, 0, -1), R, &h))
-        return;
+    if (!env->scene || !scene_intersect(env->scene, s0->r.x, v3(0, 0, -1), R, &h)) return;
     if (tr->have_last && v3_dot(h.n, tr->last_n) > 1 - 1e-9 &&
         fabs(v3_dot(v3_sub(h.p, tr->last_p), h.n)) < 1e-6)
         return;
@@ -489,19 +473,15 @@ static int step_hit(const struct tracer *tr, const struct bstate *s0, const stru
     *escaped = 0;
     vec3 chord = v3_sub(s1->r.x, s0->r.x);
     double L = ray_norm(chord);
-    if (!sc || !(L > 0))
-        return 0;
+    if (!sc || !(L > 0)) return 0;
     vec3 u = v3_scale(chord, 1 / L);
-    if (scene_intersect(sc, s0->r.x, u, L, h))
-        return 1;
+    if (scene_intersect(sc, s0->r.x, u, L, h)) return 1;
     vec3 x = s1->r.x;
     const double *D = tr->env->domain;
     int inside = x.x >= D[0] && x.x <= D[1] && x.y >= D[2] && x.y <= D[3] && x.z >= D[4];
-    if (!inside || !(x.z < scene_ground_z(sc, x.x, x.y) - 1e-6))
-        return 0;
+    if (!inside || !(x.z < scene_ground_z(sc, x.x, x.y) - 1e-6)) return 0;
     vec3 o = v3_add(s0->r.x, v3(1e-6, 1e-6, 1e-6));
-    if (scene_intersect(sc, o, u, L, h))
-        return 1;
+    if (scene_intersect(sc, o, u, L, h)) return 1;
     *escaped = 1;
     return 0;
 }
@@ -552,8 +532,7 @@ void beam_trace(const struct beam_env *env, const struct beam_start *b, struct c
         finish(s1);
         s1->nc = s0->nc + caustics(s0, s1);
         evaluate(tr, s0, s1, &no_sides);
-        if (refl < env->max_refl)
-            mirror_below(tr, s0, s1);
+        if (refl < env->max_refl) mirror_below(tr, s0, s1);
         st->steps++;
         if (hit) {
             /* on a wall, the continuations' images in the ground at its
@@ -561,21 +540,20 @@ void beam_trace(const struct beam_env *env, const struct beam_start *b, struct c
              * wall and of the wall's image beam) */
             struct scene_hit g;
             int wall = h.n.z <= UP_FACING;
-            int foot = wall && scene_intersect(env->scene, v3_add(h.p, v3_scale(h.n, 1e-3)),
-                                               v3(0, 0, -1), 1e5, &g) && g.n.z > UP_FACING;
+            int foot = wall &&
+                       scene_intersect(env->scene, v3_add(h.p, v3_scale(h.n, 1e-3)), v3(0, 0, -1),
+                                       1e5, &g) &&
+                       g.n.z > UP_FACING;
             continuation(tr, s1, +1, h.p, h.n, foot && refl < env->max_refl ? &g : NULL);
-            if (refl >= env->max_refl || !reflect(tr, s1, &h))
-                break;
+            if (refl >= env->max_refl || !reflect(tr, s1, &h)) break;
             st->reflections++;
             refl++;
             /* surfaces facing up had their images from mirror_below */
-            if (wall)
-                continuation(tr, s1, -1, h.p, h.n, foot && refl < env->max_refl ? &g : NULL);
+            if (wall) continuation(tr, s1, -1, h.p, h.n, foot && refl < env->max_refl ? &g : NULL);
         } else if (leaving(env, s1, s1->vg, 0)) {
             break;
         }
-        if (strength(tr, s1) < env->floor_Pa)
-            break;
+        if (strength(tr, s1) < env->floor_Pa) break;
         struct bstate *t = s0;
         s0 = s1, s1 = t;
     }

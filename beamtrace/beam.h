@@ -29,16 +29,16 @@
 struct beam_env {
     const struct scene *scene;
     const struct profile *atm;
-    int nch;                     /* channels: harmonic x source */
-    const double *omega;         /* [nch] angular frequency traced [rad/s] */
-    const struct absorption *abs;/* [nch] */
-    const struct rxindex *ix;    /* the receivers */
-    double domain[6];            /* beams leave this box */
-    double roi[6];               /* beams outside it moving away end */
-    double max_path_m;           /* and beams longer than this */
+    int nch;                      /* channels: harmonic x source */
+    const double *omega;          /* [nch] angular frequency traced [rad/s] */
+    const struct absorption *abs; /* [nch] */
+    const struct rxindex *ix;     /* the receivers */
+    double domain[6];             /* beams leave this box */
+    double roi[6];                /* beams outside it moving away end */
+    double max_path_m;            /* and beams longer than this */
     int max_refl, incoherent;
-    double step_m;               /* ray step (arc length) */
-    double floor_Pa;             /* beams whose every channel is weaker end */
+    double step_m;   /* ray step (arc length) */
+    double floor_Pa; /* beams whose every channel is weaker end */
 };
 
 /* A beam's start: the launch ray (tube vectors scaled by the launch spacing)

@@ -20,16 +20,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { OPT_TEMP = 256, OPT_HUMIDITY, OPT_RECEIVERS, OPT_DTHETA, OPT_REFL, OPT_INCOH, OPT_STEP,
-       OPT_FLOOR };
+enum {
+    OPT_TEMP = 256,
+    OPT_HUMIDITY,
+    OPT_RECEIVERS,
+    OPT_DTHETA,
+    OPT_REFL,
+    OPT_INCOH,
+    OPT_STEP,
+    OPT_FLOOR
+};
 
 static const struct opt_spec specs[] = {
-    {"scene", 's', "FILE", "the scene: terrain, buildings, materials, receiver grids (default: free space)"},
-    {"atmosphere", 'a', "FILE", "a profile of z_m, T_K, wind_x_mps, wind_y_mps, rh_pct (default: uniform still air)"},
-    {"temperature", OPT_TEMP, "C", "uniform air at this temperature in Celsius (default: ISA at the source)"},
+    {"scene", 's', "FILE",
+     "the scene: terrain, buildings, materials, receiver grids (default: free space)"},
+    {"atmosphere", 'a', "FILE",
+     "a profile of z_m, T_K, wind_x_mps, wind_y_mps, rh_pct (default: uniform still air)"},
+    {"temperature", OPT_TEMP, "C",
+     "uniform air at this temperature in Celsius (default: ISA at the source)"},
     {"humidity", OPT_HUMIDITY, "PCT", "relative humidity of uniform air (default 70)"},
-    {"receivers", OPT_RECEIVERS, "FILE", "receivers from a table of x_m, y_m, z_m instead of the scene's grids"},
-    {"dtheta", OPT_DTHETA, "DEG", "launch spacing of the beams (default: chosen per waypoint, 2 in straight-ray air)"},
+    {"receivers", OPT_RECEIVERS, "FILE",
+     "receivers from a table of x_m, y_m, z_m instead of the scene's grids"},
+    {"dtheta", OPT_DTHETA, "DEG",
+     "launch spacing of the beams (default: chosen per waypoint, 2 in straight-ray air)"},
     {"reflections", OPT_REFL, "N", "reflections a beam may make (default 3)"},
     {"incoherent", OPT_INCOH, NULL, "add the beams' energies instead of their phasors"},
     {"step", OPT_STEP, "M", "ray step in metres (default 40 in uniform air, 20 in a profile)"},
@@ -45,9 +58,13 @@ static const struct opt_spec specs[] = {
 #define WORK_LIMIT 2e7
 
 static const struct opt_prog prog = {
-    "beamtrace", "[options] [SPHERE]",
+    "beamtrace",
+    "[options] [SPHERE]",
     "Gaussian beam tracing of noise spheres to receivers; sphere/1 in, ground/1 out.",
-    specs, 1, "ray steps", WORK_LIMIT,
+    specs,
+    1,
+    "ray steps",
+    WORK_LIMIT,
 };
 
 struct options {
@@ -56,19 +73,39 @@ struct options {
     int have_T, reflections, incoherent;
 };
 
-enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RAD, C_SRC, C_M, C_F, C_LAT,
-       C_LON, C_PRMS, C_PRE, C_PIM, NCOL };
+enum {
+    C_WP,
+    C_T,
+    C_X,
+    C_Y,
+    C_Z,
+    C_HEAD,
+    C_PITCH,
+    C_GAMMA,
+    C_V,
+    C_RAD,
+    C_SRC,
+    C_M,
+    C_F,
+    C_LAT,
+    C_LON,
+    C_PRMS,
+    C_PRE,
+    C_PIM,
+    NCOL
+};
 /* The columns of sphere/1 it reads (units and types from the schema); the
  * phasor is optional. */
 static const char *const in_names[NCOL] = {
-    "wp", "t_s", "x_m", "y_m", "z_m", "heading_deg", "pitch_deg", "gamma_deg", "V_mps",
-    "radius_m", "source", "m", "f_Hz", "lat_deg", "lon_deg", "p_rms_Pa", "p_re_Pa", "p_im_Pa",
+    "wp",        "t_s",       "x_m",     "y_m",      "z_m",     "heading_deg",
+    "pitch_deg", "gamma_deg", "V_mps",   "radius_m", "source",  "m",
+    "f_Hz",      "lat_deg",   "lon_deg", "p_rms_Pa", "p_re_Pa", "p_im_Pa",
 };
 
 /* The columns of ground/1 it writes. */
 enum { O_WP, O_T, O_M, O_F, O_RX, O_RY, O_RZ, O_SURFACE, O_SPL, O_PRE, O_PIM, NOUT };
-static const char *const out_names[NOUT] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m",
-                                            "surface", "spl_dB", "p_re_Pa", "p_im_Pa"};
+static const char *const out_names[NOUT] = {
+    "wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface", "spl_dB", "p_re_Pa", "p_im_Pa"};
 
 /* The rows of one source and harmonic at the current waypoint. */
 struct chan {
@@ -104,8 +141,7 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
     long line = rec_line(r);
     struct chan *c = NULL;
     for (int i = w->nch - 1; i >= 0 && !c; i--)
-        if (w->ch[i].m == m && strcmp(w->ch[i].source, src) == 0)
-            c = &w->ch[i];
+        if (w->ch[i].m == m && strcmp(w->ch[i].source, src) == 0) c = &w->ch[i];
     if (!c) {
         if (w->nch == BEAM_MAX_CH)
             err_die(EXIT_DATA, "%s:%ld: more than %d sources and harmonics at a waypoint", fname,
@@ -125,8 +161,10 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
             err_die(EXIT_DATA, "%s:%ld: f_Hz and radius_m must be positive", fname, line);
     }
     if (rec_num(r, h[C_F]) != c->f_Hz || rec_num(r, h[C_RAD]) != c->Rs)
-        err_die(EXIT_DATA, "%s:%ld: source '%s', harmonic %lld: f_Hz or radius_m changes within "
-                           "the sphere", fname, line, src, m);
+        err_die(EXIT_DATA,
+                "%s:%ld: source '%s', harmonic %lld: f_Hz or radius_m changes within "
+                "the sphere",
+                fname, line, src, m);
     if (c->n == c->cap) {
         c->cap = c->cap ? 2 * c->cap : 256;
         c->lat = err_xrealloc(c->lat, (size_t)c->cap * sizeof *c->lat);
@@ -147,18 +185,20 @@ static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
 static void make_grid(const struct waypoint *w, struct chan *c)
 {
     struct sphere_rows_fault f;
-    if (!sphere_rows_grid(&c->g, c->lat, c->lon, c->p, c->n, &f))
-        return;
+    if (!sphere_rows_grid(&c->g, c->lat, c->lon, c->p, c->n, &f)) return;
     if (f.kind == ROWS_TWICE)
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction (%g, %g) "
-                           "given twice",
+        err_die(EXIT_DATA,
+                "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction (%g, %g) "
+                "given twice",
                 fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
     if (f.kind == ROWS_HOLE)
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere has a "
-                           "hole at lat %g, lon %g",
+        err_die(EXIT_DATA,
+                "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere has a "
+                "hole at lat %g, lon %g",
                 fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
-    err_die(EXIT_DATA, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
-                       "directions are not a grid (%s)",
+    err_die(EXIT_DATA,
+            "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
+            "directions are not a grid (%s)",
             fname, c->line, w->wp, c->source, c->m, f.why);
 }
 
@@ -178,12 +218,12 @@ struct run {
     const struct opt_state *st;
     const struct options *op;
     const struct scene *sc;
-    const struct profile *atm;  /* NULL: uniform air from the source's height */
+    const struct profile *atm; /* NULL: uniform air from the source's height */
     const struct receiver *rx;
-    const char *rxfile;         /* where the receivers come from */
+    const char *rxfile; /* where the receivers come from */
     int nrx;
     vec3 *rp;
-    double rxbox[6];            /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
+    double rxbox[6]; /* the receivers' bounds: x0 x1 y0 y1 z0 z1 */
     struct rec_writer *w;
     int oc[NOUT];
 };
@@ -206,19 +246,21 @@ static void check_source(const struct run *run, const struct waypoint *w, double
     for (int k = 0; k < 3; k++) {
         double out = fmax(box[2 * k] - p[k], p[k] - box[2 * k + 1]);
         if (out > SCENE_FAR_M)
-            err_die(EXIT_DATA, "%s:%ld: waypoint %lld: column %s = %g m: the source lies %.3g m "
-                               "outside %s (%c from %g to %g m); at most %g m",
+            err_die(EXIT_DATA,
+                    "%s:%ld: waypoint %lld: column %s = %g m: the source lies %.3g m "
+                    "outside %s (%c from %g to %g m); at most %g m",
                     fname, w->line, w->wp, col[k], p[k], out,
-                    run->sc ? "the scene's domain" : "the receivers' box", "xyz"[k],
-                    box[2 * k], box[2 * k + 1], SCENE_FAR_M);
+                    run->sc ? "the scene's domain" : "the receivers' box", "xyz"[k], box[2 * k],
+                    box[2 * k + 1], SCENE_FAR_M);
     }
     vec3 src = v3(w->x, w->y, w->z);
     for (int i = 0; i < run->nrx; i++) {
         vec3 d = v3_sub(run->rp[i], src);
         if (v3_dot(d, d) <= launch_m * launch_m)
-            err_die(EXIT_DATA, "%s:%ld: the receiver (%g, %g, %g) is %.3g m from the source of "
-                               "waypoint %lld (%s:%ld), inside the sphere of %g m the beams "
-                               "start on: no beam reaches it",
+            err_die(EXIT_DATA,
+                    "%s:%ld: the receiver (%g, %g, %g) is %.3g m from the source of "
+                    "waypoint %lld (%s:%ld), inside the sphere of %g m the beams "
+                    "start on: no beam reaches it",
                     run->rxfile, run->rx[i].line, run->rp[i].x, run->rp[i].y, run->rp[i].z,
                     v3_norm(d), w->wp, fname, w->line, launch_m);
     }
@@ -243,8 +285,9 @@ static const struct profile *waypoint_air(const struct run *run, const struct wa
         double z0, z1;
         profile_range(atm, &z0, &z1);
         if (!(w->z >= z0 && w->z <= z1))
-            err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the source at z = %g m is outside the "
-                               "atmosphere profile (%g to %g m)",
+            err_die(EXIT_DATA,
+                    "%s:%ld: waypoint %lld: the source at z = %g m is outside the "
+                    "atmosphere profile (%g to %g m)",
                     fname, w->line, w->wp, w->z, z0, z1);
     }
     if (run->sc && w->z < scene_ground_z(run->sc, w->x, w->y))
@@ -266,8 +309,14 @@ static struct field_source waypoint_source(const struct waypoint *w,
             err_die(EXIT_DATA, "%s:%ld: waypoint %lld: spheres of different radii", fname,
                     w->ch[k].line, w->wp);
     }
-    struct field_source src = {v3(w->x, w->y, w->z), w->heading * M_PI / 180,
-                               w->gamma * M_PI / 180, w->V, Rs, w->nch, grid, f};
+    struct field_source src = {v3(w->x, w->y, w->z),
+                               w->heading * M_PI / 180,
+                               w->gamma * M_PI / 180,
+                               w->V,
+                               Rs,
+                               w->nch,
+                               grid,
+                               f};
     return src;
 }
 
@@ -317,8 +366,9 @@ static void check_work(const struct run *run, const struct waypoint *w, const st
     struct field_work wk;
     field_estimate(run->sc, atm, run->rxbox, src, fo, &wk);
     char what[400];
-    snprintf(what, sizeof what, "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
-                                "%g m (--step) along a mean path of %.3g m",
+    snprintf(what, sizeof what,
+             "%s:%ld: waypoint %lld: %.3g beams at %g deg (%s) x %.3g steps of "
+             "%g m (--step) along a mean path of %.3g m",
              fname, w->line, w->wp, wk.beams, dtheta_deg,
              run->op->dtheta_deg > 0 ? "--dtheta" : "the automatic spacing; --dtheta sets it",
              1 + wk.path_m / wk.step_m, wk.step_m, wk.path_m);
@@ -344,8 +394,7 @@ static void write_row(struct run *run, const struct waypoint *w, const struct ch
     rec_w_num(run->w, oc[O_SPL], prms > 0 ? 20 * log10(prms / 20e-6) : -INFINITY);
     rec_w_num(run->w, oc[O_PRE], phasor ? creal(P) : NAN);
     rec_w_num(run->w, oc[O_PIM], phasor ? cimag(P) : NAN);
-    if (rec_w_row(run->w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_row(run->w, &e)) err_die(EXIT_DATA, "%s", e.msg);
 }
 
 /* One row per harmonic and receiver: the sources of a harmonic added
@@ -387,13 +436,16 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     struct medium m0;
     profile_at(atm, w->z, &m0);
     if (!(w->V >= 0 && w->V < m0.c))
-        err_die(EXIT_DATA, "%s:%ld: waypoint %lld: V_mps must be in [0, c)", fname, w->line,
-                w->wp);
+        err_die(EXIT_DATA, "%s:%ld: waypoint %lld: V_mps must be in [0, c)", fname, w->line, w->wp);
     double dtheta_deg = launch_spacing(run, w, atm, &src);
-    struct field_opts fo = {dtheta_deg * M_PI / 180, fmin(1.0, src.Rs),
+    struct field_opts fo = {dtheta_deg * M_PI / 180,
+                            fmin(1.0, src.Rs),
                             op->step_m,
-                            op->reflections, op->incoherent,
-                            20e-6 * pow(10, op->floor_dB / 20), show_progress, &pg};
+                            op->reflections,
+                            op->incoherent,
+                            20e-6 * pow(10, op->floor_dB / 20),
+                            show_progress,
+                            &pg};
     check_work(run, w, atm, &src, &fo, dtheta_deg);
     double complex *out = err_xrealloc(NULL, (size_t)run->nrx * w->nch * sizeof *out);
     struct field_stats st;
@@ -433,7 +485,9 @@ static void parse_options(int argc, char **argv, struct opt_state *st, struct op
         switch (c) {
         case 's': op->scene = arg; break;
         case 'a': op->atmosphere = arg; break;
-        case OPT_TEMP: op->T_C = opt_double(st, "--temperature", arg, -100, 100), op->have_T = 1; break;
+        case OPT_TEMP:
+            op->T_C = opt_double(st, "--temperature", arg, -100, 100), op->have_T = 1;
+            break;
         case OPT_HUMIDITY: op->rh_pct = opt_double(st, "--humidity", arg, 0, 100); break;
         case OPT_RECEIVERS: op->receivers = arg; break;
         case OPT_DTHETA: op->dtheta_deg = opt_double(st, "--dtheta", arg, 0.05, 30); break;
@@ -454,15 +508,14 @@ static struct scene *load_scene(const struct opt_state *st, const struct options
 {
     struct err e;
     double cells = 0;
-    struct scene *sc = op->scene ? scene_load_limited(op->scene, st->max_work, &cells, &e)
-                                 : scene_free_space();
+    struct scene *sc =
+        op->scene ? scene_load_limited(op->scene, st->max_work, &cells, &e) : scene_free_space();
     if (!sc && cells > 0) {
         char what[sizeof e.msg + 40];
         snprintf(what, sizeof what, "%s (a cell counts as a ray step)", e.msg);
         opt_check_work(st, cells, what);
     }
-    if (!sc)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!sc) err_die(EXIT_DATA, "%s", e.msg);
     return sc;
 }
 
@@ -476,8 +529,7 @@ static void set_receivers(struct run *run, const struct opt_state *st, struct sc
     *own = NULL;
     if (op->receivers) {
         run->nrx = scene_read_receivers(sc, op->receivers, own, &e);
-        if (run->nrx < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (run->nrx < 0) err_die(EXIT_DATA, "%s", e.msg);
         run->rx = *own;
     } else {
         run->rx = scene_receivers(sc, &run->nrx);
@@ -501,16 +553,14 @@ static void set_receivers(struct run *run, const struct opt_state *st, struct sc
 
 /* The sphere/1 stream, its columns bound into h; ground/1 on standard
  * output, begun. */
-static struct rec_reader *open_streams(struct run *run, const struct opt_state *st,
-                                       const char *in, struct wpgroup *g, int *h)
+static struct rec_reader *open_streams(struct run *run, const struct opt_state *st, const char *in,
+                                       struct wpgroup *g, int *h)
 {
     struct err e;
     struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!r) err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
-    if (wpgroup_bind(g, r, in_names + C_T, NSRC, "one source position and flight a waypoint",
-                     &e) ||
+    if (wpgroup_bind(g, r, in_names + C_T, NSRC, "one source position and flight a waypoint", &e) ||
         rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
         rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
         err_die(EXIT_DATA, "%s", e.msg);
@@ -519,8 +569,7 @@ static struct rec_reader *open_streams(struct run *run, const struct opt_state *
         if ((run->oc[k] = rec_w_schema_col(run->w, out_names[k], &e)) < 0)
             err_die(EXIT_DATA, "%s", e.msg);
     rec_w_history(run->w, r, st->command);
-    if (rec_w_begin(run->w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_begin(run->w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     return r;
 }
 
@@ -544,16 +593,15 @@ static void run_waypoints(struct run *run, struct rec_reader *r, struct wpgroup 
             wp.pitch = g->v[C_PITCH - C_T], wp.gamma = g->v[C_GAMMA - C_T];
             wp.V = g->v[C_V - C_T];
             if (!isfinite(wp.x + wp.y + wp.z + wp.heading + wp.gamma + wp.V + wp.t))
-                err_die(EXIT_DATA, "%s:%ld: waypoint %lld: the position, heading, flight path "
-                                   "and speed must be finite",
+                err_die(EXIT_DATA,
+                        "%s:%ld: waypoint %lld: the position, heading, flight path "
+                        "and speed must be finite",
                         fname, wp.line, wp.wp);
         }
         add_row(&wp, r, h);
     }
-    if (status < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (!g->nwp)
-        err_die(EXIT_DATA, "%s: no sphere", fname);
+    if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
+    if (!g->nwp) err_die(EXIT_DATA, "%s: no sphere", fname);
     free(wp.ch);
 }
 
@@ -562,15 +610,15 @@ int main(int argc, char **argv)
     struct opt_state st;
     static struct options op;
     parse_options(argc, argv, &st, &op);
-    if (argc - optind > 1)
-        opt_usage_error(&st, "at most one sphere stream");
+    if (argc - optind > 1) opt_usage_error(&st, "at most one sphere stream");
     struct err e;
     struct scene *sc = load_scene(&st, &op);
     struct profile *atm = NULL;
-    if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e)))
-        err_die(EXIT_DATA, "%s", e.msg);
-    struct run run = {&st, &op, op.scene ? sc : NULL, atm, NULL,
-                      op.receivers ? op.receivers : op.scene, 0, NULL, {0}, NULL, {0}};
+    if (op.atmosphere && !(atm = profile_read(op.atmosphere, &e))) err_die(EXIT_DATA, "%s", e.msg);
+    struct run run = {&st,  &op,  op.scene ? sc : NULL,
+                      atm,  NULL, op.receivers ? op.receivers : op.scene,
+                      0,    NULL, {0},
+                      NULL, {0}};
     struct receiver *own;
     set_receivers(&run, &st, sc, &own);
     int h[NCOL];
@@ -578,8 +626,7 @@ int main(int argc, char **argv)
     struct rec_reader *r = open_streams(&run, &st, optind < argc ? argv[optind] : "-", &g, h);
     run_waypoints(&run, r, &g, h);
     wpgroup_free(&g);
-    if (rec_w_end(run.w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_end(run.w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     rec_close(r);
     free(run.rp);
     free(own);

@@ -49,8 +49,7 @@ static void region(const double rxbox[6], const double dom[6], double roi[6])
  * sphere; the region of interest), the longest path and the step, for the
  * receivers' box rxbox. */
 static void bounds(const struct scene *sc, const struct profile *atm, const double rxbox[6],
-                   const struct field_source *src, const struct field_opts *o,
-                   struct beam_env *env)
+                   const struct field_source *src, const struct field_opts *o, struct beam_env *env)
 {
     double sp[3] = {src->pos.x, src->pos.y, src->pos.z};
     if (sc) {
@@ -85,8 +84,7 @@ static double exit_distance(const double b[6], const int soft[6], const double p
     const double dc[3] = {d.x, d.y, d.z};
     double t = INFINITY;
     for (int k = 0; k < 3; k++) {
-        if (dc[k] == 0)
-            continue;
+        if (dc[k] == 0) continue;
         int f = 2 * k + (dc[k] > 0);
         double gap = fabs(b[f] - p[k]), u = fabs(dc[k]);
         if (!soft[f])
@@ -114,8 +112,7 @@ void field_estimate(const struct scene *sc, const struct profile *atm, const dou
         soft[2 * k] = !isfinite(env.domain[2 * k]);
         soft[2 * k + 1] = !isfinite(env.domain[2 * k + 1]);
     }
-    if (sc && o->max_refl > 0 && isfinite(scene_ground_z(sc, p[0], p[1])))
-        b[4] -= b[5] - b[4];
+    if (sc && o->max_refl > 0 && isfinite(scene_ground_z(sc, p[0], p[1]))) b[4] -= b[5] - b[4];
     /* the window reaches 4 widths, sqrt 2 dtheta per metre of path (beam.c) */
     double kr = 4 * M_SQRT2 * o->dtheta, R0 = kr * o->launch_m;
     /* the mean over a fixed fan of directions (the launch set at 6 deg) */
@@ -191,16 +188,15 @@ static void add_block(const struct contrib *c, const struct beam_stats *b, int n
 }
 
 int field_compute(const struct scene *sc, const struct profile *atm, const vec3 *p, int n,
-                  const struct field_source *src, const struct field_opts *o,
-                  double complex *out, struct field_stats *st, struct err *e)
+                  const struct field_source *src, const struct field_opts *o, double complex *out,
+                  struct field_stats *st, struct err *e)
 {
     int nch = src->nch;
     memset(st, 0, sizeof *st);
     memset(out, 0, (size_t)n * nch * sizeof *out);
     if (nch > BEAM_MAX_CH)
         return err_set(e, "more than %d harmonics and sources at a waypoint", BEAM_MAX_CH);
-    if (n == 0)
-        return 0;
+    if (n == 0) return 0;
     struct rxindex ix;
     rxindex_build(&ix, p, n);
     struct beam_env env = {0};
@@ -213,13 +209,12 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     env.floor_Pa = o->floor_Pa;
     bounds(sc, atm, ix.box, src, o, &env);
     double *omega = err_xrealloc(NULL, (size_t)nch * sizeof *omega);
-    struct absorption *abs = memset(err_xrealloc(NULL, (size_t)nch * sizeof *abs), 0,
-                                    (size_t)nch * sizeof *abs);
+    struct absorption *abs =
+        memset(err_xrealloc(NULL, (size_t)nch * sizeof *abs), 0, (size_t)nch * sizeof *abs);
     int bad = 0;
     for (int k = 0; k < nch; k++) {
         omega[k] = 2 * M_PI * src->f_Hz[k];
-        if (absorption_init(&abs[k], atm, src->f_Hz[k]))
-            bad = 1;
+        if (absorption_init(&abs[k], atm, src->f_Hz[k])) bad = 1;
     }
     env.omega = omega;
     env.abs = abs;
@@ -242,8 +237,7 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
         for (int q = 0; q < nr; q++)
             add_block(&buf[q], &bst[q], nch, out, st);
         long done = (long)(r0 + nr) * BLOCK < nb ? (long)(r0 + nr) * BLOCK : nb;
-        if (o->progress)
-            o->progress(o->progress_ctx, done, nb);
+        if (o->progress) o->progress(o->progress_ctx, done, nb);
     }
     st->beams = nb;
     for (int q = 0; q < ROUND; q++)
@@ -256,8 +250,7 @@ int field_compute(const struct scene *sc, const struct profile *atm, const vec3 
     free(abs);
     free(omega);
     rxindex_free(&ix);
-    if (bad)
-        return err_set(e, "the ISO 9613-1 absorption is undefined for this air");
+    if (bad) return err_set(e, "the ISO 9613-1 absorption is undefined for this air");
     return 0;
 }
 
@@ -280,8 +273,7 @@ int field_harmonics(const long long *m, const int *has_phase, int nch, int incoh
     char *done = memset(err_xrealloc(NULL, (size_t)nch), 0, (size_t)nch);
     int nh = 0;
     for (int k = 0; k < nch; k++) {
-        if (done[k])
-            continue;
+        if (done[k]) continue;
         struct field_harmonic *g = &hs[nh++];
         g->n = 0;
         g->ch = err_xrealloc(NULL, (size_t)(nch - k) * sizeof *g->ch);

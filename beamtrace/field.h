@@ -14,19 +14,19 @@
 /* The source of one waypoint: the emission point, the flight, and one noise
  * sphere and frequency per channel. */
 struct field_source {
-    vec3 pos;                  /* emission point (the centre of gravity), earth frame */
-    double heading, gamma;     /* rad */
-    double V;                  /* flight speed [m/s] */
-    double Rs;                 /* sphere radius [m] */
+    vec3 pos;              /* emission point (the centre of gravity), earth frame */
+    double heading, gamma; /* rad */
+    double V;              /* flight speed [m/s] */
+    double Rs;             /* sphere radius [m] */
     int nch;
     const struct sphere_grid *const *grid; /* [nch] */
-    const double *f_Hz;        /* [nch] */
+    const double *f_Hz;                    /* [nch] */
 };
 
 struct field_opts {
-    double dtheta;             /* launch spacing [rad] */
-    double launch_m;           /* launch radius [m] (the sphere is scaled to it) */
-    double step_m;             /* ray step [m]; 0: 40 in uniform air, 20 in a profile */
+    double dtheta;   /* launch spacing [rad] */
+    double launch_m; /* launch radius [m] (the sphere is scaled to it) */
+    double step_m;   /* ray step [m]; 0: 40 in uniform air, 20 in a profile */
     int max_refl, incoherent;
     double floor_Pa;
     /* called after each round of blocks with the beams done so far */
@@ -46,10 +46,10 @@ struct field_stats {
  * beams over the ground go on after a reflection, so its height counts
  * twice), over the fan of launch directions. */
 struct field_work {
-    double beams;      /* the launch set's beams at o->dtheta */
-    double path_m;     /* the mean path of a beam [m] */
-    double step_m;     /* the ray step [m] */
-    double steps;      /* beams x (1 + path_m / step_m): the ray steps */
+    double beams;  /* the launch set's beams at o->dtheta */
+    double path_m; /* the mean path of a beam [m] */
+    double step_m; /* the ray step [m] */
+    double steps;  /* beams x (1 + path_m / step_m): the ray steps */
 };
 
 /* The work of field_compute at receivers inside the box rxbox (x0 x1 y0 y1
@@ -62,8 +62,8 @@ void field_estimate(const struct scene *sc, const struct profile *atm, const dou
  * out[i * nch + k] is the rms phasor of channel k at receiver i (coherent), or
  * its mean square in the real part (incoherent).  0, or -1 with e set. */
 int field_compute(const struct scene *sc, const struct profile *atm, const vec3 *p, int n,
-                  const struct field_source *src, const struct field_opts *o,
-                  double complex *out, struct field_stats *st, struct err *e);
+                  const struct field_source *src, const struct field_opts *o, double complex *out,
+                  struct field_stats *st, struct err *e);
 
 /* The receivers of out (field_compute's: n receivers, nch channels) that any
  * beam reached. */

@@ -39,14 +39,13 @@ int launch_grid(double dtheta, double heading, struct launch_dir **out)
     for (int i = 0; i < n1; i++) {
         double lat = -M_PI / 2 + (i + 0.5) * d1;
         int n2 = (int)lround(2 * M_PI * cos(lat) / d1);
-        if (n2 < 3)
-            n2 = 3;
+        if (n2 < 3) n2 = 3;
         double d2 = 2 * M_PI / n2, cl = cos(lat), sl = sin(lat);
         for (int j = 0; j < n2; j++) {
             double lon = j * d2, co = cos(lon), so = sin(lon);
             vec3 r = v3_add(v3_add(v3_scale(e1, cl * co), v3_scale(e2, cl * so)), v3_scale(a, sl));
-            vec3 dlat = v3_add(v3_add(v3_scale(e1, -sl * co), v3_scale(e2, -sl * so)),
-                               v3_scale(a, cl));
+            vec3 dlat =
+                v3_add(v3_add(v3_scale(e1, -sl * co), v3_scale(e2, -sl * so)), v3_scale(a, cl));
             vec3 dlon = v3_add(v3_scale(e1, -cl * so), v3_scale(e2, cl * co));
             L[k++] = (struct launch_dir){r, {v3_scale(dlat, d1), v3_scale(dlon, d2)}};
         }
@@ -72,13 +71,10 @@ static double complex node(const struct sphere_grid *g, int i, int j)
         else
             i = g->nlat - 1;
     }
-    if (i < 0)
-        i = 0;
-    if (i >= g->nlat)
-        i = g->nlat - 1;
+    if (i < 0) i = 0;
+    if (i >= g->nlat) i = g->nlat - 1;
     j %= g->nlon;
-    if (j < 0)
-        j += g->nlon;
+    if (j < 0) j += g->nlon;
     return g->p[(size_t)i * g->nlon + j];
 }
 
@@ -100,11 +96,9 @@ double complex sphere_grid_at(const struct sphere_grid *g, vec3 d)
     double x = (lat - g->lat0) / g->dlat;
     double y = (lon - g->lon0) / g->dlon;
     y -= g->nlon * floor(y / g->nlon);
-    if (g->nlat == 1)
-        x = 0;
+    if (g->nlat == 1) x = 0;
     int i = (int)floor(x), j = (int)floor(y);
-    if (i >= g->nlat - 1 && g->nlat > 1)
-        i = g->nlat - 2;
+    if (i >= g->nlat - 1 && g->nlat > 1) i = g->nlat - 2;
     double wi[4], wj[4];
     cr_weights(x - i, wi);
     cr_weights(y - j, wj);
@@ -118,8 +112,7 @@ double complex sphere_grid_at(const struct sphere_grid *g, vec3 d)
     return s;
 }
 
-void launch_visual(vec3 r, double heading, double gamma, double M, double Rs, vec3 *d,
-                   double *r_e)
+void launch_visual(vec3 r, double heading, double gamma, double M, double Rs, vec3 *d, double *r_e)
 {
     vec3 rh = frame_earth_to_heading(r, heading);
     vec3 w = v3_sub(rh, v3_scale(v3(cos(gamma), 0, sin(gamma)), M));

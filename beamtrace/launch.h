@@ -56,7 +56,6 @@ double complex sphere_grid_at(const struct sphere_grid *g, vec3 d);
  * direction d in the heading frame and the retarded distance r_e of the
  * sphere microphone at radius Rs, for Mach number M along the flight
  * direction (heading, flight-path angle gamma, radians). */
-void launch_visual(vec3 r, double heading, double gamma, double M, double Rs, vec3 *d,
-                   double *r_e);
+void launch_visual(vec3 r, double heading, double gamma, double M, double Rs, vec3 *d, double *r_e);
 
 #endif

@@ -24,8 +24,7 @@ double complex material_impedance(const struct material *mat, double f_Hz)
         double a = pow(f_Hz / mat->sigma_Pasm2, -0.632);
         return 1 + 0.0699 * a + I * 0.1071 * a;
     }
-    case MAT_RIGID:
-        break;
+    case MAT_RIGID: break;
     }
     return INFINITY;
 }

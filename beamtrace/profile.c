@@ -19,12 +19,12 @@ struct spline {
 enum { Q_T, Q_VX, Q_VY, Q_RH, Q_P, NQ };
 
 struct profile {
-    int n;                     /* rows; 0 for uniform air */
+    int n; /* rows; 0 for uniform air */
     double *z;
     struct spline q[NQ];
-    double uni[NQ];            /* the uniform values */
-    int still;                 /* no wind anywhere */
-    int ng;                    /* 1 m grid over the table: the largest c and |v| */
+    double uni[NQ]; /* the uniform values */
+    int still;      /* no wind anywhere */
+    int ng;         /* 1 m grid over the table: the largest c and |v| */
     double *cmax_up, *vmax_up, *cmax_dn, *vmax_dn; /* at or above / at or below each node */
 };
 
@@ -33,8 +33,7 @@ struct profile {
 static void spline_fit(const double *z, struct spline *s, int n)
 {
     s->m = memset(err_xrealloc(NULL, (size_t)n * sizeof *s->m), 0, (size_t)n * sizeof *s->m);
-    if (n < 3)
-        return;
+    if (n < 3) return;
     double *c = memset(err_xrealloc(NULL, (size_t)n * sizeof *c), 0, (size_t)n * sizeof *c);
     double *d = memset(err_xrealloc(NULL, (size_t)n * sizeof *d), 0, (size_t)n * sizeof *d);
     for (int i = 1; i < n - 1; i++) {
@@ -121,8 +120,7 @@ static void turning_tables(struct profile *p)
 
 int profile_may_turn(const struct profile *p, double z, double sx, double sy, int dir)
 {
-    if (!p->n)
-        return 0;
+    if (!p->n) return 0;
     /* the node at or beyond z in the direction of travel, one more for the
      * spline between nodes */
     double u = z - p->z[0];
@@ -134,11 +132,9 @@ int profile_may_turn(const struct profile *p, double z, double sx, double sy, in
 
 struct profile *profile_read(const char *path, struct err *e)
 {
-    static const char *names[NQ + 1] = {"T_K", "wind_x_mps", "wind_y_mps", "rh_pct", "p_Pa",
-                                        "z_m"};
+    static const char *names[NQ + 1] = {"T_K", "wind_x_mps", "wind_y_mps", "rh_pct", "p_Pa", "z_m"};
     struct rec_reader *r = rec_open_path(path, "atmosphere/1", 0, e);
-    if (!r)
-        return NULL;
+    if (!r) return NULL;
     int h[NQ + 1];
     for (int k = 0; k <= NQ; k++)
         if (rec_bind_field(r, names[k], k == Q_P ? 0 : REC_REQUIRED, &h[k], e)) {
@@ -181,8 +177,7 @@ struct profile *profile_read(const char *path, struct err *e)
             what = "p_Pa must be positive";
         else if (!isfinite(p->z[i]) || !isfinite(p->q[Q_VX].y[i]) || !isfinite(p->q[Q_VY].y[i]))
             what = "z_m and the wind must be finite";
-        else if (hypot(p->q[Q_VX].y[i], p->q[Q_VY].y[i]) >=
-                 0.5 * atmos_sound_speed(p->q[Q_T].y[i]))
+        else if (hypot(p->q[Q_VX].y[i], p->q[Q_VY].y[i]) >= 0.5 * atmos_sound_speed(p->q[Q_T].y[i]))
             what = "the wind must be below half the speed of sound";
         if (what) {
             err_set(e, "%s:%ld: %s", path, line, what);
@@ -205,16 +200,14 @@ struct profile *profile_read(const char *path, struct err *e)
     for (int k = 0; k < NQ; k++)
         spline_fit(p->z, &p->q[k], p->n);
     for (int i = 0; i < p->n; i++)
-        if (p->q[Q_VX].y[i] != 0 || p->q[Q_VY].y[i] != 0)
-            p->still = 0;
+        if (p->q[Q_VX].y[i] != 0 || p->q[Q_VY].y[i] != 0) p->still = 0;
     turning_tables(p);
     return p;
 }
 
 void profile_free(struct profile *p)
 {
-    if (!p)
-        return;
+    if (!p) return;
     free(p->z);
     free(p->cmax_up);
     for (int k = 0; k < NQ; k++) {
@@ -277,8 +270,7 @@ int absorption_init(struct absorption *a, const struct profile *p, double f_Hz)
         double T, pa, rh;
         profile_air(p, a->z0 + i * ABS_DZ, &T, &pa, &rh);
         a->a_dBpm[i] = atmos_absorption_dBpm(f_Hz, T, pa, rh);
-        if (!isfinite(a->a_dBpm[i]))
-            return -1;
+        if (!isfinite(a->a_dBpm[i])) return -1;
     }
     return 0;
 }
@@ -291,13 +283,10 @@ void absorption_free(struct absorption *a)
 
 double absorption_at(const struct absorption *a, double z)
 {
-    if (a->n == 1)
-        return a->a_dBpm[0];
+    if (a->n == 1) return a->a_dBpm[0];
     double u = (z - a->z0) / a->dz;
-    if (u <= 0)
-        return a->a_dBpm[0];
-    if (u >= a->n - 1)
-        return a->a_dBpm[a->n - 1];
+    if (u <= 0) return a->a_dBpm[0];
+    if (u >= a->n - 1) return a->a_dBpm[a->n - 1];
     int i = (int)u;
     double f = u - i;
     return (1 - f) * a->a_dBpm[i] + f * a->a_dBpm[i + 1];

@@ -14,10 +14,10 @@
 
 /* The medium at one height, with the z derivatives (1 = d/dz, 2 = d2/dz2). */
 struct medium {
-    double c, c1, c2;          /* sound speed [m/s] */
-    double vx, vx1, vx2;       /* wind towards +x [m/s] */
-    double vy, vy1, vy2;       /* wind towards +y [m/s] */
-    double rho;                /* density [kg/m3] */
+    double c, c1, c2;    /* sound speed [m/s] */
+    double vx, vx1, vx2; /* wind towards +x [m/s] */
+    double vy, vy1, vy2; /* wind towards +y [m/s] */
+    double rho;          /* density [kg/m3] */
 };
 
 struct profile;
@@ -55,7 +55,7 @@ void profile_air(const struct profile *p, double z, double *T_K, double *p_Pa, d
 struct absorption {
     double f_Hz, z0, dz;
     int n;
-    double *a_dBpm;            /* n values, dz apart from z0 (1 value if uniform) */
+    double *a_dBpm; /* n values, dz apart from z0 (1 value if uniform) */
 };
 
 int absorption_init(struct absorption *a, const struct profile *p, double f_Hz);

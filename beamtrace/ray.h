@@ -15,8 +15,8 @@
 #include "profile.h"
 
 struct ray {
-    vec3 x, s;                 /* position [m], slowness [s/m] */
-    vec3 dx[2], ds[2];         /* tube vectors: d x / d gamma_k, d s / d gamma_k */
+    vec3 x, s;         /* position [m], slowness [s/m] */
+    vec3 dx[2], ds[2]; /* tube vectors: d x / d gamma_k, d s / d gamma_k */
 };
 
 /* |a| as the square root of a.a: the lengths and slownesses here are far

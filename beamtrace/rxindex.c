@@ -32,15 +32,15 @@ void rxindex_build(struct rxindex *ix, const vec3 *p, int n)
     /* cells of about PER_CELL receivers over the occupied area (a line of
      * receivers counts as a strip one cell wide) */
     double h = sqrt(fmax(wx, w / 1e3) * fmax(wy, w / 1e3) * PER_CELL / n);
-    if (fmax(wx, wy) / h > 4096)
-        h = fmax(wx, wy) / 4096;
+    if (fmax(wx, wy) / h > 4096) h = fmax(wx, wy) / 4096;
     h = fmax(h, 1e-3);
     ix->h = h;
     ix->x0 = b[0], ix->y0 = b[2];
     ix->nx = (int)floor(wx / h) + 1;
     ix->ny = (int)floor(wy / h) + 1;
     size_t nc = (size_t)ix->nx * ix->ny;
-    ix->start = memset(err_xrealloc(NULL, (nc + 1) * sizeof *ix->start), 0, (nc + 1) * sizeof *ix->start);
+    ix->start =
+        memset(err_xrealloc(NULL, (nc + 1) * sizeof *ix->start), 0, (nc + 1) * sizeof *ix->start);
     ix->idx = err_xrealloc(NULL, (size_t)n * sizeof *ix->idx);
     ix->zlo = err_xrealloc(NULL, nc * sizeof *ix->zlo);
     ix->zhi = err_xrealloc(NULL, nc * sizeof *ix->zhi);
@@ -96,8 +96,7 @@ void rxindex_query(const struct rxindex *ix, vec3 bmin, vec3 bmax, vec3 o, vec3 
             double pz = 0.5 * ((double)ix->zhi[c] - ix->zlo[c]) * fabs(u.z);
             vec3 cc = v3(ix->x0 + (cx + 0.5) * h, ix->y0 + (cy + 0.5) * h, zc);
             double sc = v3_dot(v3_sub(cc, o), u);
-            if (sc + ph + pz < lo || sc - ph - pz > hi)
-                continue;
+            if (sc + ph + pz < lo || sc - ph - pz > hi) continue;
             for (int k = ix->start[c]; k < ix->start[c + 1]; k++) {
                 int i = ix->idx[k];
                 vec3 q = ix->p[i];

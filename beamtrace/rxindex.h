@@ -9,12 +9,12 @@
 
 struct rxindex {
     int nx, ny;
-    double x0, y0, h;          /* origin and cell size [m] */
-    int *start;                /* nx ny + 1 offsets into idx */
-    int *idx;                  /* receiver indices, cell by cell */
-    float *zlo, *zhi;          /* height range of each cell */
-    double box[6];             /* x0 x1 y0 y1 z0 z1 of all receivers */
-    const vec3 *p;             /* the receivers' positions (not owned) */
+    double x0, y0, h; /* origin and cell size [m] */
+    int *start;       /* nx ny + 1 offsets into idx */
+    int *idx;         /* receiver indices, cell by cell */
+    float *zlo, *zhi; /* height range of each cell */
+    double box[6];    /* x0 x1 y0 y1 z0 z1 of all receivers */
+    const vec3 *p;    /* the receivers' positions (not owned) */
     int n;
 };
 

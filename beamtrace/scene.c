@@ -45,8 +45,7 @@ void scene_free(struct scene *s)
     free(s);
 }
 
-int scene_intersect(const struct scene *s, vec3 org, vec3 dir, double tmax,
-                    struct scene_hit *hit)
+int scene_intersect(const struct scene *s, vec3 org, vec3 dir, double tmax, struct scene_hit *hit)
 {
     double t_tri = INFINITY, t_gnd = INFINITY;
     int k = rtc_first(s, org, dir, SELF_HIT_M, tmax, &t_tri);

@@ -63,8 +63,7 @@ struct scene *scene_load(const char *path, struct err *e);
 /* scene_load, refusing a terrain grid of more than max_cells cells before it
  * is read: then NULL, *cells its cell count and e what it is ("FILE:LINE:
  * NCOLS x NROWS terrain cells"); *cells is 0 after any other error. */
-struct scene *scene_load_limited(const char *path, double max_cells, double *cells,
-                                 struct err *e);
+struct scene *scene_load_limited(const char *path, double max_cells, double *cells, struct err *e);
 
 /* An empty scene: free space, no surfaces, no receivers, an unbounded domain. */
 struct scene *scene_free_space(void);
@@ -72,9 +71,9 @@ struct scene *scene_free_space(void);
 void scene_free(struct scene *s);
 
 struct scene_hit {
-    double t;                  /* distance along dir (dir is a unit vector) */
-    vec3 p;                    /* the point */
-    vec3 n;                    /* unit outward normal of the surface (towards the air) */
+    double t; /* distance along dir (dir is a unit vector) */
+    vec3 p;   /* the point */
+    vec3 n;   /* unit outward normal of the surface (towards the air) */
     enum surface_kind kind;
     const struct material *mat;
 };
@@ -83,8 +82,7 @@ struct scene_hit {
  * unit vector); 1 and *hit filled if there is one, else 0.  Surfaces are
  * one-sided towards the air only in the sense that n points to the air; a
  * segment that starts on a surface (t < 1e-9 m) does not meet it again. */
-int scene_intersect(const struct scene *s, vec3 org, vec3 dir, double tmax,
-                    struct scene_hit *hit);
+int scene_intersect(const struct scene *s, vec3 org, vec3 dir, double tmax, struct scene_hit *hit);
 
 /* The terrain height under (x, y): the plane's height, or the grid's
  * surface, linear on the two triangles of each cell (the very triangles
@@ -98,13 +96,13 @@ double scene_ground_z(const struct scene *s, double x, double y);
 void scene_domain(const struct scene *s, double box[6]);
 
 struct receiver {
-    vec3 p;                    /* position (receiver_height_m above its surface) */
-    vec3 n;                    /* unit normal of the surface it sits on (0 for free) */
+    vec3 p; /* position (receiver_height_m above its surface) */
+    vec3 n; /* unit normal of the surface it sits on (0 for free) */
     enum surface_kind kind;
     const struct material *mat; /* the surface's material (NULL for free) */
-    long line;                 /* where it comes from: its row of the --receivers
-                                * file, or the scene file's receiver_region_m (on a
-                                * facade: its building's) line */
+    long line;                  /* where it comes from: its row of the --receivers
+                                 * file, or the scene file's receiver_region_m (on a
+                                 * facade: its building's) line */
 };
 
 /* The receivers of the scene's grids (receiver_spacing_m over

@@ -74,8 +74,8 @@ enum { H_NCOLS, H_NROWS, H_XLL, H_YLL, H_CELL, H_NODATA, H_N };
 
 /* The header: key value lines until the first number; line[] gets the line
  * of each key. */
-static int read_header(const char *path, struct words *ws, double h[H_N], long line[H_N],
-                       int *xc, int *yc, struct err *e)
+static int read_header(const char *path, struct words *ws, double h[H_N], long line[H_N], int *xc,
+                       int *yc, struct err *e)
 {
     static const char *keys[] = {"ncols", "nrows", "xll", "yll", "cellsize", "nodata_value"};
     int seen[H_N] = {0};
@@ -102,10 +102,12 @@ static int read_header(const char *path, struct words *ws, double h[H_N], long l
             }
         }
         if (k < 0)
-            return err_set(e, "%s:%ld: unknown header key '%.*s' (ncols, nrows, xllcorner or "
-                              "xllcenter, yllcorner or yllcenter, cellsize, NODATA_value)",
+            return err_set(e,
+                           "%s:%ld: unknown header key '%.*s' (ncols, nrows, xllcorner or "
+                           "xllcenter, yllcorner or yllcenter, cellsize, NODATA_value)",
                            path, ws->line, (int)(ws->wn > 40 ? 40 : ws->wn), ws->w);
-        if (seen[k]) return err_set(e, "%s:%ld: '%.*s' is set twice", path, ws->line, (int)ws->wn, ws->w);
+        if (seen[k])
+            return err_set(e, "%s:%ld: '%.*s' is set twice", path, ws->line, (int)ws->wn, ws->w);
         seen[k] = 1;
         if (k == H_XLL) *xc = centre;
         if (k == H_YLL) *yc = centre;
@@ -119,8 +121,9 @@ static int read_header(const char *path, struct words *ws, double h[H_N], long l
     for (int k = 0; k < H_NODATA; k++)
         if (!seen[k])
             return err_set(e, "%s:%ld: the header lacks %s", path, ws->line,
-                           k == H_XLL ? "xllcorner or xllcenter"
-                           : k == H_YLL ? "yllcorner or yllcenter" : keys[k]);
+                           k == H_XLL   ? "xllcorner or xllcenter"
+                           : k == H_YLL ? "yllcorner or yllcenter"
+                                        : keys[k]);
     if (!seen[H_NODATA]) h[H_NODATA] = NAN;
     for (int k = 0; k < 2; k++)
         if (!(h[k] >= 2) || h[k] != floor(h[k]) || h[k] > 1e5)
@@ -130,15 +133,16 @@ static int read_header(const char *path, struct words *ws, double h[H_N], long l
         return err_set(e, "%s:%ld: cellsize %g m: below %g m (finer is no terrain)", path,
                        line[H_CELL], h[H_CELL], SCENE_CELL_MIN_M);
     if (h[H_NCOLS] * h[H_NROWS] > 5e7)
-        return err_set(e, "%s:%ld: %g x %g values: more than 5e7", path, line[H_NCOLS],
-                       h[H_NCOLS], h[H_NROWS]);
+        return err_set(e, "%s:%ld: %g x %g values: more than 5e7", path, line[H_NCOLS], h[H_NCOLS],
+                       h[H_NROWS]);
     /* the nodes, as dem_read places them, inside the limits */
     for (int k = 0; k < 2; k++) {
         int centre = k ? *yc : *xc;
         double lo = h[H_XLL + k] + (centre ? 0 : 0.5 * h[H_CELL]), hi = lo + (h[k] - 1) * h[H_CELL];
         if (!(fabs(lo) <= SCENE_COORD_MAX_M && fabs(hi) <= SCENE_COORD_MAX_M))
-            return err_set(e, "%s:%ld: %cll%s %g: the grid's %c runs from %g to %g m, beyond "
-                              "+-%g m",
+            return err_set(e,
+                           "%s:%ld: %cll%s %g: the grid's %c runs from %g to %g m, beyond "
+                           "+-%g m",
                            path, line[H_XLL + k], "xy"[k], centre ? "center" : "corner",
                            h[H_XLL + k], "xy"[k], lo, hi, SCENE_COORD_MAX_M);
     }
@@ -185,25 +189,30 @@ int dem_read_limited(const char *path, struct dem *g, double max_cells, double *
     for (; k < n && st == 0; k++) {
         int row = (int)(k / nx), col = (int)(k % nx); /* row 0: the north */
         if (!next_word(&ws)) {
-            st = err_set(e, "%s:%ld: the grid ends after %ld of its %ld values (row %d, column %d "
-                            "missing)", path, last, k, n, row + 1, col + 1);
+            st = err_set(e,
+                         "%s:%ld: the grid ends after %ld of its %ld values (row %d, column %d "
+                         "missing)",
+                         path, last, k, n, row + 1, col + 1);
             break;
         }
         last = ws.line;
         double z;
         char what[64];
         snprintf(what, sizeof what, "row %d, column %d", row + 1, col + 1);
-        if (word_num(path, &ws, what, &z, e)) st = -1;
+        if (word_num(path, &ws, what, &z, e))
+            st = -1;
         else if (z == h[H_NODATA])
-            st = err_set(e, "%s:%ld: row %d, column %d: NODATA: the terrain must be complete",
-                         path, ws.line, row + 1, col + 1);
+            st = err_set(e, "%s:%ld: row %d, column %d: NODATA: the terrain must be complete", path,
+                         ws.line, row + 1, col + 1);
         else if (!(fabs(z) <= SCENE_Z_MAX_M))
-            st = err_set(e, "%s:%ld: row %d, column %d: the height %g m is outside [-%g, %g]",
-                         path, ws.line, row + 1, col + 1, z, SCENE_Z_MAX_M, SCENE_Z_MAX_M);
-        else g->z[(size_t)(ny - 1 - row) * (size_t)nx + (size_t)col] = z;
+            st = err_set(e, "%s:%ld: row %d, column %d: the height %g m is outside [-%g, %g]", path,
+                         ws.line, row + 1, col + 1, z, SCENE_Z_MAX_M, SCENE_Z_MAX_M);
+        else
+            g->z[(size_t)(ny - 1 - row) * (size_t)nx + (size_t)col] = z;
     }
     if (st == 0 && next_word(&ws))
-        st = err_set(e, "%s:%ld: more than the %d x %d values of the header", path, ws.line, nx, ny);
+        st =
+            err_set(e, "%s:%ld: more than the %d x %d values of the header", path, ws.line, nx, ny);
     free(text);
     if (st) {
         free(g->z);
@@ -284,8 +293,10 @@ static int cell_of(const double *xs, int n, double x)
     if (x >= xs[n - 1]) return n - 2;
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
-        if (xs[mid] <= x) lo = mid;
-        else hi = mid;
+        if (xs[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
     }
     return lo;
 }
@@ -294,8 +305,10 @@ int dem_first(const struct scene *s, vec3 org, vec3 dir, double tmin, double tma
 {
     if (!s->dem.z || !isfinite(tmax)) return -1;
     vec3 end = v3_add(org, v3_scale(dir, tmax));
-    int i0 = cell_of(s->dem_xs, s->dem_mx, fmin(org.x, end.x)), i1 = cell_of(s->dem_xs, s->dem_mx, fmax(org.x, end.x));
-    int j0 = cell_of(s->dem_ys, s->dem_my, fmin(org.y, end.y)), j1 = cell_of(s->dem_ys, s->dem_my, fmax(org.y, end.y));
+    int i0 = cell_of(s->dem_xs, s->dem_mx, fmin(org.x, end.x)),
+        i1 = cell_of(s->dem_xs, s->dem_mx, fmax(org.x, end.x));
+    int j0 = cell_of(s->dem_ys, s->dem_my, fmin(org.y, end.y)),
+        j1 = cell_of(s->dem_ys, s->dem_my, fmax(org.y, end.y));
     int best = -1;
     double bt = INFINITY;
     for (int j = j0; j <= j1; j++)
@@ -303,7 +316,8 @@ int dem_first(const struct scene *s, vec3 org, vec3 dir, double tmin, double tma
             for (int h = 0; h < 2; h++) {
                 int k = s->dem_t0 + 2 * (j * (s->dem_mx - 1) + i) + h;
                 double tk;
-                if (tris_ray(&s->tr, k, org, dir, TRIS_EDGE_TOL, &tk) && tk > tmin && tk <= tmax && tk < bt) {
+                if (tris_ray(&s->tr, k, org, dir, TRIS_EDGE_TOL, &tk) && tk > tmin && tk <= tmax &&
+                    tk < bt) {
                     bt = tk;
                     best = k;
                 }
@@ -321,7 +335,8 @@ static void range_add(const struct dem *g, double x, double y, double *lo, doubl
 
 /* The crossings of the segment a b with the lines the terrain bends on: u,
  * v and u - v whole numbers, (u, v) the grid coordinates. */
-static void range_edge(const struct dem *g, const double *a, const double *b, double *lo, double *hi)
+static void range_edge(const struct dem *g, const double *a, const double *b, double *lo,
+                       double *hi)
 {
     double ua = (a[0] - g->x0) / g->d, va = (a[1] - g->y0) / g->d;
     double du = (b[0] - a[0]) / g->d, dv = (b[1] - a[1]) / g->d;
@@ -330,7 +345,12 @@ static void range_edge(const struct dem *g, const double *a, const double *b, do
         if (df[k] == 0) continue;
         double f1 = f0[k] + df[k];
         /* only the lines inside the grid bend it (outside, u and v are clamped) */
-        double cl = k == 0 ? 0 : k == 1 ? 0 : -(g->ny - 1), ch = k == 0 ? g->nx - 1 : k == 1 ? g->ny - 1 : g->nx - 1;
+        double cl = k == 0   ? 0
+                    : k == 1 ? 0
+                             : -(g->ny - 1),
+               ch = k == 0   ? g->nx - 1
+                    : k == 1 ? g->ny - 1
+                             : g->nx - 1;
         double from = fmax(ceil(fmin(f0[k], f1)), cl), to = fmin(floor(fmax(f0[k], f1)), ch);
         for (double L = from; L <= to; L++) {
             double t = (L - f0[k]) / df[k];
@@ -352,8 +372,10 @@ void dem_range_over(const struct dem *g, const double (*poly)[2], int n, double 
             bh[j] = fmax(bh[j], poly[k][j]);
         }
     }
-    int i0 = (int)fmax(0, ceil((bl[0] - g->x0) / g->d)), i1 = (int)fmin(g->nx - 1, floor((bh[0] - g->x0) / g->d));
-    int j0 = (int)fmax(0, ceil((bl[1] - g->y0) / g->d)), j1 = (int)fmin(g->ny - 1, floor((bh[1] - g->y0) / g->d));
+    int i0 = (int)fmax(0, ceil((bl[0] - g->x0) / g->d)),
+        i1 = (int)fmin(g->nx - 1, floor((bh[0] - g->x0) / g->d));
+    int j0 = (int)fmax(0, ceil((bl[1] - g->y0) / g->d)),
+        j1 = (int)fmin(g->ny - 1, floor((bh[1] - g->y0) / g->d));
     for (int j = j0; j <= j1; j++)
         for (int i = i0; i <= i1; i++) {
             double x = g->x0 + i * g->d, y = g->y0 + j * g->d;

@@ -22,13 +22,13 @@ enum building_type { BLD_BOX, BLD_POLYGON, BLD_MESH };
 
 struct building {
     enum building_type type;
-    long line;                 /* its line in the scene file */
-    int nfoot;                 /* footprint corners (box, polygon), counter-clockwise */
+    long line; /* its line in the scene file */
+    int nfoot; /* footprint corners (box, polygon), counter-clockwise */
     double (*foot)[2];
-    double z_base, z_roof;     /* extruded: the walls span z_base..z_roof */
-    double lo[3], hi[3];       /* bounding box */
-    int t0, t1;                /* its triangles: t0 <= t < t1 */
-    int mat;                   /* index into scene.mat */
+    double z_base, z_roof; /* extruded: the walls span z_base..z_roof */
+    double lo[3], hi[3];   /* bounding box */
+    int t0, t1;            /* its triangles: t0 <= t < t1 */
+    int mat;               /* index into scene.mat */
 };
 
 /* A triangle soup with per-triangle attributes, built up while loading. */
@@ -36,41 +36,41 @@ struct tris {
     int nv, nt, cap_v, cap_t;
     double (*v)[3];
     int (*t)[3];
-    unsigned char *kind;       /* enum surface_kind */
-    int *mat;                  /* index into scene.mat */
-    int *bld;                  /* building index, -1 for terrain */
+    unsigned char *kind; /* enum surface_kind */
+    int *mat;            /* index into scene.mat */
+    int *bld;            /* building index, -1 for terrain */
 };
 
 /* The receiver grid of the key file. */
 enum { ON_GROUND = 1, ON_ROOF = 2, ON_FACADE = 4 };
 struct rx_grid {
-    int nx, ny;                /* 0: no grid */
+    int nx, ny; /* 0: no grid */
     double spacing, height, region[4];
-    unsigned on;               /* ON_* */
-    long line;                 /* receiver_region_m's line */
+    unsigned on; /* ON_* */
+    long line;   /* receiver_region_m's line */
 };
 
 struct scene {
-    char *path;                /* the scene file, NULL for free space */
+    char *path; /* the scene file, NULL for free space */
     int nmat;
-    struct material *mat;      /* [0] the terrain's */
-    int has_ground;            /* 0 in free space */
-    double ground_z;           /* the plane (when there is no grid) */
-    struct dem dem;            /* dem.z == NULL: the plane */
+    struct material *mat;       /* [0] the terrain's */
+    int has_ground;             /* 0 in free space */
+    double ground_z;            /* the plane (when there is no grid) */
+    struct dem dem;             /* dem.z == NULL: the plane */
     int dem_t0, dem_mx, dem_my; /* its triangles from dem_t0, on an mx x my node mesh */
-    double *dem_xs, *dem_ys;   /* the mesh's node lines (the grid's and the aprons') */
+    double *dem_xs, *dem_ys;    /* the mesh's node lines (the grid's and the aprons') */
     int nbld, cap_bld;
     struct building *bld;
-    struct tris tr;            /* everything Embree holds */
+    struct tris tr; /* everything Embree holds */
     struct rx_grid grid;
     int nrx;
     struct receiver *rx;
     double domain[6];
-    long domain_line;          /* domain_m's line; 0: the default domain */
-    double origin[3];          /* Embree's float vertices are relative to it */
+    long domain_line; /* domain_m's line; 0: the default domain */
+    double origin[3]; /* Embree's float vertices are relative to it */
     RTCDevice dev;
     RTCScene rtc;
-    struct err rtc_err;        /* filled by Embree's error callback */
+    struct err rtc_err; /* filled by Embree's error callback */
     int rtc_failed;
 };
 

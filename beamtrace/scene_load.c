@@ -18,7 +18,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 /* A material from values i0.. of line n of key, appended to s->mat; its
  * index. */
 static int add_material(struct scene *s, const struct kv *kv, const char *key, int n, int i0,
@@ -48,8 +47,9 @@ static int read_ground(struct scene *s, const struct kv *kv, double max_cells, d
         s->nmat--;
     }
     if (kv_lines(kv, "ground_z_m") && kv_lines(kv, "ground_dem"))
-        return kv_error_at(kv, "ground_dem", 0, e, "a grid, and ground_z_m on line %ld: one or the other",
-                         kv_line(kv, "ground_z_m", 0));
+        return kv_error_at(kv, "ground_dem", 0, e,
+                           "a grid, and ground_z_m on line %ld: one or the other",
+                           kv_line(kv, "ground_z_m", 0));
     if (kv_lines(kv, "ground_dem")) {
         char path[4096];
         struct err ge;
@@ -67,7 +67,8 @@ static int read_ground(struct scene *s, const struct kv *kv, double max_cells, d
 static struct building *new_building(struct scene *s, enum building_type type, long line, int mat)
 {
     if (s->nbld == s->cap_bld)
-        s->bld = err_xrealloc(s->bld, (size_t)(s->cap_bld = s->cap_bld ? 2 * s->cap_bld : 64) * sizeof *s->bld);
+        s->bld = err_xrealloc(s->bld, (size_t)(s->cap_bld = s->cap_bld ? 2 * s->cap_bld : 64) *
+                                          sizeof *s->bld);
     struct building *b = &s->bld[s->nbld++];
     memset(b, 0, sizeof *b);
     b->type = type;
@@ -86,9 +87,9 @@ static int stand(struct scene *s, struct building *b, double h, const struct kv 
     b->z_roof = lo + h;
     if (!(b->z_roof > hi))
         return kv_error_at(kv, key, n, e,
-                         "a building below the ground: its roof (z = %g m, %g m above the lowest "
-                         "ground under it) is under the terrain's highest point there (z = %g m)",
-                         b->z_roof, h, hi);
+                           "a building below the ground: its roof (z = %g m, %g m above the lowest "
+                           "ground under it) is under the terrain's highest point there (z = %g m)",
+                           b->z_roof, h, hi);
     b->lo[0] = b->lo[1] = INFINITY;
     b->hi[0] = b->hi[1] = -INFINITY;
     for (int k = 0; k < b->nfoot; k++)
@@ -149,7 +150,8 @@ static int read_meshes(struct scene *s, const struct kv *kv, int mat, struct err
         struct building *b = new_building(s, BLD_MESH, kv_line(kv, "mesh", n), m);
         b->t0 = s->tr.nt;
         int v0 = s->tr.nv;
-        if (mesh_load(path, scale, bi, m, &s->tr, &me)) return kv_error_at(kv, "mesh", n, e, "%s", me.msg);
+        if (mesh_load(path, scale, bi, m, &s->tr, &me))
+            return kv_error_at(kv, "mesh", n, e, "%s", me.msg);
         b->t1 = s->tr.nt;
         int above = 0;
         for (int j = 0; j < 3; j++) {
@@ -165,8 +167,10 @@ static int read_meshes(struct scene *s, const struct kv *kv, int mat, struct err
             above |= v[2] > scene_ground_z(s, v[0], v[1]);
         }
         if (!above)
-            return kv_error_at(kv, "mesh", n, e, "%s: a building below the ground (no vertex is "
-                                               "above the terrain)", path);
+            return kv_error_at(kv, "mesh", n, e,
+                               "%s: a building below the ground (no vertex is "
+                               "above the terrain)",
+                               path);
     }
     return 0;
 }
@@ -227,7 +231,7 @@ static int read_domain(struct scene *s, const struct kv *kv, struct err *e)
     for (int j = 0; j < 3; j++)
         if (!(s->domain[2 * j] < s->domain[2 * j + 1]))
             return kv_error_at(kv, "domain_m", 0, e, "%c0 %g must be below %c1 %g", "xyz"[j],
-                             s->domain[2 * j], "xyz"[j], s->domain[2 * j + 1]);
+                               s -> domain[2 * j], "xyz"[j], s -> domain[2 * j + 1]);
     s->domain_line = kv_line(kv, "domain_m", 0);
     return 0;
 }
@@ -262,8 +266,7 @@ struct scene *scene_load(const char *path, struct err *e)
     return scene_load_limited(path, INFINITY, &cells, e);
 }
 
-struct scene *scene_load_limited(const char *path, double max_cells, double *cells,
-                                 struct err *e)
+struct scene *scene_load_limited(const char *path, double max_cells, double *cells, struct err *e)
 {
     *cells = 0;
     struct kv *kv = kv_load(path, "scene/1", e);

@@ -68,25 +68,31 @@ static int obj_read(const char *path, double scale, struct stl_mesh *m, struct e
             }
             double c[3];
             for (int j = 0; j < 3 && st == 0; j++)
-                if (num_parse_double(w[1 + j], strlen(w[1 + j]), &c[j]) != NUM_OK || !isfinite(c[j]))
+                if (num_parse_double(w[1 + j], strlen(w[1 + j]), &c[j]) != NUM_OK ||
+                    !isfinite(c[j]))
                     st = err_set(e, "%s:%ld: not a coordinate: '%.40s'", path, line, w[1 + j]);
             if (st) break;
-            if (m->nv == cap_v) m->v = err_xrealloc(m->v, (size_t)(cap_v = cap_v ? 2 * cap_v : 256) * sizeof *m->v);
+            if (m->nv == cap_v)
+                m->v = err_xrealloc(m->v, (size_t)(cap_v = cap_v ? 2 * cap_v : 256) * sizeof *m->v);
             for (int j = 0; j < 3; j++)
                 m->v[m->nv][j] = c[j] * scale;
             m->nv++;
         } else if (strcmp(w[0], "f") == 0) {
             if (n < 4 || n > MAXW) {
-                st = err_set(e, "%s:%ld: a face takes 3 to %d corners, not %d", path, line, MAXW - 1,
-                             n - 1);
+                st = err_set(e, "%s:%ld: a face takes 3 to %d corners, not %d", path, line,
+                             MAXW - 1, n - 1);
                 break;
             }
             for (int k = 1; k < n && st == 0; k++)
                 if ((idx[k] = obj_index(w[k], m->nv)) < 0)
-                    st = err_set(e, "%s:%ld: corner %d '%.40s': not a vertex index (1 to %d, or -1 "
-                                    "back)", path, line, k, w[k], m->nv);
+                    st = err_set(e,
+                                 "%s:%ld: corner %d '%.40s': not a vertex index (1 to %d, or -1 "
+                                 "back)",
+                                 path, line, k, w[k], m->nv);
             for (int k = 2; k + 1 < n && st == 0; k++) {
-                if (m->nt == cap_t) m->t = err_xrealloc(m->t, (size_t)(cap_t = cap_t ? 2 * cap_t : 256) * sizeof *m->t);
+                if (m->nt == cap_t)
+                    m->t = err_xrealloc(m->t,
+                                        (size_t)(cap_t = cap_t ? 2 * cap_t : 256) * sizeof *m->t);
                 m->t[m->nt][0] = (int)idx[1];
                 m->t[m->nt][1] = (int)idx[k];
                 m->t[m->nt][2] = (int)idx[k + 1];
@@ -96,8 +102,10 @@ static int obj_read(const char *path, double scale, struct stl_mesh *m, struct e
                    strcmp(w[0], "g") && strcmp(w[0], "o") && strcmp(w[0], "s") &&
                    strcmp(w[0], "usemtl") && strcmp(w[0], "mtllib") && strcmp(w[0], "l") &&
                    strcmp(w[0], "p")) {
-            st = err_set(e, "%s:%ld: '%.40s': not an OBJ statement beamtrace reads (v, f; vt, vn, g, "
-                            "o, s, usemtl, mtllib, l, p are passed over)", path, line, w[0]);
+            st = err_set(e,
+                         "%s:%ld: '%.40s': not an OBJ statement beamtrace reads (v, f; vt, vn, g, "
+                         "o, s, usemtl, mtllib, l, p are passed over)",
+                         path, line, w[0]);
         }
     }
     free(text);
@@ -131,10 +139,11 @@ static void weld(struct stl_mesh *m)
     }
     qsort(k, (size_t)m->nv, sizeof *k, cmp_vkey);
     for (int r = 0; r < m->nv; r++)
-        to[k[r].i] = r > 0 && cmp_vkey(&(struct vkey){{k[r].c[0], k[r].c[1], k[r].c[2]}, 0},
-                                         &(struct vkey){{k[r - 1].c[0], k[r - 1].c[1], k[r - 1].c[2]}, 0}) == 0
-                         ? to[k[r - 1].i]
-                         : k[r].i;
+        to[k[r].i] =
+            r > 0 && cmp_vkey(&(struct vkey){{k[r].c[0], k[r].c[1], k[r].c[2]}, 0},
+                              &(struct vkey){{k[r - 1].c[0], k[r - 1].c[1], k[r - 1].c[2]}, 0}) == 0
+                ? to[k[r - 1].i]
+                : k[r].i;
     int nt = 0;
     for (int t = 0; t < m->nt; t++) {
         int a = to[m->t[t][0]], b = to[m->t[t][1]], c = to[m->t[t][2]];
@@ -178,13 +187,15 @@ static int check_closed(const char *path, const struct stl_mesh *m, struct err *
             j++;
         const double *a = m->v[ed[i].lo], *b = m->v[ed[i].hi];
         if (j - i != 2)
-            st = err_set(e, "%s: %s mesh: the edge (%g, %g, %g)-(%g, %g, %g) belongs to %d "
-                            "triangle%s, not 2 (a building must be a closed surface)",
+            st = err_set(e,
+                         "%s: %s mesh: the edge (%g, %g, %g)-(%g, %g, %g) belongs to %d "
+                         "triangle%s, not 2 (a building must be a closed surface)",
                          path, j - i == 1 ? "an open" : "a non-manifold", a[0], a[1], a[2], b[0],
                          b[1], b[2], (int)(j - i), j - i == 1 ? "" : "s");
         else if (ed[i].dir == ed[i + 1].dir)
-            st = err_set(e, "%s: the triangles at the edge (%g, %g, %g)-(%g, %g, %g) are wound "
-                            "the same way (the mesh's orientation is inconsistent)",
+            st = err_set(e,
+                         "%s: the triangles at the edge (%g, %g, %g)-(%g, %g, %g) are wound "
+                         "the same way (the mesh's orientation is inconsistent)",
                          path, a[0], a[1], a[2], b[0], b[1], b[2]);
         i = j;
     }
@@ -202,9 +213,12 @@ int mesh_load(const char *path, double scale, int bi, int mat, struct tris *tr, 
 {
     struct stl_mesh m;
     int st;
-    if (ends_with(path, ".stl")) st = stl_read(path, scale, &m, e);
-    else if (ends_with(path, ".obj")) st = obj_read(path, scale, &m, e);
-    else return err_set(e, "%s: a mesh file is .stl or .obj", path);
+    if (ends_with(path, ".stl"))
+        st = stl_read(path, scale, &m, e);
+    else if (ends_with(path, ".obj"))
+        st = obj_read(path, scale, &m, e);
+    else
+        return err_set(e, "%s: a mesh file is .stl or .obj", path);
     if (st) return -1;
     weld(&m);
     if (m.nt == 0) st = err_set(e, "%s: every face is degenerate", path);

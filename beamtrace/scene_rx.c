@@ -41,9 +41,10 @@ void scene_domain_text(const struct scene *s, char *buf, size_t size)
         snprintf(buf, size, "the domain (domain_m on %s:%ld: x %g to %g, y %g to %g, z %g to %g m)",
                  s->path, s->domain_line, D[0], D[1], D[2], D[3], D[4], D[5]);
     else
-        snprintf(buf, size, "the scene's domain (x %g to %g, y %g to %g, z %g to %g m: the "
-                            "default, its geometry and receiver grid with a margin; domain_m in "
-                            "%s sets it)",
+        snprintf(buf, size,
+                 "the scene's domain (x %g to %g, y %g to %g, z %g to %g m: the "
+                 "default, its geometry and receiver grid with a margin; domain_m in "
+                 "%s sets it)",
                  D[0], D[1], D[2], D[3], D[4], D[5], s->path ? s->path : "the scene");
 }
 
@@ -81,9 +82,12 @@ int rx_read_grid(struct scene *s, const struct kv *kv, struct err *e)
         g->on = 0;
         for (int i = 0; i < kv_count(kv, "receiver_surfaces", 0); i++) {
             const char *w = kv_str(kv, "receiver_surfaces", 0, i);
-            if (strcmp(w, "ground") == 0) g->on |= ON_GROUND;
-            else if (strcmp(w, "roof") == 0) g->on |= ON_ROOF;
-            else if (strcmp(w, "facade") == 0) g->on |= ON_FACADE;
+            if (strcmp(w, "ground") == 0)
+                g->on |= ON_GROUND;
+            else if (strcmp(w, "roof") == 0)
+                g->on |= ON_ROOF;
+            else if (strcmp(w, "facade") == 0)
+                g->on |= ON_FACADE;
             else {
                 char msg[160];
                 snprintf(msg, sizeof msg, "unknown surface '%.60s' (ground, roof, facade)", w);
@@ -130,7 +134,8 @@ static int top_surface(const struct scene *s, double x, double y, double *z, vec
     for (int b = 0; b < s->nbld; b++) { /* extruded roofs, exactly, edges included */
         const struct building *bd = &s->bld[b];
         if (bd->type == BLD_MESH || !(bd->z_roof > *z) || x < bd->lo[0] || x > bd->hi[0] ||
-            y < bd->lo[1] || y > bd->hi[1] || !poly_contains((const double(*)[2])bd->foot, bd->nfoot, x, y))
+            y < bd->lo[1] || y > bd->hi[1] ||
+            !poly_contains((const double(*)[2])bd->foot, bd->nfoot, x, y))
             continue;
         *z = bd->z_roof;
         *n = v3(0, 0, 1);
@@ -236,8 +241,7 @@ int rx_build(struct scene *s, struct err *e)
             scene_domain_text(s, dom, sizeof dom);
             vec3 p = s->rx[i].p;
             return err_set(e, "%s:%ld: the receiver (%g, %g, %g) on the %s lies outside %s",
-                           s->path, s->rx[i].line, p.x, p.y, p.z, surface_name(s->rx[i].kind),
-                           dom);
+                           s->path, s->rx[i].line, p.x, p.y, p.z, surface_name(s->rx[i].kind), dom);
         }
     return 0;
 }
@@ -282,12 +286,12 @@ static double tri_distance(const struct tris *tr, int k, vec3 p)
     double d1 = v3_dot(ab, ap), d2 = v3_dot(ac, ap), d3 = v3_dot(ab, bp), d4 = v3_dot(ac, bp);
     double d5 = v3_dot(ab, cp), d6 = v3_dot(ac, cp);
     double va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
-    if (d1 <= 0 && d2 <= 0) return v3_norm(ap);                     /* corner a */
-    if (d3 >= 0 && d4 <= d3) return v3_norm(bp);                    /* corner b */
-    if (d6 >= 0 && d5 <= d6) return v3_norm(cp);                    /* corner c */
+    if (d1 <= 0 && d2 <= 0) return v3_norm(ap);                                  /* corner a */
+    if (d3 >= 0 && d4 <= d3) return v3_norm(bp);                                 /* corner b */
+    if (d6 >= 0 && d5 <= d6) return v3_norm(cp);                                 /* corner c */
     if (vc <= 0 && d1 >= 0 && d3 <= 0) return dist_to(p, a, ab, d1 / (d1 - d3)); /* edge ab */
     if (vb <= 0 && d2 >= 0 && d6 <= 0) return dist_to(p, a, ac, d2 / (d2 - d6)); /* edge ac */
-    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)                     /* edge bc */
+    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)                                 /* edge bc */
         return dist_to(p, b, v3_sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
     double den = 1 / (va + vb + vc); /* inside: the plane's distance */
     return v3_norm(v3_sub(p, v3_add(a, v3_add(v3_scale(ab, vb * den), v3_scale(ac, vc * den)))));
@@ -302,8 +306,8 @@ static int place(const struct scene *s, vec3 p, struct receiver *r, char *why, s
     if (!scene_in_domain(s, p)) {
         char dom[400];
         scene_domain_text(s, dom, sizeof dom);
-        snprintf(why, whysz, "the receiver (%g, %g, %g) lies outside %s: no beam goes there",
-                 p.x, p.y, p.z, dom);
+        snprintf(why, whysz, "the receiver (%g, %g, %g) lies outside %s: no beam goes there", p.x,
+                 p.y, p.z, dom);
         return -1;
     }
     double best = INFINITY;
@@ -341,8 +345,8 @@ static int place(const struct scene *s, vec3 p, struct receiver *r, char *why, s
     vec3 q = r->kind == SURF_FREE ? p : v3_add(p, v3_scale(r->n, 2 * ON_SURFACE_M));
     for (int b = 0; b < s->nbld; b++)
         if (scene_inside_building(s, b, q)) {
-            snprintf(why, whysz, "the receiver (%g, %g, %g) is inside the building of %s:%ld",
-                     p.x, p.y, p.z, s->path, s->bld[b].line);
+            snprintf(why, whysz, "the receiver (%g, %g, %g) is inside the building of %s:%ld", p.x,
+                     p.y, p.z, s->path, s->bld[b].line);
             return -1;
         }
     return 0;

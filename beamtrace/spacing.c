@@ -25,22 +25,18 @@ void spacing_auto(const struct profile *atm, vec3 src, double f_Hz, const double
         int n = (int)ceil(z1 - z0) + 1;
         for (int i = 0; i <= n; i++) {
             double z = i == n ? z1 : z0 + i;
-            if (z > z1)
-                z = z1;
+            if (z > z1) z = z1;
             profile_at(atm, z, &m);
             double g = fabs(m.c1) + hypot(m.vx1, m.vy1);
-            if (g > out->grad)
-                out->grad = g, out->z_grad = z, c = m.c;
+            if (g > out->grad) out->grad = g, out->z_grad = z, c = m.c;
         }
     }
     out->f_Hz = f_Hz;
     /* Phi = k kappa L^2 dtheta^2 per unit dtheta^2 */
     double per = 2 * M_PI * f_Hz / c * (out->grad / c) * L * L;
     double d = SPACING_MAX_DEG;
-    if (per > 0)
-        d = fmin(d, sqrt(SPACING_PHI / per) * 180 / M_PI);
-    if (d < SPACING_MIN_DEG)
-        d = SPACING_MIN_DEG, out->capped = 1;
+    if (per > 0) d = fmin(d, sqrt(SPACING_PHI / per) * 180 / M_PI);
+    if (d < SPACING_MIN_DEG) d = SPACING_MIN_DEG, out->capped = 1;
     out->dtheta_deg = d;
     double r = d * M_PI / 180;
     out->phi = per * r * r;

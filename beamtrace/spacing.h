@@ -35,14 +35,14 @@
 
 /* What the estimate found, for beamtrace -v. */
 struct spacing_estimate {
-    double dtheta_deg;  /* the spacing chosen */
-    double grad;        /* the largest |dc/dz| + |dv/dz| over the heights that matter [1/s] */
-    double z_grad;      /* the height of that gradient [m] */
-    double z0, z1;      /* the heights searched [m] */
-    double range_m;     /* horizontal distance from the source to the farthest receiver */
-    double f_Hz;        /* the highest frequency */
-    double phi;         /* the phase spread k kappa L^2 dtheta^2 at the spacing chosen */
-    int capped;         /* 1: the formula asked for less than SPACING_MIN_DEG */
+    double dtheta_deg; /* the spacing chosen */
+    double grad;       /* the largest |dc/dz| + |dv/dz| over the heights that matter [1/s] */
+    double z_grad;     /* the height of that gradient [m] */
+    double z0, z1;     /* the heights searched [m] */
+    double range_m;    /* horizontal distance from the source to the farthest receiver */
+    double f_Hz;       /* the highest frequency */
+    double phi;        /* the phase spread k kappa L^2 dtheta^2 at the spacing chosen */
+    int capped;        /* 1: the formula asked for less than SPACING_MIN_DEG */
 };
 
 /* The spacing for a source at src, the highest frequency f_Hz and receivers

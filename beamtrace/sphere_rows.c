@@ -12,20 +12,15 @@
 static const char *why(const struct sphgrid_error *e)
 {
     switch (e->fault) {
-    case SPHGRID_NO_ROWS:
-        return "no rows";
-    case SPHGRID_LAT_UNEVEN:
-        return "latitudes not evenly spaced";
+    case SPHGRID_NO_ROWS: return "no rows";
+    case SPHGRID_LAT_UNEVEN: return "latitudes not evenly spaced";
     case SPHGRID_LAT_STEP:
     case SPHGRID_LAT_RANGE:
-    case SPHGRID_LAT_OFFSET:
-        return "latitudes do not cover -90..90";
+    case SPHGRID_LAT_OFFSET: return "latitudes do not cover -90..90";
     case SPHGRID_LON_RANGE:
-        if ((double)e->n * e->step > 360 - 1e-6)
-            return "longitudes do not start at 0";
+        if ((double)e->n * e->step > 360 - 1e-6) return "longitudes do not start at 0";
         return "longitudes not evenly spaced over 360 degrees";
-    default:
-        return "longitudes not evenly spaced over 360 degrees";
+    default: return "longitudes not evenly spaced over 360 degrees";
     }
 }
 

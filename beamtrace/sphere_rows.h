@@ -10,8 +10,8 @@
 /* Why a channel's rows are not a sphere. */
 struct sphere_rows_fault {
     enum { ROWS_NOT_GRID, ROWS_TWICE, ROWS_HOLE } kind;
-    const char *why;          /* ROWS_NOT_GRID: what is wrong with the directions */
-    double lat_deg, lon_deg;  /* ROWS_TWICE: the row's direction; ROWS_HOLE: the one missing */
+    const char *why;         /* ROWS_NOT_GRID: what is wrong with the directions */
+    double lat_deg, lon_deg; /* ROWS_TWICE: the row's direction; ROWS_HOLE: the one missing */
 };
 
 /* The sphere g of the n rows (lat_deg[k], lon_deg[k]) and their rms phasors

@@ -5,8 +5,7 @@
 
 int airtab_make(const struct polar_set *s, double step_deg, struct airtab *t, struct err *e)
 {
-    if (s->n < 1)
-        return err_set(e, "%s: no polars", s->name);
+    if (s->n < 1) return err_set(e, "%s: no polars", s->name);
     double h = (step_deg > 0 ? step_deg : 0.25) * M_PI / 180;
     t->nre = s->n;
     t->na = (int)ceil(2 * M_PI / h) + 1;
@@ -15,8 +14,7 @@ int airtab_make(const struct polar_set *s, double step_deg, struct airtab *t, st
     t->logre = malloc(sizeof(double) * t->nre);
     t->cl = malloc(sizeof(double) * t->nre * t->na);
     t->cd = malloc(sizeof(double) * t->nre * t->na);
-    if (!t->logre || !t->cl || !t->cd)
-        return err_set(e, "out of memory");
+    if (!t->logre || !t->cl || !t->cd) return err_set(e, "out of memory");
     for (int q = 0; q < t->nre; q++) {
         t->logre[q] = log(s->p[q].re);
         /* one polar at a time: polar_eval of a set holding only it */
@@ -43,16 +41,12 @@ void airtab_eval(const void *ctx, double alpha, double re, double mach, double *
     /* alpha into [-pi, pi]: remainder() is exact for any finite alpha, where
      * alpha - 2 pi floor(...) loses every digit at 1e300; the index is
      * clamped as well, so that no angle (nan, inf) reads outside the table */
-    if (alpha < -M_PI || alpha >= M_PI)
-        alpha = remainder(alpha, 2 * M_PI);
+    if (alpha < -M_PI || alpha >= M_PI) alpha = remainder(alpha, 2 * M_PI);
     double x = (alpha - t->a0) / t->da;
-    if (!(x >= 0))
-        x = 0;
-    if (x > t->na - 1)
-        x = t->na - 1;
+    if (!(x >= 0)) x = 0;
+    if (x > t->na - 1) x = t->na - 1;
     int i = (int)x;
-    if (i > t->na - 2)
-        i = t->na - 2;
+    if (i > t->na - 2) i = t->na - 2;
     double fa = x - i;
     int q = 0;
     double fr = 0;

@@ -8,10 +8,10 @@
 #include "polar.h"
 
 struct airtab {
-    int nre, na;           /* Reynolds numbers, alpha points */
-    double *logre;         /* nre, increasing */
-    double a0, da;         /* alpha grid: a0 + i da, i = 0..na-1, rad */
-    double *cl, *cd;       /* nre x na */
+    int nre, na;     /* Reynolds numbers, alpha points */
+    double *logre;   /* nre, increasing */
+    double a0, da;   /* alpha grid: a0 + i da, i = 0..na-1, rad */
+    double *cl, *cd; /* nre x na */
 };
 
 /* Samples the (extended) set at step_deg (0.25 if 0). */
@@ -19,7 +19,6 @@ int airtab_make(const struct polar_set *s, double step_deg, struct airtab *t, st
 void airtab_free(struct airtab *t);
 
 /* An airfoil_fn (element.h) with ctx = a struct airtab. */
-void airtab_eval(const void *ctx, double alpha_rad, double re, double mach, double *cl,
-                 double *cd);
+void airtab_eval(const void *ctx, double alpha_rad, double re, double mach, double *cl, double *cd);
 
 #endif

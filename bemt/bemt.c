@@ -20,40 +20,65 @@
 #include <string.h>
 #include <sys/stat.h>
 
-enum { OPT_STEADY = 256, OPT_TOTALS, OPT_TRIM, OPT_NO_TRIM, OPT_AZ, OPT_POLARS, OPT_CACHE,
-       OPT_XFOIL, OPT_MAP, OPT_MAP_U, OPT_MAP_W, OPT_MAP_CT, OPT_XFOIL_TIMEOUT,
-       OPT_ALLOW_SUBSTITUTE };
+enum {
+    OPT_STEADY = 256,
+    OPT_TOTALS,
+    OPT_TRIM,
+    OPT_NO_TRIM,
+    OPT_AZ,
+    OPT_POLARS,
+    OPT_CACHE,
+    OPT_XFOIL,
+    OPT_MAP,
+    OPT_MAP_U,
+    OPT_MAP_W,
+    OPT_MAP_CT,
+    OPT_XFOIL_TIMEOUT,
+    OPT_ALLOW_SUBSTITUTE
+};
 
 static const struct opt_spec specs[] = {
-    {"harmonics", 'K', "K", "load harmonics k = 1..K in inclined flow (default: all that the "
-                            "azimuths resolve, azimuths/2 - 1)"},
+    {"harmonics", 'K', "K",
+     "load harmonics k = 1..K in inclined flow (default: all that the "
+     "azimuths resolve, azimuths/2 - 1)"},
     {"steady", OPT_STEADY, NULL, "the seed's uniform inflow: edgewise flow ignored, k = 0 only"},
     {"totals", OPT_TOTALS, NULL, "one row per waypoint and rotor with the totals (totals/1)"},
     {"trim", OPT_TRIM, NULL, "trim the collective to the requested ct (the default)"},
     {"no-trim", OPT_NO_TRIM, NULL, "keep the incoming collective: thrust as it comes"},
     {"map", OPT_MAP, NULL, "the rotor map (rotormap/1) for trajopt: VEHICLE MISSION, no waypoints"},
-    {"map-u", OPT_MAP_U, "LO:HI:N", "--map: edgewise speeds u in m/s (default every 3 m/s to "
-                                    "1.1 u_max)"},
-    {"map-w", OPT_MAP_W, "LO:HI:N", "--map: speeds w along body z in m/s (default every 2 m/s "
-                                    "to +-(1.1 u_max sin pitch_max + 2))"},
-    {"map-ct", OPT_MAP_CT, "LO:HI:N", "--map: thrust coefficients (default every 0.001 to "
-                                      "ct_max)"},
+    {"map-u", OPT_MAP_U, "LO:HI:N",
+     "--map: edgewise speeds u in m/s (default every 3 m/s to "
+     "1.1 u_max)"},
+    {"map-w", OPT_MAP_W, "LO:HI:N",
+     "--map: speeds w along body z in m/s (default every 2 m/s "
+     "to +-(1.1 u_max sin pitch_max + 2))"},
+    {"map-ct", OPT_MAP_CT, "LO:HI:N",
+     "--map: thrust coefficients (default every 0.001 to "
+     "ct_max)"},
     {"stations", 'n', "N", "blade stations, equal strips from hub to tip (default 40)"},
     {"azimuths", OPT_AZ, "N", "azimuths around the disk in inclined flow (default 36)"},
-    {"polars", OPT_POLARS, "PATH", "a polar/1 table for every section, or a folder of <airfoil>.csv: no XFOIL"},
+    {"polars", OPT_POLARS, "PATH",
+     "a polar/1 table for every section, or a folder of <airfoil>.csv: no XFOIL"},
     {"cache", OPT_CACHE, "DIR", "XFOIL polar cache (default ~/.cache/vtolnoise/polars)"},
     {"jobs", 'j', "N", "XFOIL processes at once (default: the cores)"},
     {"xfoil", OPT_XFOIL, "EXE", "the XFOIL program (default xfoil)"},
-    {"xfoil-timeout", OPT_XFOIL_TIMEOUT, "S", "CPU seconds an XFOIL run may use (default 10; "
-                                              "one asleep is killed after 20 times that)"},
-    {"allow-substitute", OPT_ALLOW_SUBSTITUTE, NULL, "a polar XFOIL cannot compute takes its "
-                                                     "neighbours' (a warning), not an error"},
+    {"xfoil-timeout", OPT_XFOIL_TIMEOUT, "S",
+     "CPU seconds an XFOIL run may use (default 10; "
+     "one asleep is killed after 20 times that)"},
+    {"allow-substitute", OPT_ALLOW_SUBSTITUTE, NULL,
+     "a polar XFOIL cannot compute takes its "
+     "neighbours' (a warning), not an error"},
     {0, 0, 0, 0},
 };
 
 static const struct opt_prog prog = {
-    "bemt", "[options] VEHICLE [WAYPOINTS]\n       bemt --map [options] VEHICLE MISSION",
-    "Blade loads of every rotor at every waypoint by BEMT; waypoints/1 in, loads/1 out.", specs, 1, NULL, 0,
+    "bemt",
+    "[options] VEHICLE [WAYPOINTS]\n       bemt --map [options] VEHICLE MISSION",
+    "Blade loads of every rotor at every waypoint by BEMT; waypoints/1 in, loads/1 out.",
+    specs,
+    1,
+    NULL,
+    0,
 };
 
 struct options {
@@ -81,8 +106,7 @@ static struct polar_set *polars_from_path(const struct blade *b, const char *pat
     struct stat sb;
     if (stat(path, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
         /* one table for every section: read once */
-        if (polar_read(path, &sets[0], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (polar_read(path, &sets[0], &e)) err_die(EXIT_DATA, "%s", e.msg);
         for (int k = 1; k < b->nshape; k++) {
             memcpy(sets[k].name, sets[0].name, sizeof sets[k].name);
             polar_set_copy(&sets[k], &sets[0]);
@@ -92,8 +116,7 @@ static struct polar_set *polars_from_path(const struct blade *b, const char *pat
     for (int k = 0; k < b->nshape; k++) {
         char file[1200];
         snprintf(file, sizeof file, "%s/%s.csv", path, b->shape[k].name);
-        if (polar_read(file, &sets[k], &e))
-            err_die(EXIT_DATA, "--polars: %s", e.msg);
+        if (polar_read(file, &sets[k], &e)) err_die(EXIT_DATA, "--polars: %s", e.msg);
     }
     return sets;
 }
@@ -108,43 +131,98 @@ static void rotor_setup(struct rotor_aero *ra, const struct blade *b, const stru
     if (op->polars) {
         sets = polars_from_path(b, op->polars);
     } else {
-        struct xfoil_opts xo = {.exe = op->xfoil, .cache_dir = op->cache, .jobs = op->jobs,
-                                .timeout_s = op->xfoil_timeout_s, .keep_going = 1};
+        struct xfoil_opts xo = {.exe = op->xfoil,
+                                .cache_dir = op->cache,
+                                .jobs = op->jobs,
+                                .timeout_s = op->xfoil_timeout_s,
+                                .keep_going = 1};
         if (!(sets = rotor_polars_xfoil(b, &xo, op->allow_substitute, omega, rho, mu, cs, &e)))
             err_die(EXIT_DATA, "%s", e.msg);
     }
-    if (rotor_aero_make(ra, b, sets, v->R_m, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rotor_aero_make(ra, b, sets, v->R_m, &e)) err_die(EXIT_DATA, "%s", e.msg);
 }
 
 /* ---- waypoints in, loads or totals out ---- */
 
 /* The waypoints/1 columns bemt reads (units and types from the schema). */
-enum { C_WP, C_T, C_V, C_ALPHA, C_RHO, C_C, C_ROTOR, C_BLADES, C_R, C_SPIN, C_OMEGA, C_CT,
-       C_COLL, NCOL };
+enum {
+    C_WP,
+    C_T,
+    C_V,
+    C_ALPHA,
+    C_RHO,
+    C_C,
+    C_ROTOR,
+    C_BLADES,
+    C_R,
+    C_SPIN,
+    C_OMEGA,
+    C_CT,
+    C_COLL,
+    NCOL
+};
 static const char *const in_cols[NCOL] = {
-    [C_WP] = "wp",         [C_T] = "t_s",           [C_V] = "V_mps",
-    [C_ALPHA] = "alpha_disk_deg", [C_RHO] = "rho_kgpm3", [C_C] = "c_mps",
-    [C_ROTOR] = "rotor",   [C_BLADES] = "blades",   [C_R] = "R_m",
-    [C_SPIN] = "spin",     [C_OMEGA] = "omega_radps", [C_CT] = "ct",
+    [C_WP] = "wp",
+    [C_T] = "t_s",
+    [C_V] = "V_mps",
+    [C_ALPHA] = "alpha_disk_deg",
+    [C_RHO] = "rho_kgpm3",
+    [C_C] = "c_mps",
+    [C_ROTOR] = "rotor",
+    [C_BLADES] = "blades",
+    [C_R] = "R_m",
+    [C_SPIN] = "spin",
+    [C_OMEGA] = "omega_radps",
+    [C_CT] = "ct",
     [C_COLL] = "collective_deg",
 };
 
 /* The columns of loads/1 and of totals/1 that bemt adds to the waypoints'. */
-enum { L_STATION, L_R, L_DR, L_CHORD, L_TC, L_TWIST, L_K, L_FX_RE, L_FX_IM, L_FPHI_RE,
-       L_FPHI_IM, L_AOA, L_CL, L_CD, L_RE, L_MACH, NLOAD };
+enum {
+    L_STATION,
+    L_R,
+    L_DR,
+    L_CHORD,
+    L_TC,
+    L_TWIST,
+    L_K,
+    L_FX_RE,
+    L_FX_IM,
+    L_FPHI_RE,
+    L_FPHI_IM,
+    L_AOA,
+    L_CL,
+    L_CD,
+    L_RE,
+    L_MACH,
+    NLOAD
+};
 static const char *const load_cols[NLOAD] = {
-    [L_STATION] = "station",     [L_R] = "r_m",           [L_DR] = "dr_m",
-    [L_CHORD] = "chord_m",       [L_TC] = "tc",           [L_TWIST] = "twist_deg",
-    [L_K] = "k",                 [L_FX_RE] = "fx_re_Npm", [L_FX_IM] = "fx_im_Npm",
-    [L_FPHI_RE] = "fphi_re_Npm", [L_FPHI_IM] = "fphi_im_Npm", [L_AOA] = "aoa_deg",
-    [L_CL] = "cl",               [L_CD] = "cd",           [L_RE] = "re",
+    [L_STATION] = "station",
+    [L_R] = "r_m",
+    [L_DR] = "dr_m",
+    [L_CHORD] = "chord_m",
+    [L_TC] = "tc",
+    [L_TWIST] = "twist_deg",
+    [L_K] = "k",
+    [L_FX_RE] = "fx_re_Npm",
+    [L_FX_IM] = "fx_im_Npm",
+    [L_FPHI_RE] = "fphi_re_Npm",
+    [L_FPHI_IM] = "fphi_im_Npm",
+    [L_AOA] = "aoa_deg",
+    [L_CL] = "cl",
+    [L_CD] = "cd",
+    [L_RE] = "re",
     [L_MACH] = "mach",
 };
 enum { T_THRUST, T_CT, T_TORQUE, T_POWER, T_CP, T_FM, T_COLLECTIVE, NTOTAL };
 static const char *const total_cols[NTOTAL] = {
-    [T_THRUST] = "thrust_N", [T_CT] = "ct_bemt", [T_TORQUE] = "torque_Nm",
-    [T_POWER] = "power_bemt_W", [T_CP] = "cp", [T_FM] = "fm",
+    [T_THRUST] = "thrust_N",
+    [T_CT] = "ct_bemt",
+    [T_TORQUE] = "torque_Nm",
+    [T_POWER] = "power_bemt_W",
+    [T_CP] = "cp",
+    [T_FM] = "fm",
     [T_COLLECTIVE] = "collective_bemt_deg",
 };
 
@@ -160,8 +238,7 @@ static void open_streams(struct streams *io, const struct options *op, const str
                          const char *in)
 {
     struct err e;
-    if (!(io->r = rec_open_path(in, "waypoints/1", 0, &e)))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!(io->r = rec_open_path(in, "waypoints/1", 0, &e))) err_die(EXIT_DATA, "%s", e.msg);
     if (rec_bind_fields(io->r, in_cols, NCOL, REC_REQUIRED, io->in, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     io->w = rec_writer_new(stdout, "standard output", op->totals ? "totals/1" : "loads/1",
@@ -184,14 +261,17 @@ static void write_totals(struct rec_writer *w, const int *oc, const struct rec_r
     double A = M_PI * R * R, vt = omega * R;
     double ctb = L->thrust_N / (rho * A * vt * vt), cp = L->power_W / (rho * A * vt * vt * vt);
     double fm = fabs(j->f.V_mps) < 1e-6 && cp > 0 && ctb > 0 ? pow(ctb, 1.5) / sqrt(2) / cp : NAN;
-    double v[NTOTAL] = {[T_THRUST] = L->thrust_N, [T_CT] = ctb, [T_TORQUE] = L->torque_Nm,
-                        [T_POWER] = L->power_W, [T_CP] = cp, [T_FM] = fm,
+    double v[NTOTAL] = {[T_THRUST] = L->thrust_N,
+                        [T_CT] = ctb,
+                        [T_TORQUE] = L->torque_Nm,
+                        [T_POWER] = L->power_W,
+                        [T_CP] = cp,
+                        [T_FM] = fm,
                         [T_COLLECTIVE] = (j->f.collective_rad + b->twist75_rad) * 180 / M_PI};
     rec_w_copy_row(w, row);
     for (int k = 0; k < NTOTAL; k++)
         rec_w_num(w, oc[k], v[k]);
-    if (rec_w_row(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
 }
 
 /* One loads/1 row per station and harmonic; the section's means on k = 0. */
@@ -222,8 +302,7 @@ static void write_loads(struct rec_writer *w, const int *oc, const struct rec_ro
             rec_w_num(w, oc[L_CD], k == 0 ? L->cd[s] : NAN);
             rec_w_num(w, oc[L_RE], k == 0 ? L->re[s] : NAN);
             rec_w_num(w, oc[L_MACH], k == 0 ? L->mach[s] : NAN);
-            if (rec_w_row(w, &e))
-                err_die(EXIT_DATA, "%s", e.msg);
+            if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
         }
     }
 }
@@ -231,8 +310,7 @@ static void write_loads(struct rec_writer *w, const int *oc, const struct rec_ro
 static int find_rotor(const struct vehicle *v, const char *name)
 {
     for (int i = 0; i < v->nrotors; i++)
-        if (strcmp(v->rotor[i].name, name) == 0)
-            return i;
+        if (strcmp(v->rotor[i].name, name) == 0) return i;
     return -1;
 }
 
@@ -245,7 +323,7 @@ struct batch {
         struct rec_row *row; /* the fields, for the output */
         long line;
         long long wp;
-        const char *rotor;   /* the vehicle's name of it */
+        const char *rotor; /* the vehicle's name of it */
     } in[BATCH];
     struct rotor_row rr[BATCH];
 };
@@ -298,17 +376,24 @@ static int read_row(struct run *run, struct batch *bt, int i, struct err *e)
                        "%s:%ld: rotor '%s': column omega_radps = %g rad/s: the tip speed "
                        "omega R must be below c_mps = %g m/s",
                        rec_filename(r), line, name, omega, cs);
-    if (!(bt->in[i].row = rec_row_save(r, bt->in[i].row)))
-        err_die(EXIT_DATA, "out of memory");
+    if (!(bt->in[i].row = rec_row_save(r, bt->in[i].row))) err_die(EXIT_DATA, "out of memory");
     bt->in[i].line = line;
     bt->in[i].wp = rec_int(r, h[C_WP]);
     bt->in[i].rotor = v->rotor[ri].name;
     const struct options *op = run->op;
     struct rotor_row *j = &bt->rr[i];
     j->collective0_rad = rec_num(r, h[C_COLL]) * M_PI / 180 - run->b->twist75_rad;
-    j->f = (struct disk_flow){omega, rho, viscosity_at(cs), cs, V, rec_num(r, h[C_ALPHA]) * M_PI / 180,
-                              (int)rec_int(r, h[C_SPIN]), j->collective0_rad, op->npsi,
-                              op->steady, op->totals ? 0 : op->K};
+    j->f = (struct disk_flow){omega,
+                              rho,
+                              viscosity_at(cs),
+                              cs,
+                              V,
+                              rec_num(r, h[C_ALPHA]) * M_PI / 180,
+                              (int)rec_int(r, h[C_SPIN]),
+                              j->collective0_rad,
+                              op->npsi,
+                              op->steady,
+                              op->totals ? 0 : op->K};
     j->T_req_N = rec_num(r, h[C_CT]) * rho * M_PI * omega * omega * pow(v->R_m, 4);
     return 0;
 }
@@ -321,15 +406,13 @@ static int read_batch(struct run *run, struct batch *bt, struct err *e)
 {
     int status = 1;
     for (bt->n = 0; bt->n < BATCH && (status = rec_next(run->io.r, e)) > 0; bt->n++) {
-        if (read_row(run, bt, bt->n, e))
-            return -1;
+        if (read_row(run, bt, bt->n, e)) return -1;
         const struct disk_flow *f = &bt->rr[bt->n].f;
         if (!run->have_setup) {
-            rotor_setup(&run->ra, run->b, run->op, run->v, f->omega_radps, f->rho_kgpm3,
-                        f->mu_Pas, f->c_mps);
+            rotor_setup(&run->ra, run->b, run->op, run->v, f->omega_radps, f->rho_kgpm3, f->mu_Pas,
+                        f->c_mps);
             run->have_setup = 1;
-            if (rec_w_begin(run->io.w, e))
-                err_die(EXIT_DATA, "%s", e->msg);
+            if (rec_w_begin(run->io.w, e)) err_die(EXIT_DATA, "%s", e->msg);
         }
     }
     return status;
@@ -366,8 +449,8 @@ static void write_batch(struct run *run, const struct batch *bt)
                      (j->collective0_rad + b->twist75_rad) * 180 / M_PI, j->L.power_W / 1e3);
         else if (run->st->verbosity > 0)
             err_info("wp %lld %s: thrust %.1f N, asked %.1f N (%+.2f %%), power %.2f kW",
-                     bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N, j->T_req_N,
-                     100 * j->mismatch, j->L.power_W / 1e3);
+                     bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N, j->T_req_N, 100 * j->mismatch,
+                     j->L.power_W / 1e3);
         if (op->totals)
             write_totals(run->io.w, run->io.out, bt->in[i].row, b, j, run->v->R_m);
         else
@@ -384,8 +467,7 @@ struct pending {
 static void write_pending(void *ctx)
 {
     const struct pending *p = ctx;
-    if (p->bt)
-        write_batch(p->run, p->bt);
+    if (p->bt) write_batch(p->run, p->bt);
 }
 
 static void print_summary(const struct report *rep, const struct options *op)
@@ -409,8 +491,7 @@ static struct batch *batch_new(int nst, int K)
     struct batch *bt = err_xrealloc(NULL, sizeof *bt);
     memset(bt, 0, sizeof *bt);
     for (int i = 0; i < BATCH; i++)
-        if (disk_loads_alloc(&bt->rr[i].L, nst, K))
-            err_die(EXIT_DATA, "out of memory");
+        if (disk_loads_alloc(&bt->rr[i].L, nst, K)) err_die(EXIT_DATA, "out of memory");
     return bt;
 }
 
@@ -436,8 +517,7 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
     struct batch *bt[2] = {NULL, NULL}; /* the second only for a stream of more rows */
     struct pending done = {&run, NULL};
     for (int cur = 0, status = 1; status > 0; cur = !cur) {
-        if (!bt[cur])
-            bt[cur] = batch_new(b->n, op->totals ? 0 : op->K);
+        if (!bt[cur]) bt[cur] = batch_new(b->n, op->totals ? 0 : op->K);
         if ((status = read_batch(&run, bt[cur], &e)) < 0) {
             write_pending(&done); /* what was solved before the bad row */
             err_die(EXIT_DATA, "%s", e.msg);
@@ -447,12 +527,9 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
         done.bt = bt[cur];
     }
     write_pending(&done);
-    if (!run.have_setup)
-        err_die(EXIT_DATA, "%s: no waypoints", rec_filename(run.io.r));
-    if (rec_w_end(run.io.w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (st->verbosity >= 0)
-        print_summary(&run.rep, op);
+    if (!run.have_setup) err_die(EXIT_DATA, "%s: no waypoints", rec_filename(run.io.r));
+    if (rec_w_end(run.io.w, &e)) err_die(EXIT_DATA, "%s", e.msg);
+    if (st->verbosity >= 0) print_summary(&run.rep, op);
     batch_free(bt[0]);
     batch_free(bt[1]);
     rotor_aero_free(&run.ra);
@@ -469,8 +546,7 @@ static void warn_off_thrust(const struct map_grid *g, const struct map_point *pt
     double worst;
     size_t iworst, np = (size_t)g->u.n * g->w.n * g->ct.n;
     int off = (int)map_off_thrust(g, pts, kT, &worst, &iworst);
-    if (!off)
-        return;
+    if (!off) return;
     int iu = (int)(iworst / ((size_t)g->w.n * g->ct.n)), iw = (int)(iworst / g->ct.n % g->w.n);
     int ic = (int)(iworst % g->ct.n);
     err_warn("--map: %d of %zu points end off their thrust, where BEMT's thrust jumps with the "
@@ -497,7 +573,12 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
     rotor_setup(&ra, b, op, v, omega, air.rho_kgpm3, mu, air.c_mps);
     struct disk d = {v->blades, v->R_m, v->hub_radius_m, b->n, ra.stations, 1, 1};
     struct disk_flow f = {omega, air.rho_kgpm3, mu, air.c_mps, 0, 0, 1, 0, op->npsi, op->steady, 0};
-    struct map_rotor mr = {v->blades, v->R_m, omega, b->twist75_rad, air.rho_kgpm3, air.c_mps,
+    struct map_rotor mr = {v->blades,
+                           v->R_m,
+                           omega,
+                           b->twist75_rad,
+                           air.rho_kgpm3,
+                           air.c_mps,
                            air.rho_kgpm3 * M_PI * omega * omega * pow(v->R_m, 4)};
     struct map_point *pts = err_xrealloc(NULL, sizeof *pts * (size_t)g->u.n * g->w.n * g->ct.n);
     if (st->verbosity > 0)
@@ -505,12 +586,9 @@ static void run_map(struct options *op, const struct opt_state *st, const struct
                  "kg/m3, c %.6g m/s, Omega %g rad/s",
                  g->u.n, g->w.n, g->ct.n, g->u.lo, g->u.hi, g->w.lo, g->w.hi, g->ct.lo, g->ct.hi,
                  air.rho_kgpm3, air.c_mps, omega);
-    if (map_compute(&d, &f, mr.kT_N, g, pts, &e))
-        err_die(EXIT_DATA, "--map: %s", e.msg);
-    if (st->verbosity >= 0)
-        warn_off_thrust(g, pts, mr.kT_N);
-    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1",
-                                          st->header_mode);
+    if (map_compute(&d, &f, mr.kT_N, g, pts, &e)) err_die(EXIT_DATA, "--map: %s", e.msg);
+    if (st->verbosity >= 0) warn_off_thrust(g, pts, mr.kT_N);
+    struct rec_writer *w = rec_writer_new(stdout, "standard output", "rotormap/1", st->header_mode);
     if (mapfile_write(w, st->command, g, pts, &mr, &e) || rec_w_end(w, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     free(pts);
@@ -559,17 +637,14 @@ int main(int argc, char **argv)
         opt_usage_error(&st, "--map needs a vehicle file and a mission file");
     if (argc - optind < 1 || argc - optind > 2)
         opt_usage_error(&st, "need a vehicle file and at most one waypoints stream");
-    if (op.map && op.totals)
-        opt_usage_error(&st, "--map writes rotormap/1: no --totals");
+    if (op.map && op.totals) opt_usage_error(&st, "--map writes rotormap/1: no --totals");
     if (op.K >= 0 && 2 * op.K >= op.npsi)
         opt_usage_error(&st, "%d harmonics need more than %d azimuths", op.K, 2 * op.K);
     if (op.K < 0) /* every harmonic the azimuths resolve */
         op.K = op.npsi / 2 - 1 > 32 ? 32 : op.npsi / 2 - 1;
-    if (op.steady)
-        op.K = 0;
+    if (op.steady) op.K = 0;
     struct vehicle v;
-    if (vehicle_load(argv[optind], &v, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (vehicle_load(argv[optind], &v, &e)) err_die(EXIT_DATA, "%s", e.msg);
     if (!v.blade_file[0])
         err_die(EXIT_DATA, "%s: no blade_file: bemt needs the blade's geometry", argv[optind]);
     struct blade b;

@@ -36,13 +36,11 @@ static int find_shape(const struct blade *b, int n, const double *x, const doubl
 {
     for (int k = 0; k < b->nshape; k++) {
         const struct blade_shape *s = &b->shape[k];
-        if (s->n != n)
-            continue;
+        if (s->n != n) continue;
         double d = 0;
         for (int i = 0; i < n && d <= tol; i++)
             d = fmax(d, hypot(s->x[i] - x[i], s->y[i] - y[i]));
-        if (d <= tol)
-            return k;
+        if (d <= tol) return k;
     }
     return -1;
 }
@@ -72,8 +70,7 @@ static void at_75(struct blade *b, double R)
 static int from_stl(const char *path, double scale, struct blade *b, struct err *e)
 {
     struct stl_mesh m;
-    if (stl_read(path, scale, &m, e))
-        return -1;
+    if (stl_read(path, scale, &m, e)) return -1;
     double lo[3], hi[3];
     stl_bounds(&m, lo, hi);
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
@@ -90,8 +87,8 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
     for (int i = 0; i < b->n; i++)
         order[i] = i;
     for (int i = 1; i < b->n; i++)
-        for (int j = i; j > 0 && fabs(b->st[order[j]].r_m - r75) < fabs(b->st[order[j - 1]].r_m - r75);
-             j--) {
+        for (int j = i;
+             j > 0 && fabs(b->st[order[j]].r_m - r75) < fabs(b->st[order[j - 1]].r_m - r75); j--) {
             int t = order[j];
             order[j] = order[j - 1], order[j - 1] = t;
         }
@@ -110,14 +107,12 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
             snprintf(name, sizeof name, "section at r = %.4g m", st->r_m);
             k = add_shape(b, name, s->n, s->x, s->y, e);
         }
-        if (k < 0)
-            rc = -1;
+        if (k < 0) rc = -1;
         st->shape = k;
     }
     stl_free(&m);
     free(s);
-    if (rc)
-        return err_prefix(e, "%s", path);
+    if (rc) return err_prefix(e, "%s", path);
     return 0;
 }
 
@@ -126,8 +121,7 @@ static int from_stl(const char *path, double scale, struct blade *b, struct err 
 static int read_coords(const char *path, double *x, double *y, int *n, struct err *e)
 {
     FILE *f = fopen(path, "r");
-    if (!f)
-        return err_set(e, "%s: cannot open the airfoil file", path);
+    if (!f) return err_set(e, "%s: cannot open the airfoil file", path);
     char line[256];
     int k = 0, ln = 0, rc = 0;
     while (fgets(line, sizeof line, f)) {
@@ -147,8 +141,7 @@ static int read_coords(const char *path, double *x, double *y, int *n, struct er
         }
     }
     fclose(f);
-    if (!rc && k < 21)
-        rc = err_set(e, "%s: %d points, an airfoil needs at least 21", path, k);
+    if (!rc && k < 21) rc = err_set(e, "%s: %d points, an airfoil needs at least 21", path, k);
     *n = k;
     return rc;
 }
@@ -165,13 +158,11 @@ static int table_shape(struct blade *b, const char *table, const char *airfoil, 
                        double *y, struct err *e)
 {
     for (int k = 0; k < b->nshape; k++)
-        if (strcmp(b->shape[k].name, airfoil) == 0)
-            return k;
+        if (strcmp(b->shape[k].name, airfoil) == 0) return k;
     double m, p, t;
     struct err pe;
     if (naca4_parse(airfoil, &m, &p, &t, &pe) == 0) {
-        if (naca4_coords(airfoil, 201, x, y, e))
-            return -1;
+        if (naca4_coords(airfoil, 201, x, y, e)) return -1;
         return add_shape(b, airfoil, 201, x, y, e);
     }
     /* a coordinate file beside the table */
@@ -182,8 +173,7 @@ static int table_shape(struct blade *b, const char *table, const char *airfoil, 
     else
         snprintf(path, sizeof path, "%.*s/%s", (int)(slash - table), table, airfoil);
     int n = 0;
-    if (read_coords(path, x, y, &n, e))
-        return -1;
+    if (read_coords(path, x, y, &n, e)) return -1;
     return add_shape(b, airfoil, n, x, y, e);
 }
 
@@ -191,7 +181,8 @@ static int stations_from_rows(const char *path, struct table_work *w, int nr, st
                               struct err *e)
 {
     const struct bladetab_row *rows = w->rows;
-    const double lo = b->st[0].r_m - b->st[0].dr_m / 2, hi = b->st[b->n - 1].r_m + b->st[0].dr_m / 2;
+    const double lo = b->st[0].r_m - b->st[0].dr_m / 2,
+                 hi = b->st[b->n - 1].r_m + b->st[0].dr_m / 2;
     if (rows[0].r_m > lo + 1e-9 || rows[nr - 1].r_m < hi - 1e-9)
         return err_set(e, "%s: the rows cover r = %g to %g m, the blade runs from %g to %g m", path,
                        rows[0].r_m, rows[nr - 1].r_m, lo, hi);
@@ -206,8 +197,7 @@ static int stations_from_rows(const char *path, struct table_work *w, int nr, st
         st->twist_rad = (a->twist_deg + t * (c->twist_deg - a->twist_deg)) * M_PI / 180;
         st->tc = a->tc + t * (c->tc - a->tc);
         int k = table_shape(b, path, a->airfoil, w->x, w->y, e);
-        if (k < 0)
-            return err_prefix(e, "%s:%ld", path, a->line);
+        if (k < 0) return err_prefix(e, "%s:%ld", path, a->line);
         st->shape = k;
     }
     return 0;
@@ -217,24 +207,21 @@ static int from_table(const char *path, struct blade *b, struct err *e)
 {
     struct table_work *w = err_xrealloc(NULL, sizeof *w); /* not on the stack */
     int nr, rc = bladetab_read(path, &w->rows, &nr, e);
-    if (rc == 0)
-        rc = stations_from_rows(path, w, nr, b, e);
+    if (rc == 0) rc = stations_from_rows(path, w, nr, b, e);
     free(w->rows);
     free(w);
     return rc;
 }
 
-int blade_load(const char *path, double scale, double R_m, double r_hub_m, int n,
-               struct blade *b, struct err *e)
+int blade_load(const char *path, double scale, double R_m, double r_hub_m, int n, struct blade *b,
+               struct err *e)
 {
     memset(b, 0, sizeof *b);
     if (n < 2 || n > BLADE_MAX_STATIONS)
         return err_set(e, "%d stations: need 2 to %d", n, BLADE_MAX_STATIONS);
-    if (!(R_m > r_hub_m) || !(r_hub_m > 0))
-        return err_set(e, "the blade needs 0 < hub radius < R");
+    if (!(R_m > r_hub_m) || !(r_hub_m > 0)) return err_set(e, "the blade needs 0 < hub radius < R");
     b->shape = calloc(BLADE_MAX_SHAPES, sizeof *b->shape);
-    if (!b->shape)
-        return err_set(e, "out of memory");
+    if (!b->shape) return err_set(e, "out of memory");
     stations(b, R_m, r_hub_m, n);
     int rc = ends_with_stl(path) ? from_stl(path, scale, b, e) : from_table(path, b, e);
     if (rc) {

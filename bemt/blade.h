@@ -10,14 +10,14 @@
 #define BLADE_MAX_SHAPES 64
 
 struct blade_shape {
-    char name[128];           /* NACA designation, file name, or "section at r = ..." */
+    char name[128]; /* NACA designation, file name, or "section at r = ..." */
     int n;
     double x[SECTION_MAX_POINTS], y[SECTION_MAX_POINTS]; /* normalised, XFOIL order */
 };
 
 struct blade_station {
     double r_m, dr_m, chord_m, twist_rad, tc;
-    int shape;                /* index into shapes */
+    int shape; /* index into shapes */
 };
 
 struct blade {
@@ -34,8 +34,8 @@ struct blade {
  * the chord sharing one shape; or a blade/1 table interpolated linearly in
  * r (its rows must cover [r_hub, R]), each station taking the airfoil of
  * the row at or below it.  Errors name the file (and line). */
-int blade_load(const char *path, double scale, double R_m, double r_hub_m, int n,
-               struct blade *b, struct err *e);
+int blade_load(const char *path, double scale, double R_m, double r_hub_m, int n, struct blade *b,
+               struct err *e);
 
 void blade_free(struct blade *b);
 

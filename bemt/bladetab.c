@@ -8,8 +8,10 @@
 #include <string.h>
 
 enum { B_R, B_CHORD, B_TWIST, B_TC, B_AIRFOIL, NB };
-static const char *const names[NB] = {[B_R] = "r_m", [B_CHORD] = "chord_m",
-                                      [B_TWIST] = "twist_deg", [B_TC] = "tc",
+static const char *const names[NB] = {[B_R] = "r_m",
+                                      [B_CHORD] = "chord_m",
+                                      [B_TWIST] = "twist_deg",
+                                      [B_TC] = "tc",
                                       [B_AIRFOIL] = "airfoil"};
 
 /* The reader's current row into w (after row n - 1 of rows). */
@@ -23,8 +25,8 @@ static int read_row(const struct rec_reader *r, const int *h, const struct blade
     w->r_m = rec_num(r, h[B_R]), w->chord_m = rec_num(r, h[B_CHORD]);
     w->twist_deg = rec_num(r, h[B_TWIST]), w->tc = rec_num(r, h[B_TC]);
     if (strlen(foil) >= sizeof w->airfoil)
-        return err_set(e, "%s:%ld: airfoil: a name of %zu characters, %zu at most", file,
-                       w->line, strlen(foil), sizeof w->airfoil - 1);
+        return err_set(e, "%s:%ld: airfoil: a name of %zu characters, %zu at most", file, w->line,
+                       strlen(foil), sizeof w->airfoil - 1);
     memcpy(w->airfoil, foil, strlen(foil) + 1);
     if (n > 0 && !(w->r_m > rows[n - 1].r_m))
         return err_set(e, "%s:%ld: r_m %g: radii must increase from root to tip", file, w->line,
@@ -36,8 +38,7 @@ int bladetab_read(const char *path, struct bladetab_row **rows, int *n, struct e
 {
     *rows = NULL, *n = 0;
     struct rec_reader *r = rec_open_path(path, "blade/1", 0, e);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     int h[NB], cap = 0;
     int st = rec_bind_fields(r, names, NB, REC_REQUIRED, h, e);
     while (st == 0 && (st = rec_next(r, e)) > 0) {
@@ -46,12 +47,10 @@ int bladetab_read(const char *path, struct bladetab_row **rows, int *n, struct e
             *rows = err_xrealloc(*rows, (size_t)cap * sizeof **rows);
         }
         st = read_row(r, h, *rows, *n, &(*rows)[*n], e);
-        if (st == 0)
-            (*n)++;
+        if (st == 0) (*n)++;
     }
     rec_close(r);
-    if (st == 0 && *n < 2)
-        st = err_set(e, "%s: %d rows: a blade needs at least 2", path, *n);
+    if (st == 0 && *n < 2) st = err_set(e, "%s: %d rows: a blade needs at least 2", path, *n);
     if (st) {
         free(*rows);
         *rows = NULL, *n = 0;

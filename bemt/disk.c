@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 int disk_loads_alloc(struct disk_loads *L, int n, int K)
 {
     memset(L, 0, sizeof *L);
@@ -41,8 +40,7 @@ static int check_flow(const struct disk *d, const struct disk_flow *f, struct er
         return err_set(e, "air density, viscosity and speed of sound must be positive");
     if (!isfinite(f->V_mps) || !isfinite(f->alpha_disk_rad) || !isfinite(f->collective_rad))
         return err_set(e, "speed, disk angle of attack and collective must be numbers");
-    if (f->npsi < 1 || f->npsi > 720)
-        return err_set(e, "%d azimuths: need 1 to 720", f->npsi);
+    if (f->npsi < 1 || f->npsi > 720) return err_set(e, "%d azimuths: need 1 to 720", f->npsi);
     if (d->n < 1 || d->blades < 1 || !(d->R_m > d->r_hub_m) || !(d->r_hub_m >= 0))
         return err_set(e, "the blade needs stations, blades and R > hub radius");
     return 0;
@@ -153,8 +151,7 @@ static void annulus_eval(const struct annulus *an, double v, double a, double *R
 {
     double F = annulus_F(an, v, a), kx = skew(an, v), fx = 0, fphi = 0;
     for (int j = 0; j < an->npsi; j++) {
-        if (an->rev[j])
-            continue;
+        if (an->rev[j]) continue;
         struct element_result o;
         annulus_element(an, v, a, kx, j, &o);
         fx += o.fx_Npm;
@@ -175,8 +172,7 @@ static double swirl_step(const struct annulus *an, double v, double a)
     annulus_eval(an, v, a, &R1, &R2);
     const struct element *el = an->el;
     double ua = an->Vx + v, U = sqrt(an->Ve * an->Ve + ua * ua), r = el->r_m;
-    double m = 4 * M_PI * r * r * an->f->rho_kgpm3 * annulus_F(an, v, a) * U *
-               an->f->omega_radps;
+    double m = 4 * M_PI * r * r * an->f->rho_kgpm3 * annulus_F(an, v, a) * U * an->f->omega_radps;
     double next = a + R2 / m;
     return fmax(fmin(next, 0.5), -0.5);
 }
@@ -194,8 +190,7 @@ static int annulus_newton(const struct annulus *an, double *vp, double *ap, int 
     double J[4] = {(A1 - R1) / dv, (B1 - R1) / da, (A2 - R2) / dv, (B2 - R2) / da};
     for (int it = 0; it < max; it++) {
         double det = J[0] * J[3] - J[1] * J[2];
-        if (!isfinite(det) || det == 0)
-            return 0;
+        if (!isfinite(det) || det == 0) return 0;
         double sv = -(R1 * J[3] - J[1] * R2) / det, sa = -(J[0] * R2 - J[2] * R1) / det;
         if (!isfinite(sv) || !isfinite(sa) || fabs(sv) > 0.5 * (1 + fabs(v)) || fabs(sa) > 0.2)
             return 0;
@@ -256,8 +251,7 @@ static int annulus_bracket_solve(struct annulus *an, double guess, int have_gues
             prev = x, gp = g;
         }
     }
-    if (!found)
-        return 0;
+    if (!found) return 0;
     *v_out = root_brent(annulus_residual, an, lo, hi, 1e-10, 1e-11, 200);
     return 1;
 }
@@ -267,21 +261,17 @@ static int annulus_bracket_solve(struct annulus *an, double guess, int have_gues
 static int annulus_solve(struct annulus *an, int have_guess, double *v, double *a)
 {
     double v0 = *v, a0 = *a;
-    if (have_guess && annulus_newton(an, v, a, 8))
-        return 1;
+    if (have_guess && annulus_newton(an, v, a, 8)) return 1;
     *v = v0, *a = have_guess ? a0 : 0;
     for (int outer = 0; outer < 40; outer++) {
         an->a = *a;
-        if (!annulus_bracket_solve(an, *v, have_guess || outer > 0, v))
-            return 0;
+        if (!annulus_bracket_solve(an, *v, have_guess || outer > 0, v)) return 0;
         double next = swirl_step(an, *v, *a);
-        if (fabs(next - *a) < 1e-6)
-            break;
+        if (fabs(next - *a) < 1e-6) break;
         *a = next;
     }
     double vn = *v, an_ = *a;
-    if (annulus_newton(an, &vn, &an_, 8))
-        *v = vn, *a = an_;
+    if (annulus_newton(an, &vn, &an_, 8)) *v = vn, *a = an_;
     return 1;
 }
 
@@ -300,19 +290,16 @@ static void azimuth_tables(int npsi, int K, double *cpsi, double *spsi, double *
     }
 }
 
-int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_loads *L,
-               struct err *e)
+int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_loads *L, struct err *e)
 {
-    if (check_flow(d, f, e))
-        return -1;
+    if (check_flow(d, f, e)) return -1;
     double edge = f->V_mps * cos(f->alpha_disk_rad); /* edgewise speed */
     int npsi = (f->steady || fabs(edge) < 1e-6) ? 1 : f->npsi;
     if (npsi > 1 && 2 * f->K >= npsi)
         return err_set(e, "%d harmonics need more than %d azimuths", f->K, 2 * f->K);
     L->npsi = npsi;
     L->reverse = L->unsolved = 0;
-    if (L->fx_psi)
-        memset(L->fx_psi, 0, sizeof(double) * d->n * npsi);
+    if (L->fx_psi) memset(L->fx_psi, 0, sizeof(double) * d->n * npsi);
     size_t nh = (size_t)d->n * (L->K + 1);
     memset(L->fx_re, 0, nh * sizeof(double));
     memset(L->fx_im, 0, nh * sizeof(double));
@@ -326,9 +313,10 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
     int have_prev = 0;
     for (int s = 0; s < d->n; s++) {
         const struct station *st = &d->st[s];
-        struct element el = {st->r_m, st->chord_m, st->twist_rad + f->collective_rad,
-                             d->r_hub_m, d->R_m, d->blades, d->tip_loss, d->hub_loss,
-                             st->airfoil, st->airfoil_ctx};
+        struct element el = {st->r_m,        st->chord_m, st->twist_rad + f->collective_rad,
+                             d->r_hub_m,     d->R_m,      d->blades,
+                             d->tip_loss,    d->hub_loss, st->airfoil,
+                             st->airfoil_ctx};
         double sums[5] = {0};
         int solved = 0;
         {
@@ -351,8 +339,7 @@ int disk_solve(const struct disk *d, const struct disk_flow *f, struct disk_load
                     annulus_element(&an, v, a, kx, j, &o);
                     accumulate(L, s, npsi, ck + (size_t)j * (L->K + 1), sk + (size_t)j * (L->K + 1),
                                &o, sums);
-                    if (L->fx_psi)
-                        L->fx_psi[(size_t)s * npsi + j] = o.fx_Npm;
+                    if (L->fx_psi) L->fx_psi[(size_t)s * npsi + j] = o.fx_Npm;
                     solved++;
                 }
             }
@@ -398,8 +385,7 @@ static double trim_fn(double dtheta, void *p)
 int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct disk_loads *L,
               struct err *e)
 {
-    if (check_flow(d, f, e))
-        return -1;
+    if (check_flow(d, f, e)) return -1;
     struct trim_ctx c = {d, *f, L, thrust_N, 0};
     const double span = 25 * M_PI / 180, deg = M_PI / 180;
     const double tol = 5e-10 * fabs(thrust_N) + 1e-9;
@@ -419,8 +405,7 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
     double sigma = d->blades * chord_dr / (M_PI * d->R_m * (d->R_m - d->r_hub_m));
     double vt = f->omega_radps * d->R_m;
     double slope = f->rho_kgpm3 * M_PI * d->R_m * d->R_m * vt * vt * sigma * 2 * M_PI / 12;
-    if (!(slope > 0))
-        slope = fabs(thrust_N) / deg + 1;
+    if (!(slope > 0)) slope = fabs(thrust_N) / deg + 1;
     double x = 0, fx = trim_fn(0, &c), xp = NAN, fp = NAN;
     double lo = NAN, hi = NAN, width = INFINITY, tmin = fx, tmax = fx;
     int slow = 0;
@@ -429,10 +414,8 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
             f->collective_rad += x;
             return 0; /* L holds the loads at x */
         }
-        if (fx < 0 && (isnan(lo) || x > lo))
-            lo = x;
-        if (fx > 0 && (isnan(hi) || x < hi))
-            hi = x;
+        if (fx < 0 && (isnan(lo) || x > lo)) lo = x;
+        if (fx > 0 && (isnan(hi) || x < hi)) hi = x;
         double xn;
         if (!isnan(xp) && fx != fp)
             xn = x - fx * (x - xp) / (fx - fp);
@@ -444,17 +427,13 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
                 width = wnow, slow = 0;
             else if (++slow >= 3)
                 width = wnow, slow = 0, xn = NAN;
-            if (!(xn > fmin(lo, hi) && xn < fmax(lo, hi)))
-                xn = 0.5 * (lo + hi);
-            if (wnow < 1e-14)
-                break;
+            if (!(xn > fmin(lo, hi) && xn < fmax(lo, hi))) xn = 0.5 * (lo + hi);
+            if (wnow < 1e-14) break;
         } else {
             double step = isnan(xp) ? 4 * deg : 4 * fmax(fabs(x - xp), deg / 4);
-            if (!isfinite(xn) || fabs(xn - x) > step)
-                xn = x + (fx < 0 ? step : -step);
+            if (!isfinite(xn) || fabs(xn - x) > step) xn = x + (fx < 0 ? step : -step);
             xn = fmax(-span, fmin(span, xn));
-            if (xn == x)
-                break; /* at the end of the range, still short */
+            if (xn == x) break; /* at the end of the range, still short */
         }
         xp = x, fp = fx;
         x = xn;
@@ -463,8 +442,7 @@ int disk_trim(const struct disk *d, struct disk_flow *f, double thrust_N, struct
     }
     if (c.failed || !isfinite(fx) || isnan(lo) || isnan(hi))
         return err_set(e, "no collective within 25 deg of %.3g deg gives %.6g N (%.6g to %.6g N)",
-                       f->collective_rad * 180 / M_PI, thrust_N, thrust_N + tmin,
-                       thrust_N + tmax);
+                       f->collective_rad * 180 / M_PI, thrust_N, thrust_N + tmin, thrust_N + tmax);
     /* bracketed but not to tolerance (a kink in the thrust): the best end */
     f->collective_rad += x;
     return disk_solve(d, f, L, e);

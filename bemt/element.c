@@ -5,8 +5,10 @@
 #include <math.h>
 #include <string.h>
 
-
-static double sign(double v) { return v < 0 ? -1 : 1; }
+static double sign(double v)
+{
+    return v < 0 ? -1 : 1;
+}
 
 /* Prandtl's loss factor for one edge: f = (B/2)(distance factor)/|sin phi|. */
 static double prandtl(double f)
@@ -28,10 +30,8 @@ double element_residual(const struct element *el, const struct flow *fl, double 
     el->airfoil(el->airfoil_ctx, o->alpha_rad, o->re, o->mach, &o->cl, &o->cd);
     double cn = o->cl * cphi - o->cd * sphi, ct = o->cl * sphi + o->cd * cphi;
     double F = 1, asp = fmax(fabs(sphi), 1e-12);
-    if (el->tip_loss)
-        F *= prandtl(B / 2 * (el->r_tip_m / r - 1) / asp);
-    if (el->hub_loss)
-        F *= prandtl(B / 2 * (r / el->r_hub_m - 1) / asp);
+    if (el->tip_loss) F *= prandtl(B / 2 * (el->r_tip_m / r - 1) / asp);
+    if (el->hub_loss) F *= prandtl(B / 2 * (r / el->r_hub_m - 1) / asp);
     F = fmax(F, 1e-12);
     o->F = F;
     double sig = B * c / (2 * M_PI * r);
@@ -44,8 +44,7 @@ double element_residual(const struct element *el, const struct flow *fl, double 
         W = Vy * (1 - ap) / cphi;
         a = 0; /* the axial induced speed is Vy (1 - a') tan phi; no Vx to scale */
     } else {
-        if (phi < 0)
-            k = -k;
+        if (phi < 0) k = -k;
         if (fabs(k - 1) < 1e-6) {
             R = 1;
             a = ap = 0;
@@ -57,8 +56,7 @@ double element_residual(const struct element *el, const struct flow *fl, double 
                 double g1 = 2 * k + 1.0 / 9, g2 = -2 * k - 1.0 / 3, g3 = -2 * k - 7.0 / 9;
                 a = (g1 + sqrt(fmax(g2, 0))) / g3;
             }
-            if (Vx < 0)
-                kp = -kp;
+            if (Vx < 0) kp = -kp;
             if (fabs(kp + 1) < 1e-6) {
                 R = 1;
                 ap = 0;

@@ -43,8 +43,7 @@ size_t map_off_thrust(const struct map_grid *g, const struct map_point *pts, dou
         double miss = fabs(pts[i].thrust_N - want) / fmax(want, 1);
         if (miss > 1e-6) {
             off++;
-            if (miss > *worst)
-                *worst = miss, *iworst = i;
+            if (miss > *worst) *worst = miss, *iworst = i;
         }
     }
     return off;
@@ -55,16 +54,13 @@ int map_axis_parse(const char *s, struct map_axis *a, struct err *e)
     char *end;
     double lo = strtod(s, &end), hi;
     long n;
-    if (end == s || *end != ':')
-        return err_set(e, "'%s': expected LO:HI:N", s);
+    if (end == s || *end != ':') return err_set(e, "'%s': expected LO:HI:N", s);
     s = end + 1;
     hi = strtod(s, &end);
-    if (end == s || *end != ':')
-        return err_set(e, "'%s': expected LO:HI:N", s);
+    if (end == s || *end != ':') return err_set(e, "'%s': expected LO:HI:N", s);
     s = end + 1;
     n = strtol(s, &end, 10);
-    if (end == s || *end)
-        return err_set(e, "'%s': N must be a whole number", s);
+    if (end == s || *end) return err_set(e, "'%s': N must be a whole number", s);
     if (!isfinite(lo) || !isfinite(hi) || n < 1 || n > 1000 || (n == 1 && hi != lo) ||
         (n > 1 && !(hi > lo)))
         return err_set(e, "LO:HI:N needs HI > LO and 2 <= N <= 1000 (or N = 1 and HI = LO)");
@@ -123,8 +119,7 @@ int map_compute(const struct disk *d, const struct disk_flow *f, double kT_N,
 #pragma omp for schedule(dynamic)
         for (int l = 0; l < nl; l++) {
             bad[l] = -1;
-            if (!ok)
-                continue;
+            if (!ok) continue;
             int iu = l / g->w.n, iw = l % g->w.n;
             bad[l] = map_line(d, *f, kT_N, g, map_value(&g->u, iu), map_value(&g->w, iw), &L,
                               out + (size_t)l * nct, why[l], sizeof why[l]);
@@ -132,8 +127,7 @@ int map_compute(const struct disk *d, const struct disk_flow *f, double kT_N,
         disk_loads_free(&L);
     }
     int status = 0;
-    if (nomem)
-        status = err_set(e, "out of memory");
+    if (nomem) status = err_set(e, "out of memory");
     for (int l = 0; l < nl && !status; l++)
         if (bad[l] >= 0) {
             double u = map_value(&g->u, l / g->w.n), w = map_value(&g->w, l % g->w.n);

@@ -21,7 +21,7 @@ struct map_rotor {
     int blades;
     double R_m, omega_radps, twist75_rad; /* collective_deg is from the 0.75 R twist */
     double rho_kgpm3, c_mps;
-    double kT_N;                          /* rho pi Omega^2 R^4: thrust = kT_N ct */
+    double kT_N; /* rho pi Omega^2 R^4: thrust = kT_N ct */
 };
 
 /* Writes pts (map_compute's over g) to w, a rotormap/1 writer with no

@@ -9,8 +9,7 @@ int naca4_parse(const char *designation, double *m, double *p, double *t, struct
     const char *s = designation;
     while (isspace((unsigned char)*s))
         s++;
-    if (strncasecmp(s, "naca", 4) == 0)
-        s += 4;
+    if (strncasecmp(s, "naca", 4) == 0) s += 4;
     while (isspace((unsigned char)*s) || *s == '-' || *s == '_')
         s++;
     if (strlen(s) != 4 || !isdigit((unsigned char)s[0]) || !isdigit((unsigned char)s[1]) ||
@@ -19,10 +18,8 @@ int naca4_parse(const char *designation, double *m, double *p, double *t, struct
     *m = (s[0] - '0') / 100.0;
     *p = (s[1] - '0') / 10.0;
     *t = ((s[2] - '0') * 10 + (s[3] - '0')) / 100.0;
-    if (*t <= 0)
-        return err_set(e, "'%s': zero thickness", designation);
-    if (*m > 0 && *p <= 0)
-        return err_set(e, "'%s': camber without a camber position", designation);
+    if (*t <= 0) return err_set(e, "'%s': zero thickness", designation);
+    if (*m > 0 && *p <= 0) return err_set(e, "'%s': camber without a camber position", designation);
     return 0;
 }
 
@@ -50,8 +47,7 @@ static void camber(double m, double p, double x, double *yc, double *slope)
 int naca4_coords(const char *designation, int n, double *x, double *y, struct err *e)
 {
     double m, p, t;
-    if (naca4_parse(designation, &m, &p, &t, e))
-        return -1;
+    if (naca4_parse(designation, &m, &p, &t, e)) return -1;
     if (n < 21 || n % 2 == 0)
         return err_set(e, "NACA %s: %d points, need an odd number >= 21", designation, n);
     int half = (n - 1) / 2; /* intervals on each surface */

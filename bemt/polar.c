@@ -201,8 +201,11 @@ static int write_table(FILE *fp, const char *path, const struct polar_set *s, st
     for (int i = 0; i < s->n && rc == 0; i++) {
         const struct polar *p = &s->p[i];
         for (int j = 0; j < p->n && rc == 0; j++) {
-            double v[NPOLAR_COLS] = {[P_RE] = p->re, [P_ALPHA] = p->alpha_rad[j] / DEG,
-                                     [P_CL] = p->cl[j], [P_CD] = p->cd[j], [P_MACH] = p->mach};
+            double v[NPOLAR_COLS] = {[P_RE] = p->re,
+                                     [P_ALPHA] = p->alpha_rad[j] / DEG,
+                                     [P_CL] = p->cl[j],
+                                     [P_CD] = p->cd[j],
+                                     [P_MACH] = p->mach};
             for (int k = 0; k < NPOLAR_COLS; k++)
                 rec_w_num(w, col[k], v[k]);
             rc = rec_w_row(w, e);

@@ -5,15 +5,15 @@
 
 #include "err.h"
 
-struct polar {        /* one airfoil at one Reynolds number */
+struct polar { /* one airfoil at one Reynolds number */
     double re, mach;
-    int n;            /* points, alpha increasing */
+    int n; /* points, alpha increasing */
     double *alpha_rad, *cl, *cd;
 };
 
-struct polar_set {    /* one airfoil at several Reynolds numbers */
-    char name[128];   /* the airfoil (NACA designation or file name) */
-    int n;            /* polars, re increasing */
+struct polar_set {  /* one airfoil at several Reynolds numbers */
+    char name[128]; /* the airfoil (NACA designation or file name) */
+    int n;          /* polars, re increasing */
     struct polar *p;
 };
 

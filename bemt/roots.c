@@ -21,11 +21,10 @@ double root_brent(double (*f)(double, void *), void *ctx, double lo, double hi, 
     gsl_root_fsolver_set(s, &fn, lo, hi);
     double root = 0.5 * (lo + hi);
     for (int it = 0; it < max_iter; it++) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
+        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
         root = gsl_root_fsolver_root(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   epsabs, epsrel) == GSL_SUCCESS)
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), epsabs,
+                                   epsrel) == GSL_SUCCESS)
             break;
     }
     gsl_root_fsolver_free(s);

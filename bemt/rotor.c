@@ -16,8 +16,7 @@ static void re_range(const struct blade *b, int shape, double omega, double rho,
     *lo = INFINITY, *hi = 0;
     for (int i = 0; i < b->n; i++) {
         const struct blade_station *s = &b->st[i];
-        if (s->shape != shape)
-            continue;
+        if (s->shape != shape) continue;
         double vr = omega * s->r_m, c = s->chord_m;
         *lo = fmin(*lo, rho * fmax(vr - V_MAX_MPS, 0.3 * vr) * c / mu);
         *hi = fmax(*hi, rho * hypot(vr + V_MAX_MPS, V_MAX_MPS) * c / mu);
@@ -37,8 +36,7 @@ int rotor_xfoil_jobs(const struct blade *b, double omega, double rho, double mu,
         first[k] = nj;
         int k0 = (int)floor(log10(lo) * RE_PER_DECADE), k1 = (int)ceil(log10(hi) * RE_PER_DECADE);
         for (int q = k0; q <= k1; q++) {
-            if (nj == cap)
-                jobs = err_xrealloc(jobs, sizeof *jobs * (cap = cap ? 2 * cap : 16));
+            if (nj == cap) jobs = err_xrealloc(jobs, sizeof *jobs * (cap = cap ? 2 * cap : 16));
             double re = pow(10, (double)q / RE_PER_DECADE);
             /* Karman-Tsien where the section's speed passes Mach 0.3 */
             double W = re * mu / (rho * b->chord75_m), M = W / c_mps;
@@ -65,8 +63,7 @@ void rotor_sets_from_jobs(const struct blade *b, struct xfoil_job *jobs, const i
         snprintf(s->name, sizeof s->name, "%s", b->shape[k].name);
         s->p = err_xrealloc(NULL, sizeof *s->p * (size_t)(first[k + 1] - first[k] + 1));
         for (int q = first[k]; q < first[k + 1]; q++)
-            if (!jobs[q].failed)
-                s->p[s->n++] = jobs[q].polar;
+            if (!jobs[q].failed) s->p[s->n++] = jobs[q].polar;
     }
 }
 
@@ -75,8 +72,7 @@ int rotor_nearest_shape(const struct blade *b, const struct polar_set *sets, int
     double rk = -1, best = INFINITY;
     int pick = -1;
     for (int i = 0; i < b->n; i++)
-        if (b->st[i].shape == k && rk < 0)
-            rk = b->st[i].r_m;
+        if (b->st[i].shape == k && rk < 0) rk = b->st[i].r_m;
     for (int i = 0; i < b->n; i++)
         if (sets[b->st[i].shape].n && fabs(b->st[i].r_m - rk) < best)
             best = fabs(b->st[i].r_m - rk), pick = b->st[i].shape;
@@ -95,14 +91,16 @@ static int check_xfoil(const struct xfoil_job *jobs, int nj, int allow_substitut
         *nfailed += jobs[q].failed;
         if (jobs[q].retried && !jobs[q].failed && err_is_verbose())
             err_warn("xfoil: %s at Re %g, Mach %g: %s; the retry with relaxed settings "
-                     "succeeded", jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
+                     "succeeded",
+                     jobs[q].name, jobs[q].re, jobs[q].mach, jobs[q].first_why);
     }
     if (*nfailed && !allow_substitute) {
         for (int q = 0; q < nj; q++)
-            if (jobs[q].failed)
-                err_print("%s", jobs[q].why);
-        return err_set(e, "XFOIL could not compute %d of %d polars (each retried once); "
-                       "--allow-substitute takes the neighbours' instead", *nfailed, nj);
+            if (jobs[q].failed) err_print("%s", jobs[q].why);
+        return err_set(e,
+                       "XFOIL could not compute %d of %d polars (each retried once); "
+                       "--allow-substitute takes the neighbours' instead",
+                       *nfailed, nj);
     }
     return 0;
 }
@@ -113,8 +111,7 @@ static int substitute_shapes(const struct blade *b, struct polar_set *sets,
                              const struct xfoil_job *jobs, const int *first, struct err *e)
 {
     for (int k = 0; k < b->nshape; k++) {
-        if (sets[k].n)
-            continue;
+        if (sets[k].n) continue;
         int pick = rotor_nearest_shape(b, sets, k);
         if (pick < 0)
             return err_set(e, "XFOIL: no polar for any airfoil of the blade: %s",
@@ -130,17 +127,17 @@ static void say_xfoil(const struct blade *b, const struct xfoil_job *jobs, int n
                       int nfailed, int nretried)
 {
     for (int q = 0; q < nj; q++)
-        if (jobs[q].failed && err_is_verbose())
-            err_warn("%s", jobs[q].why);
-    if (runs)
-        err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
+        if (jobs[q].failed && err_is_verbose()) err_warn("%s", jobs[q].why);
+    if (runs) err_warn("XFOIL ran %d times for %d polars (%d airfoils)", runs, nj, b->nshape);
     if (runs && err_is_verbose())
         err_warn("XFOIL: %d of %d runs failed and were retried with relaxed settings, %d of "
-                 "those succeeded", nretried, runs - nretried, nretried - nfailed);
+                 "those succeeded",
+                 nretried, runs - nretried, nretried - nfailed);
     if (nfailed)
         err_warn("XFOIL failed for %d of %d polars, each retried once (-v names them); "
                  "--allow-substitute: those Reynolds numbers take their neighbours', a "
-                 "shape without any takes the nearest shape's", nfailed, nj);
+                 "shape without any takes the nearest shape's",
+                 nfailed, nj);
 }
 
 struct polar_set *rotor_polars_xfoil(const struct blade *b, const struct xfoil_opts *xo,
@@ -182,12 +179,11 @@ int rotor_aero_make(struct rotor_aero *ra, const struct blade *b, struct polar_s
             if (polar_extend(&sets[k].p[q], ar, e))
                 return err_prefix(e, "polar of %s at Re %g", sets[k].name, sets[k].p[q].re);
     for (int k = 0; k < b->nshape; k++)
-        if (airtab_make(&sets[k], 0, &ra->tabs[k], e))
-            return -1;
+        if (airtab_make(&sets[k], 0, &ra->tabs[k], e)) return -1;
     for (int s = 0; s < b->n; s++)
-        ra->stations[s] = (struct station){b->st[s].r_m, b->st[s].dr_m, b->st[s].chord_m,
-                                           b->st[s].twist_rad, b->st[s].tc, airtab_eval,
-                                           &ra->tabs[b->st[s].shape]};
+        ra->stations[s] = (struct station){
+            b->st[s].r_m, b->st[s].dr_m, b->st[s].chord_m,         b->st[s].twist_rad,
+            b->st[s].tc,  airtab_eval,   &ra->tabs[b->st[s].shape]};
     return 0;
 }
 

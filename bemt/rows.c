@@ -14,12 +14,13 @@ static void solve_row(struct rotor_row *j, const struct disk *d, int trim,
         struct disk_flow f0 = j->f;
         f0.K = 0;
         if (disk_trim(d, &f0, j->T_req_N, harmonics ? scratch : &j->L, &e)) {
-            snprintf(j->why, sizeof j->why,
-                     "ct %.6g (%.6g N) cannot be trimmed at V %.4g m/s, alpha_disk %.4g deg: %.150s "
-                     "(beyond the rotor's capability, or stalled)",
-                     j->T_req_N / (j->f.rho_kgpm3 * M_PI * j->f.omega_radps * j->f.omega_radps *
-                                   pow(d->R_m, 4)),
-                     j->T_req_N, j->f.V_mps, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
+            snprintf(
+                j->why, sizeof j->why,
+                "ct %.6g (%.6g N) cannot be trimmed at V %.4g m/s, alpha_disk %.4g deg: %.150s "
+                "(beyond the rotor's capability, or stalled)",
+                j->T_req_N /
+                    (j->f.rho_kgpm3 * M_PI * j->f.omega_radps * j->f.omega_radps * pow(d->R_m, 4)),
+                j->T_req_N, j->f.V_mps, j->f.alpha_disk_rad * 180 / M_PI, e.msg);
             j->failed = 1;
             return;
         }
@@ -44,8 +45,7 @@ void rows_solve(struct rotor_row *rows, int n, const struct disk *d, int trim,
 #pragma omp parallel
     {
 #pragma omp single nowait
-        if (meanwhile)
-            meanwhile(ctx);
+        if (meanwhile) meanwhile(ctx);
         struct disk_loads scratch;
         int ok = disk_loads_alloc(&scratch, d->n, 0) == 0;
 #pragma omp for schedule(dynamic)

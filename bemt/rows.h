@@ -7,13 +7,13 @@
 #include "disk.h"
 
 struct rotor_row {
-    struct disk_flow f;      /* the row's air, speed, Omega and spin; its collective
-                                (from the 0.75 R twist) once solved */
-    double collective0_rad;  /* the collective as it came */
-    double T_req_N;          /* the thrust asked for */
-    struct disk_loads L;     /* allocated by the caller: the loads */
-    double mismatch;         /* thrust against T_req_N, before any trim */
-    int failed;              /* 1: why says what failed */
+    struct disk_flow f;     /* the row's air, speed, Omega and spin; its collective
+                               (from the 0.75 R twist) once solved */
+    double collective0_rad; /* the collective as it came */
+    double T_req_N;         /* the thrust asked for */
+    struct disk_loads L;    /* allocated by the caller: the loads */
+    double mismatch;        /* thrust against T_req_N, before any trim */
+    int failed;             /* 1: why says what failed */
     char why[320];
 };
 

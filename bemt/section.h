@@ -38,8 +38,7 @@ struct section {
  * closed loop; warns with err_warn() and joins nearest ends on the open
  * chains of a mesh with holes or non-manifold edges.  npts: points of the
  * normalised outline (odd, 21 .. SECTION_MAX_POINTS; 0 for 201). */
-int section_cut(const struct stl_mesh *m, double r0, int npts, struct section *s,
-                struct err *e);
+int section_cut(const struct stl_mesh *m, double r0, int npts, struct section *s, struct err *e);
 
 /* Measures a closed outline given in the blade frame's unwrapped
  * coordinates (t, z) [m] (p[0..n-1], the first point not repeated, either

@@ -7,36 +7,36 @@
 #include "polar.h"
 
 struct xfoil_opts {
-    const char *exe;        /* "xfoil" (on PATH) if NULL */
-    const char *shim;       /* the LD_PRELOAD library that turns XFOIL's FP traps off;
-                               NULL: xfoil_nofpe.so in ../lib/vtolnoise/ from the running
-                               program's folder (build/bin, PREFIX/bin), else in
-                               ../../lib/vtolnoise/ (the unit tests in build/tests/bemt) */
-    const char *cache_dir;  /* cache of polar/1 tables (created if absent); NULL:
-                               $XDG_CACHE_HOME/vtolnoise/polars or
-                               ~/.cache/vtolnoise/polars */
-    double ncrit;           /* 9 if 0 */
-    int iter;               /* 100 if 0 */
-    double timeout_s;       /* CPU seconds per XFOIL run, 60 if 0; a run that sleeps is
-                               killed after 20 times that of wall-clock time */
-    int jobs;               /* XFOIL processes at once; 0: the number of cores */
+    const char *exe;       /* "xfoil" (on PATH) if NULL */
+    const char *shim;      /* the LD_PRELOAD library that turns XFOIL's FP traps off;
+                              NULL: xfoil_nofpe.so in ../lib/vtolnoise/ from the running
+                              program's folder (build/bin, PREFIX/bin), else in
+                              ../../lib/vtolnoise/ (the unit tests in build/tests/bemt) */
+    const char *cache_dir; /* cache of polar/1 tables (created if absent); NULL:
+                              $XDG_CACHE_HOME/vtolnoise/polars or
+                              ~/.cache/vtolnoise/polars */
+    double ncrit;          /* 9 if 0 */
+    int iter;              /* 100 if 0 */
+    double timeout_s;      /* CPU seconds per XFOIL run, 60 if 0; a run that sleeps is
+                              killed after 20 times that of wall-clock time */
+    int jobs;              /* XFOIL processes at once; 0: the number of cores */
     double alpha_min_deg, alpha_max_deg, alpha_step_deg; /* -16, 16, 2 if all 0 */
-    int keep_going;         /* 1: a failed job is marked (failed, why), the call succeeds */
+    int keep_going; /* 1: a failed job is marked (failed, why), the call succeeds */
 };
 
-struct xfoil_job {          /* one airfoil at one Re and Mach */
-    const char *name;       /* for the cache key and messages */
+struct xfoil_job {    /* one airfoil at one Re and Mach */
+    const char *name; /* for the cache key and messages */
     int n;
-    const double *x, *y;    /* normalised coordinates, XFOIL order */
+    const double *x, *y; /* normalised coordinates, XFOIL order */
     double re, mach;
     /* results */
-    struct polar polar;     /* table points only (not extended) */
-    int cache_hit;          /* 1: read from the cache, XFOIL not run */
-    int failed_points;      /* alphas XFOIL did not converge at */
-    int failed;             /* keep_going: 1 if this job failed, why says how */
+    struct polar polar; /* table points only (not extended) */
+    int cache_hit;      /* 1: read from the cache, XFOIL not run */
+    int failed_points;  /* alphas XFOIL did not converge at */
+    int failed;         /* keep_going: 1 if this job failed, why says how */
     char why[512];
-    int retried;            /* 1: the first run failed (first_why says how) and XFOIL ran
-                               again with relaxed settings */
+    int retried; /* 1: the first run failed (first_why says how) and XFOIL ran
+                    again with relaxed settings */
     char first_why[512];
 };
 

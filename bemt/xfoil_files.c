@@ -158,7 +158,7 @@ int xfoil_parse_pol(const char *path, struct xfoil_point **pts, int *npts, struc
 /* Sorted, duplicates dropped, then: enough points, CL rising through the
  * linear range around 0 (a bad contour converges to nonsense there). */
 int xfoil_make_polar(const struct settings *st, struct xfoil_point *p, int n, struct xfoil_job *j,
-                      struct err *e)
+                     struct err *e)
 {
     qsort(p, (size_t)n, sizeof *p, cmp_point);
     int m = 0;
@@ -192,4 +192,3 @@ int xfoil_make_polar(const struct settings *st, struct xfoil_point *p, int n, st
     j->failed_points = want - m;
     return 0;
 }
-

@@ -45,7 +45,8 @@ static int brute(const struct scene *s, struct seg q, double tmax, double *t)
     *t = INFINITY;
     for (int i = 0; i < s->tr.nt; i++) {
         double ti;
-        if (tris_ray(&s->tr, i, q.o, q.d, 0, &ti) && ti > 1e-9 && ti <= tmax && ti < *t) *t = ti, k = i;
+        if (tris_ray(&s->tr, i, q.o, q.d, 0, &ti) && ti > 1e-9 && ti <= tmax && ti < *t)
+            *t = ti, k = i;
     }
     if (!s->dem.z && q.d.z != 0) {
         double tg = (s->ground_z - q.o.z) / q.d.z;
@@ -65,7 +66,8 @@ static const char *write_city(const char *dir, int nbox, int dem)
         fprintf(g, "ncols 41\nnrows 41\nxllcenter -500\nyllcenter -500\ncellsize 25\n");
         for (int r = 0; r < 41; r++)
             for (int c = 0; c < 41; c++)
-                fprintf(g, "%.3f%c", 4 * sin(0.3 * c) * cos(0.2 * r) + 0.02 * c * 25, c == 40 ? '\n' : ' ');
+                fprintf(g, "%.3f%c", 4 * sin(0.3 * c) * cos(0.2 * r) + 0.02 * c * 25,
+                        c == 40 ? '\n' : ' ');
         fclose(g);
     }
     snprintf(path, sizeof path, "%s/city.scene", dir);

@@ -41,11 +41,9 @@ static double rng_unit(void)
 static double bound(const struct schema_bound *b, const double *row, const struct schema *s,
                     double dflt)
 {
-    if (!b->ref)
-        return isinf(b->v) ? dflt : b->v;
+    if (!b->ref) return isinf(b->v) ? dflt : b->v;
     for (int i = 0; i < s->nfields; i++)
-        if (strcmp(s->fields[i].name, b->ref) == 0)
-            return b->v * row[i];
+        if (strcmp(s->fields[i].name, b->ref) == 0) return b->v * row[i];
     return dflt;
 }
 
@@ -60,22 +58,15 @@ static double sample_number(const struct schema_field *f, double lo, double hi, 
         case 0: /* an integer */
             v = ceil(lo) + (double)(rng_next() % (uint64_t)fmin(2001, floor(hi) - ceil(lo) + 1));
             break;
-        case 1: /* a short decimal */
-            v = round((lo + u * (hi - lo)) * 100) / 100;
-            break;
+        case 1: /* a short decimal */ v = round((lo + u * (hi - lo)) * 100) / 100; break;
         case 2:
-            if (f->nan_ok && rng_next() % 4 == 0)
-                return NAN;
+            if (f->nan_ok && rng_next() % 4 == 0) return NAN;
             v = hi - u * (hi - lo);
             break;
-        case 3: /* an exponent */
-            v = lo + u * 1e-7 * (hi - lo);
-            break;
-        default:
-            v = lo + u * (hi - lo);
+        case 3: /* an exponent */ v = lo + u * 1e-7 * (hi - lo); break;
+        default: v = lo + u * (hi - lo);
         }
-        if (schema_value_ok(f, v, lo_ref, hi_ref))
-            return v;
+        if (schema_value_ok(f, v, lo_ref, hi_ref)) return v;
     }
     return lo + 0.5 * (hi - lo);
 }
@@ -85,8 +76,7 @@ static double sample_field(const struct schema *s, int i, const double *row)
 {
     const struct schema_field *f = &s->fields[i];
     const struct schema_range *r = f->range;
-    if (r && r->nset > 0)
-        return r->set[rng_next() % (uint64_t)r->nset];
+    if (r && r->nset > 0) return r->set[rng_next() % (uint64_t)r->nset];
     double lo = r ? bound(&r->lo, row, s, -SPAN) : -SPAN;
     double hi = r ? bound(&r->hi, row, s, SPAN) : SPAN;
     if (strcmp(f->datatype, "int64") == 0) {
@@ -105,21 +95,19 @@ static int ready(const struct schema *s, int i, const unsigned char *done)
     const char *refs[2] = {r ? r->lo.ref : NULL, r ? r->hi.ref : NULL};
     for (int k = 0; k < 2; k++)
         for (int j = 0; refs[k] && j < s->nfields; j++)
-            if (strcmp(s->fields[j].name, refs[k]) == 0 && !done[j])
-                return 0;
+            if (strcmp(s->fields[j].name, refs[k]) == 0 && !done[j]) return 0;
     return 1;
 }
 
-static const char *strings[] = {"fl", "fr", "rl", "rr", "all", "ground", "roof", "a,b", "say \"x\""};
+static const char *strings[] = {"fl",     "fr",   "rl",  "rr",       "all",
+                                "ground", "roof", "a,b", "say \"x\""};
 
 int main(int argc, char **argv)
 {
     err_init(argv[0]);
-    if (argc < 3)
-        err_die(EXIT_USAGE, "usage: gen_loads SCHEMA ROWS [SEED]");
+    if (argc < 3) err_die(EXIT_USAGE, "usage: gen_loads SCHEMA ROWS [SEED]");
     const struct schema *s = schema_find(argv[1]);
-    if (!s)
-        err_die(EXIT_USAGE, "unknown schema '%s'", argv[1]);
+    if (!s) err_die(EXIT_USAGE, "unknown schema '%s'", argv[1]);
     long long rows = atoll(argv[2]);
     rng_state = argc > 3 ? strtoull(argv[3], NULL, 10) : 1;
 
@@ -128,15 +116,12 @@ int main(int argc, char **argv)
     setvbuf(stdout, buf, _IOFBF, sizeof buf);
     struct rec_writer *w = rec_writer_new(stdout, NULL, s->name, REC_HEADER_FULL);
     for (int i = 0; i < s->nfields; i++)
-        if (rec_w_schema_col(w, s->fields[i].name, &e) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (rec_w_schema_col(w, s->fields[i].name, &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
     rec_w_history(w, NULL, "gen_loads: synthetic stream");
-    if (rec_w_begin(w, &e) < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (rec_w_begin(w, &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
     double *row = calloc((size_t)s->nfields, sizeof *row);
     unsigned char *done = calloc((size_t)s->nfields, 1);
-    if (!row || !done)
-        err_die(EXIT_DATA, "out of memory");
+    if (!row || !done) err_die(EXIT_DATA, "out of memory");
     for (long long n = 0; n < rows; n++) {
         /* the fields other fields' ranges refer to first */
         memset(done, 0, (size_t)s->nfields);
@@ -156,13 +141,10 @@ int main(int argc, char **argv)
             else
                 rec_w_str(w, i, strings[rng_next() % (sizeof strings / sizeof *strings)]);
         }
-        if (rec_w_row(w, &e) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (rec_w_row(w, &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
     }
     free(row), free(done);
-    if (rec_w_end(w, &e) < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (fclose(stdout) != 0)
-        err_die(EXIT_DATA, "write error");
+    if (rec_w_end(w, &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
+    if (fclose(stdout) != 0) err_die(EXIT_DATA, "write error");
     return 0;
 }

@@ -18,17 +18,14 @@
 int main(int argc, char **argv)
 {
     err_init(argv[0]);
-    if (argc != 2)
-        err_die(EXIT_USAGE, "usage: read_bench FILE");
+    if (argc != 2) err_die(EXIT_USAGE, "usage: read_bench FILE");
     struct err e;
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     struct rec_reader *r = rec_open_path(argv[1], NULL, REC_CHECK_DECLARED, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!r) err_die(EXIT_DATA, "%s", e.msg);
     const struct schema *s = schema_find(rec_schema(r));
-    if (!s)
-        err_die(EXIT_DATA, "%s: no known schema", argv[1]);
+    if (!s) err_die(EXIT_DATA, "%s: no known schema", argv[1]);
     int h[256];
     double sum = 0;
     for (int i = 0; i < s->nfields && i < 256; i++) {
@@ -36,8 +33,7 @@ int main(int argc, char **argv)
         enum rec_type t = strcmp(f->datatype, "int64") == 0     ? REC_INT64
                           : strcmp(f->datatype, "float64") == 0 ? REC_FLOAT64
                                                                 : REC_STRING;
-        if (rec_bind(r, f->name, f->unit, t, 0, &h[i], &e) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (rec_bind(r, f->name, f->unit, t, 0, &h[i], &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
     }
     long long rows = 0;
     int st;
@@ -45,8 +41,7 @@ int main(int argc, char **argv)
         rows++;
         sum += rec_num(r, h[1]); /* keep the parse observable */
     }
-    if (st < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (st < 0) err_die(EXIT_DATA, "%s", e.msg);
     clock_gettime(CLOCK_MONOTONIC, &t1);
     rec_close(r);
     struct stat sb;

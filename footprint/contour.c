@@ -35,8 +35,7 @@ struct segs {
 static double node(const struct ctx *c, int I, int J)
 {
     int i = I - c->pad, j = J - c->pad;
-    if (i < 0 || j < 0 || i >= c->g->nx || j >= c->g->ny)
-        return NAN;
+    if (i < 0 || j < 0 || i >= c->g->nx || j >= c->g->ny) return NAN;
     return c->g->v[(size_t)j * c->g->nx + i];
 }
 
@@ -83,13 +82,11 @@ static void push(struct segs *S, long from, long to)
 static void cell_segments(const struct ctx *c, int I, int J, struct segs *S)
 {
     double v[4] = {node(c, I, J), node(c, I + 1, J), node(c, I + 1, J + 1), node(c, I, J + 1)};
-    if (!c->pad && (isnan(v[0]) || isnan(v[1]) || isnan(v[2]) || isnan(v[3])))
-        return;
+    if (!c->pad && (isnan(v[0]) || isnan(v[1]) || isnan(v[2]) || isnan(v[3]))) return;
     int in[4], k, n = 0;
     for (k = 0; k < 4; k++)
         in[k] = v[k] >= c->level;
-    if (in[0] == in[1] && in[1] == in[2] && in[2] == in[3])
-        return;
+    if (in[0] == in[1] && in[1] == in[2] && in[2] == in[3]) return;
     const long edge[4] = {hedge(c, I, J), vedge(c, I + 1, J), hedge(c, I, J + 1), vedge(c, I, J)};
     long id[4];
     int exit[4];
@@ -106,8 +103,7 @@ static void cell_segments(const struct ctx *c, int I, int J, struct segs *S)
     int joined = isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]) && isfinite(v[3]) &&
                  (v[0] + v[1] + v[2] + v[3]) / 4 >= c->level;
     for (k = 0; k < 4; k++)
-        if (exit[k])
-            push(S, id[k], id[joined ? (k + 1) % 4 : (k + 3) % 4]);
+        if (exit[k]) push(S, id[k], id[joined ? (k + 1) % 4 : (k + 3) % 4]);
 }
 
 static int by_from(const void *a, const void *b)
@@ -121,8 +117,7 @@ static long find_from(const struct segs *S, long edge)
     long lo = 0, hi = S->n - 1;
     while (lo <= hi) {
         long mid = (lo + hi) / 2;
-        if (S->s[mid].from == edge)
-            return mid;
+        if (S->s[mid].from == edge) return mid;
         if (S->s[mid].from < edge)
             lo = mid + 1;
         else
@@ -169,8 +164,7 @@ static void follow(const struct ctx *c, const struct segs *S, char *used, long k
         }
         edge_point(c, S->s[k].to, &x, &y);
         add_point(p, &cap, x, y);
-        if (next < 0 || used[next])
-            return;
+        if (next < 0 || used[next]) return;
         k = next;
     }
 }
@@ -184,8 +178,7 @@ static void trace(const struct contour_grid *g, double level, int pad, struct co
     for (int J = 0; J + 1 < c.NY; J++)
         for (int I = 0; I + 1 < c.NX; I++)
             cell_segments(&c, I, J, &S);
-    if (!S.n)
-        return;
+    if (!S.n) return;
     qsort(S.s, (size_t)S.n, sizeof *S.s, by_from);
     char *used = err_xrealloc(NULL, (size_t)S.n);
     memset(used, 0, (size_t)S.n);
@@ -198,8 +191,7 @@ static void trace(const struct contour_grid *g, double level, int pad, struct co
         if (!bsearch(&S.s[k].from, to, (size_t)S.n, sizeof *to, cmp_long))
             follow(&c, &S, used, k, out);
     for (long k = 0; k < S.n; k++)
-        if (!used[k])
-            follow(&c, &S, used, k, out);
+        if (!used[k]) follow(&c, &S, used, k, out);
     free(to);
     free(used);
     free(S.s);
@@ -237,12 +229,11 @@ void contour_owners(const struct contour_set *rings, int *owner)
         owner[r] = area[r] > 0 ? r : -1;
     }
     for (int h = 0; h < n; h++) {
-        if (area[h] > 0)
-            continue;
+        if (area[h] > 0) continue;
         double x = rings->p[h].x[0], y = rings->p[h].y[0];
         for (int r = 0; r < n; r++)
-            if (area[r] > 0 && x > box[r][0] && x < box[r][1] && y > box[r][2] &&
-                y < box[r][3] && (owner[h] < 0 || area[r] < area[owner[h]]) &&
+            if (area[r] > 0 && x > box[r][0] && x < box[r][1] && y > box[r][2] && y < box[r][3] &&
+                (owner[h] < 0 || area[r] < area[owner[h]]) &&
                 contour_ring_contains(&rings->p[r], x, y))
                 owner[h] = r;
     }

@@ -23,12 +23,31 @@
 #include <string.h>
 #include <strings.h>
 
-enum { OPT_WP = 256, OPT_PERIOD, OPT_SURFACE, OPT_ALLOW_NAN, OPT_TRACK, OPT_PNG, OPT_SVG,
-       OPT_SIZE, OPT_RANGE, OPT_CONTOURS, OPT_TITLE, OPT_EXTENT, OPT_ASC, OPT_GEOJSON,
-       OPT_SUMMARY, OPT_TABLE, OPT_AREAS, OPT_REGION, OPT_CELL_RADIUS };
+enum {
+    OPT_WP = 256,
+    OPT_PERIOD,
+    OPT_SURFACE,
+    OPT_ALLOW_NAN,
+    OPT_TRACK,
+    OPT_PNG,
+    OPT_SVG,
+    OPT_SIZE,
+    OPT_RANGE,
+    OPT_CONTOURS,
+    OPT_TITLE,
+    OPT_EXTENT,
+    OPT_ASC,
+    OPT_GEOJSON,
+    OPT_SUMMARY,
+    OPT_TABLE,
+    OPT_AREAS,
+    OPT_REGION,
+    OPT_CELL_RADIUS
+};
 
 static const struct opt_spec specs[] = {
-    {"metric", 'm', "LIST", "metrics: lmax, lamax, sel, laeq (a flight), spl, spla (--wp); the first is mapped"},
+    {"metric", 'm', "LIST",
+     "metrics: lmax, lamax, sel, laeq (a flight), spl, spla (--wp); the first is mapped"},
     {"wp", OPT_WP, "N", "levels at waypoint N only (an instantaneous map)"},
     {"harmonics", 'H', "LIST", "harmonics m to take (default all; needed with --wp if several)"},
     {"period", OPT_PERIOD, "S", "LAeq period in seconds (default the flight's duration)"},
@@ -40,30 +59,41 @@ static const struct opt_spec specs[] = {
     {"svg", OPT_SVG, "FILE", "the map as SVG"},
     {"size", OPT_SIZE, "W[xH]", "figure size in pixels (default 1000, height from the map)"},
     {"range", OPT_RANGE, "LO:HI", "colour range in dB (default from the values)"},
-    {"contours", OPT_CONTOURS, "LIST", "contour levels in dB: lines on the map, polygons in --geojson"},
+    {"contours", OPT_CONTOURS, "LIST",
+     "contour levels in dB: lines on the map, polygons in --geojson"},
     {"title", OPT_TITLE, "TEXT", "the map's title (default: what it shows)"},
     {"extent", OPT_EXTENT, "X0:X1:Y0:Y1", "the map's window in metres (default the receivers')"},
     {"asc", OPT_ASC, "FILE", "ESRI ASCII grid of the mapped metric"},
-    {"geojson", OPT_GEOJSON, "FILE", "GeoJSON polygons of the mapped metric above each --contours level"},
+    {"geojson", OPT_GEOJSON, "FILE",
+     "GeoJSON polygons of the mapped metric above each --contours level"},
     {"summary", OPT_SUMMARY, NULL, "write the summary (fpsummary/1) instead of the table"},
     {"table", OPT_TABLE, "FILE", "write the footprint/1 table to FILE, not standard output"},
     {"areas", OPT_AREAS, "LIST", "summary: thresholds of the areas in dB (default the contours)"},
     {"region", OPT_REGION, "NAME:X0:X1:Y0:Y1", "summary: a named box (repeatable)"},
-    {"cell-radius", OPT_CELL_RADIUS, "M", "scattered receivers: farthest map cell from its receiver"},
+    {"cell-radius", OPT_CELL_RADIUS, "M",
+     "scattered receivers: farthest map cell from its receiver"},
     {0, 0, 0, 0},
 };
 
 static const struct opt_prog prog = {
-    "footprint", "[options] [GROUND]",
+    "footprint",
+    "[options] [GROUND]",
     "Noise maps and metrics (Lmax, LAmax, SEL, LAeq) of a flight from ground/1 levels;\n"
     "footprint/1 out.  `footprint diff A B` maps B - A.",
-    specs, 1, NULL, 0,
+    specs,
+    1,
+    NULL,
+    0,
 };
 static const struct opt_prog prog_diff = {
-    "footprint", "diff [options] A B",
+    "footprint",
+    "diff [options] A B",
     "Differences B - A of two runs (ground/1 streams or footprint/1 tables), matched by\n"
     "receiver position; footprint/1 out.",
-    specs, 1, NULL, 0,
+    specs,
+    1,
+    NULL,
+    0,
 };
 
 #define MAX_REGIONS 64
@@ -97,16 +127,15 @@ static void parse_metrics(const struct opt_state *st, const char *arg, struct ru
     for (char *save = NULL, *w = strtok_r(buf, ",", &save); w; w = strtok_r(NULL, ",", &save)) {
         int m = metric_parse(w);
         if (m < 0)
-            opt_usage_error(st, "--metric: unknown metric '%s' (lmax, lamax, sel, laeq, spl, "
-                                "spla)",
+            opt_usage_error(st,
+                            "--metric: unknown metric '%s' (lmax, lamax, sel, laeq, spl, "
+                            "spla)",
                             w);
         for (int k = 0; k < o->nm; k++)
-            if (o->met[k] == m)
-                opt_usage_error(st, "--metric: %s is asked twice", w);
+            if (o->met[k] == m) opt_usage_error(st, "--metric: %s is asked twice", w);
         o->met[o->nm++] = m;
     }
-    if (!o->nm)
-        opt_usage_error(st, "--metric: no metric in '%s'", arg);
+    if (!o->nm) opt_usage_error(st, "--metric: no metric in '%s'", arg);
 }
 
 static unsigned parse_surfaces(const struct opt_state *st, const char *arg)
@@ -121,8 +150,7 @@ static unsigned parse_surfaces(const struct opt_state *st, const char *arg)
         else
             s |= 1u << k;
     }
-    if (!s)
-        opt_usage_error(st, "--surface: no surface in '%s'", arg);
+    if (!s) opt_usage_error(st, "--surface: no surface in '%s'", arg);
     return s;
 }
 
@@ -163,8 +191,7 @@ static void parse_options(struct opt_state *st, struct options *op)
             break;
         }
         case OPT_RANGE:
-            if (plot_range_parse(arg, &op->range, &e))
-                opt_usage_error(st, "--range: %s", e.msg);
+            if (plot_range_parse(arg, &op->range, &e)) opt_usage_error(st, "--range: %s", e.msg);
             op->has_range = 1;
             break;
         case OPT_CONTOURS:
@@ -173,16 +200,14 @@ static void parse_options(struct opt_state *st, struct options *op)
             int n = cli_levels(arg, v, SUMMARY_MAX_LEVELS);
             if (n < 0)
                 opt_usage_error(st, "%s: '%s' is not a list of up to %d levels (50,55,60)",
-                                c == OPT_AREAS ? "--areas" : "--contours", arg,
-                                SUMMARY_MAX_LEVELS);
+                                c == OPT_AREAS ? "--areas" : "--contours", arg, SUMMARY_MAX_LEVELS);
             *(c == OPT_AREAS ? &op->nareas : &op->ncontours) = n;
             break;
         }
         case OPT_TITLE: op->title = arg; break;
         case OPT_EXTENT:
             if (cli_window(arg, op->extent))
-                opt_usage_error(st, "--extent: '%s' is not X0:X1:Y0:Y1 with X0 < X1, Y0 < Y1",
-                                arg);
+                opt_usage_error(st, "--extent: '%s' is not X0:X1:Y0:Y1 with X0 < X1, Y0 < Y1", arg);
             op->has_extent = 1;
             break;
         case OPT_ASC: op->asc = arg; break;
@@ -196,11 +221,12 @@ static void parse_options(struct opt_state *st, struct options *op)
                 opt_usage_error(st, "--region: %s", e.msg);
             for (int k = 0; k < op->nregions; k++)
                 if (strcmp(op->regions[k].name, op->regions[op->nregions].name) == 0)
-                    opt_usage_error(st, "--region: two regions named '%s'",
-                                    op->regions[k].name);
+                    opt_usage_error(st, "--region: two regions named '%s'", op->regions[k].name);
             op->nregions++;
             break;
-        case OPT_CELL_RADIUS: op->cell_radius = opt_double(st, "--cell-radius", arg, 1e-6, 1e7); break;
+        case OPT_CELL_RADIUS:
+            op->cell_radius = opt_double(st, "--cell-radius", arg, 1e-6, 1e7);
+            break;
         }
     }
     check_options(st, op);
@@ -218,8 +244,9 @@ static void check_options(const struct opt_state *st, struct options *op)
     }
     for (int k = 0; ro->g.one_wp && k < ro->nm; k++)
         if (metric_info[ro->met[k]].flight)
-            opt_usage_error(st, "--metric: %s is a metric of the whole flight; --wp asks for "
-                                "levels at one waypoint (spl, spla)",
+            opt_usage_error(st,
+                            "--metric: %s is a metric of the whole flight; --wp asks for "
+                            "levels at one waypoint (spl, spla)",
                             metric_info[ro->met[k]].name);
     if (op->png && !ends_with(op->png, ".png"))
         opt_usage_error(st, "--png: '%s' does not end in .png", op->png);
@@ -231,8 +258,7 @@ static void check_options(const struct opt_state *st, struct options *op)
         memcpy(op->areas, op->contours, sizeof op->areas);
         op->nareas = op->ncontours;
     }
-    if (!ro->g.surfaces)
-        ro->g.surfaces = (1u << SURF_COUNT) - 1;
+    if (!ro->g.surfaces) ro->g.surfaces = (1u << SURF_COUNT) - 1;
 }
 
 /* The footprint/1 table of run to fp; 0, or -1 with e set. */
@@ -245,13 +271,11 @@ static int write_table(FILE *fp, const char *name, const struct run *run,
     int c[NPOS + MET_COUNT];
     for (int k = 0; k < NPOS + run->nm; k++) {
         const struct metric_info *mi = k >= NPOS ? &metric_info[run->met[k - NPOS]] : NULL;
-        if ((c[k] = rec_w_schema_col(w, mi ? (run->diff ? mi->diff : mi->column) : pos[k], e)) <
-            0)
+        if ((c[k] = rec_w_schema_col(w, mi ? (run->diff ? mi->diff : mi->column) : pos[k], e)) < 0)
             return -1;
     }
     rec_w_history(w, run->r, history);
-    if (rec_w_begin(w, e))
-        return -1;
+    if (rec_w_begin(w, e)) return -1;
     for (int i = 0; i < run->rx.n; i++) {
         rec_w_num(w, c[T_X], run->rx.x[i]);
         rec_w_num(w, c[T_Y], run->rx.y[i]);
@@ -259,27 +283,30 @@ static int write_table(FILE *fp, const char *name, const struct run *run,
         rec_w_str(w, c[T_SURF], surface_names[run->rx.surf[i]]);
         for (int k = 0; k < run->nm; k++)
             rec_w_num(w, c[NPOS + k], run->v[k][i]);
-        if (rec_w_row(w, e))
-            return -1;
+        if (rec_w_row(w, e)) return -1;
     }
     return rec_w_end(w, e);
 }
 
-static void write_summary(const struct run *run, const struct layout *L,
-                          const struct options *op, const struct opt_state *st,
-                          const char *history)
+static void write_summary(const struct run *run, const struct layout *L, const struct options *op,
+                          const struct opt_state *st, const char *history)
 {
     struct err e;
-    struct rec_writer *w = rec_writer_new(stdout, "standard output", "fpsummary/1",
-                                          st->header_mode);
-    if (summary_columns(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    struct rec_writer *w =
+        rec_writer_new(stdout, "standard output", "fpsummary/1", st->header_mode);
+    if (summary_columns(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
     rec_w_history(w, run->r, history);
-    if (rec_w_begin(w, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    struct summary_in in = {run->rx.n, run->rx.x, run->rx.y, run->rx.z, L->area, run->v[0],
-                            run->diff ? run->a[0] : NULL, run->diff ? run->b[0] : NULL,
-                            op->areas, op->nareas};
+    if (rec_w_begin(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
+    struct summary_in in = {run->rx.n,
+                            run->rx.x,
+                            run->rx.y,
+                            run->rx.z,
+                            L->area,
+                            run->v[0],
+                            run->diff ? run->a[0] : NULL,
+                            run->diff ? run->b[0] : NULL,
+                            op->areas,
+                            op->nareas};
     const struct metric_info *mi = &metric_info[run->met[0]];
     if (summary_write(w, &in, op->regions, op->nregions, run->diff ? mi->diff : mi->column, &e) ||
         rec_w_end(w, &e))
@@ -295,8 +322,7 @@ static void draw(const struct run *run, const struct layout *L, const struct opt
     layout_grid(L, run->v[0], grid);
     struct contour_grid g = {L->nx, L->ny, L->x0, L->y0, L->dx, L->dy, grid};
     const struct metric_info *mi = &metric_info[run->met[0]];
-    if (op->asc && asc_write(op->asc, &g, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (op->asc && asc_write(op->asc, &g, &e)) err_die(EXIT_DATA, "%s", e.msg);
     if (op->geojson && geojson_write(op->geojson, &g, op->contours, op->ncontours,
                                      run->diff ? mi->diff : mi->column, &e))
         err_die(EXIT_DATA, "%s", e.msg);
@@ -307,16 +333,26 @@ static void draw(const struct run *run, const struct layout *L, const struct opt
             (run->diff ? plot_range_symmetric(grid, nc, &r) : plot_range_auto(grid, nc, 40, &r)))
             err_die(EXIT_DATA, "%s: no finite value to map", run->file);
         char title[600], bar[64];
-        snprintf(title, sizeof title, "%s%s %s", run->diff ? "\u0394" : "", mi->symbol,
-                 run->what);
+        snprintf(title, sizeof title, "%s%s %s", run->diff ? "\u0394" : "", mi->symbol, run->what);
         snprintf(bar, sizeof bar, "%s%s [%s]", run->diff ? "\u0394" : "", mi->symbol,
                  run->diff ? "dB" : mi->unit);
         int source = trk && run->has_wp ? track_find(trk, run->wp) : -1;
-        struct render_in in = {NULL, op->width, op->height, &g,
-                               run->diff ? PLOT_CMAP_DIVERGING : PLOT_CMAP_SEQUENTIAL, r,
-                               op->title ? op->title : title, bar,
-                               op->has_extent ? op->extent : NULL, scene, trk, source,
-                               op->contours, op->ncontours, op->regions, op->nregions};
+        struct render_in in = {NULL,
+                               op->width,
+                               op->height,
+                               &g,
+                               run->diff ? PLOT_CMAP_DIVERGING : PLOT_CMAP_SEQUENTIAL,
+                               r,
+                               op->title ? op->title : title,
+                               bar,
+                               op->has_extent ? op->extent : NULL,
+                               scene,
+                               trk,
+                               source,
+                               op->contours,
+                               op->ncontours,
+                               op->regions,
+                               op->nregions};
         for (int k = 0; k < 2; k++)
             if ((in.path = k ? op->svg : op->png) && render_map(&in, &e))
                 err_die(EXIT_DATA, "%s", e.msg);
@@ -333,8 +369,9 @@ static void check_track(const struct track *t, const struct run *run)
         int i = track_find(t, run->wp_ids[k]);
         double want = run->wp_times[k];
         if (i >= 0 && fabs(t->t[i] - want) > 1e-6 * fmax(1, fabs(want)))
-            err_die(EXIT_DATA, "%s:%ld: waypoint %lld is at t = %g s, but at %g s in %s: another "
-                               "flight?",
+            err_die(EXIT_DATA,
+                    "%s:%ld: waypoint %lld is at t = %g s, but at %g s in %s: another "
+                    "flight?",
                     t->file, t->line[i], run->wp_ids[k], t->t[i], want, run->file);
     }
     if (run->has_wp && track_find(t, run->wp) < 0)
@@ -365,8 +402,7 @@ static void read_runs(const struct opt_state *st, const struct options *op, int 
     struct err e;
     for (int k = 0; k < (diff ? 2 : 1); k++) {
         const char *path = optind + k < st->argc ? st->argv[optind + k] : "-";
-        if (run_read(path, &op->run, &runs[k], &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (run_read(path, &op->run, &runs[k], &e)) err_die(EXIT_DATA, "%s", e.msg);
         err_info("%s: %d receivers, %s", runs[k].file, runs[k].rx.n, runs[k].what);
     }
     if (diff) {
@@ -374,8 +410,8 @@ static void read_runs(const struct opt_state *st, const struct options *op, int 
         if (run_diff(&runs[0], &runs[1], out, &only_a, &only_b, &e))
             err_die(EXIT_DATA, "%s", e.msg);
         if (only_a || only_b)
-            err_warn("%ld receivers of %s are not in %s and %ld of %s not in %s: left out",
-                     only_a, runs[0].file, runs[1].file, only_b, runs[1].file, runs[0].file);
+            err_warn("%ld receivers of %s are not in %s and %ld of %s not in %s: left out", only_a,
+                     runs[0].file, runs[1].file, only_b, runs[1].file, runs[0].file);
         out->r = runs[0].r; /* A's history goes on */
     } else {
         *out = runs[0];
@@ -384,16 +420,15 @@ static void read_runs(const struct opt_state *st, const struct options *op, int 
 
 /* The map's layout of the receivers off the facades into L, and its
  * figures and grids. */
-static void map(const struct run *out, const struct options *op,
-                const struct scene_outlines *scene, const struct track *trk, struct layout *L)
+static void map(const struct run *out, const struct options *op, const struct scene_outlines *scene,
+                const struct track *trk, struct layout *L)
 {
     struct err e;
     unsigned char *use = err_xrealloc(NULL, (size_t)out->rx.n + 1);
     for (int i = 0; i < out->rx.n; i++)
         use[i] = out->rx.surf[i] != SURF_FACADE;
     struct layout_opts lo = {op->cell_radius, scene};
-    if (layout_build(&out->rx, use, &lo, L, &e))
-        err_die(EXIT_DATA, "%s: %s", out->file, e.msg);
+    if (layout_build(&out->rx, use, &lo, L, &e)) err_die(EXIT_DATA, "%s: %s", out->file, e.msg);
     free(use);
     if (L->lattice)
         err_info("a regular grid of %d x %d nodes, %g x %g m", L->nx, L->ny, L->dx, L->dy);
@@ -405,23 +440,20 @@ static void map(const struct run *out, const struct options *op,
 }
 
 /* The table (to --table FILE or standard output) and the summary. */
-static void write_outputs(const struct run *out, const struct layout *L,
-                          const struct options *op, const struct opt_state *st,
-                          const char *hist)
+static void write_outputs(const struct run *out, const struct layout *L, const struct options *op,
+                          const struct opt_state *st, const char *hist)
 {
     struct err e;
     if (op->table && strcmp(op->table, "-") != 0) {
         /* a temporary renamed over the file when whole: a full disk or an
          * error leaves no truncated table (and an old one as it was) */
         struct afile tab;
-        if (afile_open(&tab, op->table, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (afile_open(&tab, op->table, &e)) err_die(EXIT_DATA, "%s", e.msg);
         if (write_table(tab.fp, op->table, out, st, hist, &e)) {
             afile_discard(&tab);
             err_die(EXIT_DATA, "%s", e.msg);
         }
-        if (afile_close(&tab, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (afile_close(&tab, &e)) err_die(EXIT_DATA, "%s", e.msg);
     }
     if (op->summary)
         write_summary(out, L, op, st, hist);
@@ -449,16 +481,14 @@ int main(int argc, char **argv)
     struct scene_outlines scene = {0, NULL, 0, 0};
     struct track trk;
     if (op.scene) {
-        if (outline_load(op.scene, &scene, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (outline_load(op.scene, &scene, &e)) err_die(EXIT_DATA, "%s", e.msg);
         if (scene.nmesh)
             err_warn("%s:%ld: %d mesh buildings are not outlined on the map (boxes and polygons "
                      "are)",
                      op.scene, scene.mesh_line, scene.nmesh);
     }
     if (op.track) {
-        if (track_load(op.track, &trk, &e))
-            err_die(EXIT_DATA, "%s", e.msg);
+        if (track_load(op.track, &trk, &e)) err_die(EXIT_DATA, "%s", e.msg);
         check_track(&trk, &out);
     }
     struct layout L;
@@ -468,8 +498,7 @@ int main(int argc, char **argv)
     write_outputs(&out, &L, &op, &st, history ? history : st.command);
     layout_free(&L);
     outline_free(&scene);
-    if (op.track)
-        track_free(&trk);
+    if (op.track) track_free(&trk);
     if (diff) {
         out.r = NULL;
         run_free(&out);

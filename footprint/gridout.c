@@ -18,8 +18,7 @@ static void put_num(FILE *fp, double v)
 int asc_write(const char *path, const struct contour_grid *g, struct err *e)
 {
     struct afile out; /* a temporary renamed over path when whole */
-    if (afile_open(&out, path, e))
-        return -1;
+    if (afile_open(&out, path, e)) return -1;
     FILE *fp = out.fp;
     fprintf(fp, "ncols %d\nnrows %d\nxllcorner ", g->nx, g->ny);
     put_num(fp, g->x0 - g->dx / 2);
@@ -38,8 +37,7 @@ int asc_write(const char *path, const struct contour_grid *g, struct err *e)
     for (int j = g->ny - 1; j >= 0; j--) {
         for (int i = 0; i < g->nx; i++) {
             double v = g->v[(size_t)j * g->nx + i];
-            if (i)
-                putc(' ', fp);
+            if (i) putc(' ', fp);
             if (isfinite(v))
                 put_num(fp, v);
             else
@@ -79,8 +77,7 @@ int geojson_write(const char *path, const struct contour_grid *g, const double *
                   const char *column, struct err *e)
 {
     struct afile out; /* a temporary renamed over path when whole */
-    if (afile_open(&out, path, e))
-        return -1;
+    if (afile_open(&out, path, e)) return -1;
     FILE *fp = out.fp;
     fputs("{\"type\":\"FeatureCollection\",\"features\":[", fp);
     for (int l = 0; l < n; l++) {
@@ -99,8 +96,7 @@ int geojson_write(const char *path, const struct contour_grid *g, const double *
         fputs("},\"geometry\":{\"type\":\"MultiPolygon\",\"coordinates\":[", fp);
         int first = 1;
         for (int r = 0; r < rings.n; r++) {
-            if (owner[r] != r)
-                continue;
+            if (owner[r] != r) continue;
             fputs(first ? "\n[" : ",\n[", fp);
             first = 0;
             put_ring(fp, &rings.p[r]);

@@ -10,8 +10,8 @@
 #include <string.h>
 
 enum { C_WP, C_T, C_M, C_F, C_X, C_Y, C_Z, C_SURF, C_SPL, C_FRX, NCOL };
-static const char *const names[NCOL] = {"wp",   "t_s",     "m",      "f_Hz",  "rx_m",
-                                        "ry_m", "rz_m",    "surface", "spl_dB", "f_rx_Hz"};
+static const char *const names[NCOL] = {"wp",   "t_s",  "m",       "f_Hz",   "rx_m",
+                                        "ry_m", "rz_m", "surface", "spl_dB", "f_rx_Hz"};
 
 struct reading {
     struct rec_reader *r;
@@ -28,8 +28,7 @@ static void grow_arrays(struct ground *g, struct ground_wp *w, int from)
         w->E = calloc(n, sizeof *w->E);
         w->EA = calloc(n, sizeof *w->EA);
         w->seen = calloc(n, sizeof *w->seen);
-        if (!w->E || !w->EA || !w->seen)
-            err_die(EXIT_DATA, "out of memory");
+        if (!w->E || !w->EA || !w->seen) err_die(EXIT_DATA, "out of memory");
         return;
     }
     w->E = err_xrealloc(w->E, n * sizeof *w->E);
@@ -45,11 +44,11 @@ static int waypoint_slot(struct ground *g, const struct reading *rd, long long i
 {
     long line = rec_line(rd->r);
     for (int i = 0; i < g->nwp; i++) {
-        if (g->wp[i].id != id)
-            continue;
+        if (g->wp[i].id != id) continue;
         if (g->wp[i].t_s != t)
-            return err_set(e, "%s:%ld: column %d 't_s': waypoint %lld is at t = %.17g s here but "
-                              "at %.17g s on line %ld",
+            return err_set(e,
+                           "%s:%ld: column %d 't_s': waypoint %lld is at t = %.17g s here but "
+                           "at %.17g s on line %ld",
                            rd->file, line, rd->colno[C_T], id, t, g->wp[i].t_s, g->wp[i].line);
         return i;
     }
@@ -62,8 +61,7 @@ static int waypoint_slot(struct ground *g, const struct reading *rd, long long i
     w->id = id;
     w->t_s = t;
     w->line = line;
-    if (g->acap)
-        grow_arrays(g, w, 0);
+    if (g->acap) grow_arrays(g, w, 0);
     return g->nwp++;
 }
 
@@ -72,11 +70,11 @@ static int harmonic_slot(struct ground_wp *w, const struct reading *rd, long lon
 {
     long line = rec_line(rd->r);
     for (int i = 0; i < w->nh; i++) {
-        if (w->m[i] != m)
-            continue;
+        if (w->m[i] != m) continue;
         if (!(fabs(f - w->f_Hz[i]) <= 1e-9 * w->f_Hz[i]))
-            return err_set(e, "%s:%ld: column %d 'f_Hz': harmonic %lld of waypoint %lld is at "
-                              "%.17g Hz here but at %.17g Hz on line %ld (are two runs mixed?)",
+            return err_set(e,
+                           "%s:%ld: column %d 'f_Hz': harmonic %lld of waypoint %lld is at "
+                           "%.17g Hz here but at %.17g Hz on line %ld (are two runs mixed?)",
                            rd->file, line, rd->colno[C_F], m, w->id, f, w->f_Hz[i], w->m_line[i]);
         return i;
     }
@@ -84,8 +82,9 @@ static int harmonic_slot(struct ground_wp *w, const struct reading *rd, long lon
         return err_set(e, "%s:%ld: column %d 'f_Hz': the frequency %g must be positive", rd->file,
                        line, rd->colno[C_F], f);
     if (w->nh == GROUND_MAX_H)
-        return err_set(e, "%s:%ld: waypoint %lld holds more than %d harmonics (choose some with "
-                          "-H)",
+        return err_set(e,
+                       "%s:%ld: waypoint %lld holds more than %d harmonics (choose some with "
+                       "-H)",
                        rd->file, line, w->id, GROUND_MAX_H);
     w->m[w->nh] = m;
     w->f_Hz[w->nh] = f;
@@ -96,11 +95,9 @@ static int harmonic_slot(struct ground_wp *w, const struct reading *rd, long lon
 
 static int wanted(const struct ground_opts *o, long long m)
 {
-    if (!o->harmonics)
-        return 1;
+    if (!o->harmonics) return 1;
     for (int i = 0; i < o->nharmonics; i++)
-        if (o->harmonics[i] == m)
-            return 1;
+        if (o->harmonics[i] == m) return 1;
     return 0;
 }
 
@@ -125,8 +122,9 @@ static int receiver_slot(struct ground *g, const struct reading *rd, int predict
                 grow_arrays(g, &g->wp[w], old);
         }
     } else if (s->surf[i] != surf) {
-        return err_set(e, "%s:%ld: column %d 'surface': the receiver at (%g, %g, %g) is on '%s' "
-                          "here but on '%s' on line %ld",
+        return err_set(e,
+                       "%s:%ld: column %d 'surface': the receiver at (%g, %g, %g) is on '%s' "
+                       "here but on '%s' on line %ld",
                        rd->file, rec_line(rd->r), rd->colno[C_SURF], x, y, z, surface_names[surf],
                        surface_names[s->surf[i]], s->line[i]);
     }
@@ -138,21 +136,19 @@ static int row_weight(const struct reading *rd, const struct ground_wp *w, int h
                       struct err *e)
 {
     *a = w->a_dB[h];
-    if (rd->h[C_FRX] < 0)
-        return 0;
+    if (rd->h[C_FRX] < 0) return 0;
     double f = rec_num(rd->r, rd->h[C_FRX]);
-    if (isnan(f))
-        return 0;
+    if (isnan(f)) return 0;
     if (!(f > 0) || !isfinite(f))
-        return err_set(e, "%s:%ld: column %d 'f_rx_Hz': the received frequency %g must be "
-                          "positive",
+        return err_set(e,
+                       "%s:%ld: column %d 'f_rx_Hz': the received frequency %g must be "
+                       "positive",
                        rd->file, rec_line(rd->r), rd->colno[C_FRX], f);
     *a = weight_a_dB(f);
     return 0;
 }
 
-int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground *g,
-                struct err *e)
+int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground *g, struct err *e)
 {
     struct reading rd = {r, rec_filename(r), {0}, {0}};
     size_t fl = strlen(rd.file) + 1;
@@ -166,55 +162,48 @@ int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground
     while ((st = rec_next(r, e)) > 0) {
         long line = rec_line(r);
         long long id = rec_int(r, rd.h[C_WP]);
-        if (g->rows == 0 || id < g->id_lo)
-            g->id_lo = id;
-        if (g->rows == 0 || id > g->id_hi)
-            g->id_hi = id;
+        if (g->rows == 0 || id < g->id_lo) g->id_lo = id;
+        if (g->rows == 0 || id > g->id_hi) g->id_hi = id;
         g->rows++;
         long long m = rec_int(r, rd.h[C_M]);
-        if (o->one_wp && id != o->wp)
-            continue;
+        if (o->one_wp && id != o->wp) continue;
         g->wp_rows++;
-        if (!wanted(o, m))
-            continue;
+        if (!wanted(o, m)) continue;
         const char *sname = rec_str(r, rd.h[C_SURF]);
         int surf = surface_parse(sname);
         if (surf < 0)
-            return err_set(e, "%s:%ld: column %d 'surface': unknown surface '%.40s' (ground, "
-                              "roof, facade or free)",
+            return err_set(e,
+                           "%s:%ld: column %d 'surface': unknown surface '%.40s' (ground, "
+                           "roof, facade or free)",
                            rd.file, line, rd.colno[C_SURF], sname);
-        if (!(o->surfaces & 1u << surf))
-            continue;
+        if (!(o->surfaces & 1u << surf)) continue;
         double t = rec_num(r, rd.h[C_T]);
         if (cw < 0 || g->wp[cw].id != id || g->wp[cw].t_s != t)
-            if ((cw = waypoint_slot(g, &rd, id, t, e)) < 0)
-                return -1;
+            if ((cw = waypoint_slot(g, &rd, id, t, e)) < 0) return -1;
         struct ground_wp *w = &g->wp[cw];
         int h = harmonic_slot(w, &rd, m, rec_num(r, rd.h[C_F]), e);
-        if (h < 0)
-            return -1;
+        if (h < 0) return -1;
         int i = receiver_slot(g, &rd, last + 1, surf, e);
-        if (i < 0)
-            return -1;
+        if (i < 0) return -1;
         last = i;
         w = &g->wp[cw]; /* receiver_slot may have grown the arrays, not moved wp */
         double L = rec_num(r, rd.h[C_SPL]), a;
         if (isnan(L)) {
             if (!o->allow_nan)
-                return err_set(e, "%s:%ld: column %d 'spl_dB': the level is nan at receiver "
-                                  "(%g, %g, %g), waypoint %lld, harmonic %lld (--allow-nan maps "
-                                  "it as no data)",
-                               rd.file, line, rd.colno[C_SPL], g->rx.x[i], g->rx.y[i],
-                               g->rx.z[i], id, m);
-            if (!g->nan_rows++)
-                g->nan_line = line;
+                return err_set(e,
+                               "%s:%ld: column %d 'spl_dB': the level is nan at receiver "
+                               "(%g, %g, %g), waypoint %lld, harmonic %lld (--allow-nan maps "
+                               "it as no data)",
+                               rd.file, line, rd.colno[C_SPL], g->rx.x[i], g->rx.y[i], g->rx.z[i],
+                               id, m);
+            if (!g->nan_rows++) g->nan_line = line;
         } /* above 300 dB (the schema's range) lib/rec refuses: 10^(L/10) stays finite */
-        if (row_weight(&rd, w, h, &a, e))
-            return -1;
+        if (row_weight(&rd, w, h, &a, e)) return -1;
         uint64_t bit = (uint64_t)1 << h;
         if (w->seen[i] & bit)
-            return err_set(e, "%s:%ld: a second row for receiver (%g, %g, %g) at waypoint %lld, "
-                              "harmonic %lld",
+            return err_set(e,
+                           "%s:%ld: a second row for receiver (%g, %g, %g) at waypoint %lld, "
+                           "harmonic %lld",
                            rd.file, line, g->rx.x[i], g->rx.y[i], g->rx.z[i], id, m);
         w->seen[i] |= bit;
         w->E[i] += db_to_energy(L);
@@ -232,8 +221,7 @@ static int by_time(const void *a, const void *b)
 static int has_harmonic(const struct ground_wp *w, long long m)
 {
     for (int h = 0; h < w->nh; h++)
-        if (w->m[h] == m)
-            return h;
+        if (w->m[h] == m) return h;
     return -1;
 }
 
@@ -243,13 +231,13 @@ static int complete(const struct ground *g, struct err *e)
         const struct ground_wp *w = &g->wp[k];
         uint64_t all = w->nh == 64 ? ~(uint64_t)0 : ((uint64_t)1 << w->nh) - 1;
         for (int i = 0; i < g->rx.n; i++) {
-            if (w->seen[i] == all)
-                continue;
+            if (w->seen[i] == all) continue;
             int h = 0;
             while (w->seen[i] >> h & 1)
                 h++;
-            return err_set(e, "%s:%ld: the receiver at (%g, %g, %g) has no level at waypoint "
-                              "%lld, harmonic %lld",
+            return err_set(e,
+                           "%s:%ld: the receiver at (%g, %g, %g) has no level at waypoint "
+                           "%lld, harmonic %lld",
                            g->file, g->rx.line[i], g->rx.x[i], g->rx.y[i], g->rx.z[i], w->id,
                            w->m[h]);
         }
@@ -259,15 +247,16 @@ static int complete(const struct ground *g, struct err *e)
 
 int ground_finish(struct ground *g, const struct ground_opts *o, struct err *e)
 {
-    if (g->rows == 0)
-        return err_set(e, "%s: no rows: an empty stream", g->file);
+    if (g->rows == 0) return err_set(e, "%s: no rows: an empty stream", g->file);
     if (o->one_wp && g->wp_rows == 0)
-        return err_set(e, "%s: --wp %lld: no such waypoint (the stream has waypoints %lld to "
-                          "%lld)",
+        return err_set(e,
+                       "%s: --wp %lld: no such waypoint (the stream has waypoints %lld to "
+                       "%lld)",
                        g->file, o->wp, g->id_lo, g->id_hi);
     if (g->nwp == 0 || g->rx.n == 0)
-        return err_set(e, "%s: no rows left for the harmonics and surfaces asked for (-H, "
-                          "--surface)",
+        return err_set(e,
+                       "%s: no rows left for the harmonics and surfaces asked for (-H, "
+                       "--surface)",
                        g->file);
     qsort(g->wp, (size_t)g->nwp, sizeof *g->wp, by_time);
     for (int k = 1; k < g->nwp; k++)
@@ -283,13 +272,15 @@ int ground_finish(struct ground *g, const struct ground_opts *o, struct err *e)
         const struct ground_wp *a = &g->wp[0], *b = &g->wp[k];
         for (int h = 0; h < a->nh; h++)
             if (has_harmonic(b, a->m[h]) < 0)
-                return err_set(e, "%s:%ld: waypoint %lld has no harmonic %lld, which waypoint %lld "
-                                  "has (line %ld): choose the harmonics common to all with -H",
+                return err_set(e,
+                               "%s:%ld: waypoint %lld has no harmonic %lld, which waypoint %lld "
+                               "has (line %ld): choose the harmonics common to all with -H",
                                g->file, b->line, b->id, a->m[h], a->id, a->m_line[h]);
         for (int h = 0; h < b->nh; h++)
             if (has_harmonic(a, b->m[h]) < 0)
-                return err_set(e, "%s:%ld: waypoint %lld has harmonic %lld, which waypoint %lld "
-                                  "has not: choose the harmonics common to all with -H",
+                return err_set(e,
+                               "%s:%ld: waypoint %lld has harmonic %lld, which waypoint %lld "
+                               "has not: choose the harmonics common to all with -H",
                                g->file, b->m_line[h], b->id, b->m[h], a->id);
     }
     return complete(g, e);
@@ -319,8 +310,7 @@ void ground_harmonics_text(const struct ground_wp *w, char *buf, size_t size)
             n = snprintf(buf + len, size - len, "%s%lld,%lld", i ? "," : "", m[i], m[j]);
         else
             n = snprintf(buf + len, size - len, "%s%lld", i ? "," : "", m[i]);
-        if (n < 0)
-            break;
+        if (n < 0) break;
         len += (size_t)n;
         i = j + 1;
     }

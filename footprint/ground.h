@@ -20,10 +20,10 @@
 struct ground_opts {
     const long long *harmonics; /* -H: only these harmonics (NULL: all) */
     int nharmonics;
-    int one_wp;       /* 1: only waypoint wp */
+    int one_wp; /* 1: only waypoint wp */
     long long wp;
     unsigned surfaces; /* bit (1 << enum surface) for the surfaces kept */
-    int allow_nan;    /* nan levels give nan energies instead of an error */
+    int allow_nan;     /* nan levels give nan energies instead of an error */
 };
 
 struct ground_wp {
@@ -34,7 +34,7 @@ struct ground_wp {
     long long m[GROUND_MAX_H];
     double f_Hz[GROUND_MAX_H], a_dB[GROUND_MAX_H];
     long m_line[GROUND_MAX_H];
-    double *E, *EA;  /* per receiver: unweighted and A-weighted energy */
+    double *E, *EA; /* per receiver: unweighted and A-weighted energy */
     uint64_t *seen; /* per receiver: bit h set when harmonic h has a row */
 };
 
@@ -52,8 +52,7 @@ struct ground {
 
 /* Reads every row of r (a ground/1 stream) into g (zeroed by the caller).
  * Returns 0, or -1 with e set ("file:line: ..."). */
-int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground *g,
-                struct err *e);
+int ground_read(struct rec_reader *r, const struct ground_opts *o, struct ground *g, struct err *e);
 
 /* Checks that the stream was whole (see above), sorts the waypoints by time
  * and checks their times differ.  Returns 0, or -1 with e set. */

@@ -39,20 +39,16 @@ static int axis_lattice(const double *v, int n, double *lo, double *step, int *c
     *lo = v[0];
     *step = 0;
     *count = 1;
-    if (span <= tol)
-        return 0;
+    if (span <= tol) return 0;
     double gap = INFINITY;
     for (int i = 1; i < n; i++)
-        if (v[i] - v[i - 1] > tol && v[i] - v[i - 1] < gap)
-            gap = v[i] - v[i - 1];
+        if (v[i] - v[i - 1] > tol && v[i] - v[i - 1] < gap) gap = v[i] - v[i - 1];
     for (int i = 1; i < n; i++) {
         double k = (v[i] - v[0]) / gap;
-        if (fabs(k - nearbyint(k)) > 1e-6)
-            return -1;
+        if (fabs(k - nearbyint(k)) > 1e-6) return -1;
     }
     double nodes = nearbyint(span / gap) + 1;
-    if (nodes > 1e8)
-        return -1;
+    if (nodes > 1e8) return -1;
     *step = gap;
     *count = (int)nodes;
     return 0;
@@ -62,10 +58,8 @@ static int axis_lattice(const double *v, int n, double *lo, double *step, int *c
 static int drawn_over(const struct rxset *rx, int a, int b)
 {
     int ra = rx->surf[a] == SURF_ROOF, rb = rx->surf[b] == SURF_ROOF;
-    if (ra != rb)
-        return ra > rb;
-    if (rx->z[a] != rx->z[b])
-        return rx->z[a] > rx->z[b];
+    if (ra != rb) return ra > rb;
+    if (rx->z[a] != rx->z[b]) return rx->z[a] > rx->z[b];
     return a < b;
 }
 
@@ -83,14 +77,10 @@ static int try_lattice(const struct rxset *rx, const int *idx, int n, struct lay
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     ok = ok && axis_lattice(v, n, &y0, &dy, &ny) == 0;
     free(v);
-    if (!ok)
-        return -1;
-    if (dx == 0)
-        dx = dy > 0 ? dy : 1;
-    if (dy == 0)
-        dy = dx;
-    if ((double)nx * ny * MIN_FILL > n)
-        return -1;
+    if (!ok) return -1;
+    if (dx == 0) dx = dy > 0 ? dy : 1;
+    if (dy == 0) dy = dx;
+    if ((double)nx * ny * MIN_FILL > n) return -1;
     L->lattice = 1;
     L->nx = nx, L->ny = ny;
     L->x0 = x0, L->y0 = y0, L->dx = dx, L->dy = dy;
@@ -100,12 +90,10 @@ static int try_lattice(const struct rxset *rx, const int *idx, int n, struct lay
         int i = idx[k];
         long ci = lround((rx->x[i] - x0) / dx), cj = lround((rx->y[i] - y0) / dy);
         int *c = &L->cell[(size_t)cj * nx + ci];
-        if (*c < 0 || drawn_over(rx, i, *c))
-            *c = i;
+        if (*c < 0 || drawn_over(rx, i, *c)) *c = i;
     }
     for (size_t c = 0; c < (size_t)nx * ny; c++)
-        if (L->cell[c] >= 0)
-            L->area[L->cell[c]] = dx * dy;
+        if (L->cell[c] >= 0) L->area[L->cell[c]] = dx * dy;
     return 0;
 }
 
@@ -152,16 +140,13 @@ static void buckets_free(struct buckets *B)
 
 /* The search of ring k of buckets around bucket (ci, cj): the buckets whose
  * Chebyshev distance to it is k.  fn(ctx, point) is called for each point. */
-static void ring(const struct buckets *B, int ci, int cj, int k, void (*fn)(void *, int),
-                 void *ctx)
+static void ring(const struct buckets *B, int ci, int cj, int k, void (*fn)(void *, int), void *ctx)
 {
     for (int j = cj - k; j <= cj + k; j++) {
-        if (j < 0 || j >= B->ny)
-            continue;
+        if (j < 0 || j >= B->ny) continue;
         int step = (j == cj - k || j == cj + k) ? 1 : 2 * k;
         for (int i = ci - k; i <= ci + k; i += step > 0 ? step : 1) {
-            if (i < 0 || i >= B->nx)
-                continue;
+            if (i < 0 || i >= B->nx) continue;
             int q = j * B->nx + i;
             for (int s = B->start[q]; s < B->start[q + 1]; s++)
                 fn(ctx, B->item[s]);
@@ -187,8 +172,7 @@ static void knn_add(void *ctx, int p)
 {
     struct knn *s = ctx;
     double d = hypot(s->rx->x[p] - s->x, s->rx->y[p] - s->y);
-    if (!(d > 0) || (s->n == KNN && d >= s->d[KNN - 1]))
-        return;
+    if (!(d > 0) || (s->n == KNN && d >= s->d[KNN - 1])) return;
     int k = s->n < KNN ? s->n++ : KNN - 1;
     while (k > 0 && s->d[k - 1] > d) {
         s->d[k] = s->d[k - 1];
@@ -202,8 +186,7 @@ static void knn_search(const struct buckets *B, struct knn *s)
     int ci, cj, kmax = B->nx > B->ny ? B->nx : B->ny;
     bucket_of(B, s->x, s->y, &ci, &cj);
     for (int k = 0; k <= kmax; k++) {
-        if (s->n == KNN && s->d[KNN - 1] < (k - 1) * B->b)
-            break;
+        if (s->n == KNN && s->d[KNN - 1] < (k - 1) * B->b) break;
         ring(B, ci, cj, k, knn_add, s);
     }
 }
@@ -219,8 +202,7 @@ struct nearest {
 static void nearest_add(void *ctx, int p)
 {
     struct nearest *s = ctx;
-    if (s->want >= 0 && (s->rx->surf[p] == SURF_ROOF) != s->want)
-        return;
+    if (s->want >= 0 && (s->rx->surf[p] == SURF_ROOF) != s->want) return;
     double d = hypot(s->rx->x[p] - s->x, s->rx->y[p] - s->y);
     if (d < s->d || (d == s->d && (s->who < 0 || drawn_over(s->rx, p, s->who)))) {
         s->d = d;
@@ -233,8 +215,7 @@ static void nearest_search(const struct buckets *B, struct nearest *s, double re
     int ci, cj, kmax = B->nx > B->ny ? B->nx : B->ny;
     bucket_of(B, s->x, s->y, &ci, &cj);
     for (int k = 0; k <= kmax && (k - 1) * B->b <= reach; k++) {
-        if (s->who >= 0 && s->d < (k - 1) * B->b)
-            break;
+        if (s->who >= 0 && s->d < (k - 1) * B->b) break;
         ring(B, ci, cj, k, nearest_add, s);
     }
 }
@@ -282,8 +263,7 @@ static void reaches(const struct rxset *rx, const int *idx, int n, const double 
         struct knn s = {rx, rx->x[idx[k]], rx->y[idx[k]], {0}, 0};
         knn_search(&B, &s);
         reach[idx[k]] = o->radius > 0 ? o->radius : s.n ? s.d[s.n - 1] : 1;
-        if (s.n)
-            first[m++] = s.d[0];
+        if (s.n) first[m++] = s.d[0];
         all[k] = reach[idx[k]];
     }
     buckets_free(&B);
@@ -319,16 +299,15 @@ static int scattered(const struct rxset *rx, const int *idx, int n, const struct
     L->x0 = box[0] - r + cell / 2, L->y0 = box[2] - r + cell / 2;
     L->cell = err_xrealloc(NULL, (size_t)L->nx * L->ny * sizeof *L->cell);
     struct buckets B;
-    buckets_build(&B, rx, idx, n, box[0] - r, box[2] - r, box[1] + r, box[3] + r,
-                  2 * L->spacing);
+    buckets_build(&B, rx, idx, n, box[0] - r, box[2] - r, box[1] + r, box[3] + r, 2 * L->spacing);
     unsigned char *inside = o->scene && o->scene->n ? building_mask(L, o->scene) : NULL;
     const int nx = L->nx;
 #pragma omp parallel for schedule(dynamic, 8)
     for (int j = 0; j < L->ny; j++)
         for (int i = 0; i < nx; i++) {
             size_t c = (size_t)j * nx + i;
-            struct nearest s = {rx, L->x0 + i * cell, L->y0 + j * cell, INFINITY,
-                                inside ? inside[c] : -1, -1};
+            struct nearest s = {rx,       L->x0 + i * cell,        L->y0 + j * cell,
+                                INFINITY, inside ? inside[c] : -1, -1};
             nearest_search(&B, &s, r);
             L->cell[c] = s.who >= 0 && s.d <= reach[s.who] ? s.who : -1;
         }
@@ -336,8 +315,7 @@ static int scattered(const struct rxset *rx, const int *idx, int n, const struct
     free(reach);
     buckets_free(&B);
     for (size_t c = 0; c < (size_t)L->nx * L->ny; c++)
-        if (L->cell[c] >= 0)
-            L->area[L->cell[c]] += cell * cell;
+        if (L->cell[c] >= 0) L->area[L->cell[c]] += cell * cell;
     return 0;
 }
 
@@ -347,8 +325,7 @@ int layout_build(const struct rxset *rx, const unsigned char *use, const struct 
     memset(L, 0, sizeof *L);
     int *idx = err_xrealloc(NULL, (size_t)(rx->n ? rx->n : 1) * sizeof *idx), n = 0;
     for (int i = 0; i < rx->n; i++)
-        if (use[i])
-            idx[n++] = i;
+        if (use[i]) idx[n++] = i;
     if (!n) {
         free(idx);
         return err_set(e, "no receivers to map (facade receivers are not drawn on a plan)");
@@ -356,11 +333,9 @@ int layout_build(const struct rxset *rx, const unsigned char *use, const struct 
     L->n = rx->n;
     L->area = zalloc((size_t)rx->n * sizeof *L->area);
     int rc = 0;
-    if (try_lattice(rx, idx, n, L) != 0)
-        rc = scattered(rx, idx, n, o, L, e);
+    if (try_lattice(rx, idx, n, L) != 0) rc = scattered(rx, idx, n, o, L, e);
     free(idx);
-    if (rc)
-        layout_free(L);
+    if (rc) layout_free(L);
     return rc;
 }
 

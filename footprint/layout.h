@@ -26,10 +26,10 @@ struct layout {
     int lattice; /* 1: a regular lattice; 0: scattered */
     int nx, ny;
     double x0, y0, dx, dy;
-    int *cell;     /* nx * ny, row j = 0 at the smallest y: receiver or -1 */
-    int n;         /* receivers */
-    double *area;  /* per receiver: plan area of its cells [m2] */
-    double radius; /* scattered: the largest distance from a cell centre to its receiver */
+    int *cell;      /* nx * ny, row j = 0 at the smallest y: receiver or -1 */
+    int n;          /* receivers */
+    double *area;   /* per receiver: plan area of its cells [m2] */
+    double radius;  /* scattered: the largest distance from a cell centre to its receiver */
     double spacing; /* scattered: the median distance between neighbouring receivers */
 };
 

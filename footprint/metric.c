@@ -25,8 +25,7 @@ int metric_parse(const char *name)
 
 void metric_durations(const double *t, int n, double *dt)
 {
-    if (n == 1)
-        dt[0] = 0;
+    if (n == 1) dt[0] = 0;
     for (int i = 0; i < n && n > 1; i++)
         dt[i] = ((i + 1 < n ? t[i + 1] : t[i]) - (i > 0 ? t[i - 1] : t[i])) / 2;
 }
@@ -35,10 +34,8 @@ double metric_max_dB(const double *e, int n)
 {
     double m = 0;
     for (int i = 0; i < n; i++) {
-        if (isnan(e[i]))
-            return NAN; /* fmax would drop it */
-        if (e[i] > m)
-            m = e[i];
+        if (isnan(e[i])) return NAN; /* fmax would drop it */
+        if (e[i] > m) m = e[i];
     }
     return db_from_energy(m);
 }

@@ -29,8 +29,7 @@ int outline_load(const char *path, struct scene_outlines *s, struct err *e)
 {
     memset(s, 0, sizeof *s);
     struct kv *kv = kv_load(path, "scene/1", e);
-    if (!kv)
-        return -1;
+    if (!kv) return -1;
     int rc = 0;
     struct shape sh;
     for (int n = 0; !rc && n < kv_lines(kv, "box_m"); n++)
@@ -46,8 +45,7 @@ int outline_load(const char *path, struct scene_outlines *s, struct err *e)
     s->nmesh = kv_lines(kv, "mesh");
     s->mesh_line = kv_line(kv, "mesh", 0);
     kv_free(kv);
-    if (rc)
-        outline_free(s);
+    if (rc) outline_free(s);
     return rc;
 }
 

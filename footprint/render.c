@@ -30,10 +30,10 @@ void render_page(const struct render_in *in, struct render_page *pg)
     pg->font = fmax(8, pg->width / 70);
     double fs = pg->font, left = 6 * fs, right = 9 * fs, top = 3.2 * fs, bottom = 4 * fs;
     double aw = pg->width - left - right, aspect = (win[3] - win[2]) / (win[1] - win[0]);
-    pg->height = in->height > 0 ? in->height
-                                : ceil(fmin(2 * pg->width,
-                                            fmax(0.3 * pg->width, top + bottom + aw * aspect)));
-    pg->axes = (struct plot_axes){left, top, aw, fmax(16, pg->height - top - bottom),
+    pg->height = in->height > 0
+                     ? in->height
+                     : ceil(fmin(2 * pg->width, fmax(0.3 * pg->width, top + bottom + aw * aspect)));
+    pg->axes = (struct plot_axes){left,   top,    aw,     fmax(16, pg->height - top - bottom),
                                   win[0], win[1], win[2], win[3]};
     plot_axes_equal(&pg->axes);
     const struct plot_axes *a = &pg->axes;
@@ -63,7 +63,8 @@ static int inside_window(const struct plot_axes *a, double x, double y)
     return x >= a->x0 && x <= a->x1 && y >= a->y0 && y <= a->y1;
 }
 
-static void draw_buildings(struct plot *p, const struct render_page *pg, const struct scene_outlines *s)
+static void draw_buildings(struct plot *p, const struct render_page *pg,
+                           const struct scene_outlines *s)
 {
     char buf[48];
     for (int b = 0; s && b < s->n; b++) {
@@ -71,8 +72,7 @@ static void draw_buildings(struct plot *p, const struct render_page *pg, const s
         plot_line(p, &pg->axes, o->x, o->y, o->n, black, fmax(1, pg->font / 9), 1);
         double cx, cy, px, py;
         outline_centroid(o, &cx, &cy);
-        if (!inside_window(&pg->axes, cx, cy))
-            continue;
+        if (!inside_window(&pg->axes, cx, cy)) continue;
         plot_axes_page(&pg->axes, cx, cy, &px, &py);
         snprintf(buf, sizeof buf, "%g m", o->height_m);
         boxed_text(p, px, py, 0.75 * pg->font, 0, buf);
@@ -89,8 +89,7 @@ static void draw_contours(struct plot *p, const struct render_page *pg, const st
         for (int k = 0; k < set.n; k++) {
             plot_line(p, &pg->axes, set.p[k].x, set.p[k].y, set.p[k].n, black,
                       fmax(0.8, pg->font / 14), set.p[k].closed);
-            if (longest < 0 || set.p[k].n > set.p[longest].n)
-                longest = k;
+            if (longest < 0 || set.p[k].n > set.p[longest].n) longest = k;
         }
         if (longest >= 0) {
             const struct polyline *q = &set.p[longest];
@@ -120,7 +119,8 @@ static void draw_regions(struct plot *p, const struct render_page *pg, const str
         cairo_set_dash(cr, NULL, 0, 0);
         if (inside_window(&pg->axes, r->x0, r->y1)) {
             plot_axes_page(&pg->axes, r->x0, r->y1, &px, &py);
-            plot_text(p, px + 0.3 * pg->font, py + 0.3 * pg->font, 0.8 * pg->font, 0, 0, 0, 1, r->name);
+            plot_text(p, px + 0.3 * pg->font, py + 0.3 * pg->font, 0.8 * pg->font, 0, 0, 0, 1,
+                      r->name);
         }
     }
 }
@@ -128,8 +128,7 @@ static void draw_regions(struct plot *p, const struct render_page *pg, const str
 static void draw_track(struct plot *p, const struct render_page *pg, const struct render_in *in)
 {
     const struct track *t = in->track;
-    if (!t)
-        return;
+    if (!t) return;
     plot_line(p, &pg->axes, t->x, t->y, t->n, track_red, fmax(1.5, pg->font / 7), 0);
     for (int i = 0; i < t->n; i++)
         if (inside_window(&pg->axes, t->x[i], t->y[i]))
@@ -139,8 +138,8 @@ static void draw_track(struct plot *p, const struct render_page *pg, const struc
     if (s >= 0 && inside_window(&pg->axes, t->x[s], t->y[s])) {
         double px, py;
         char buf[64];
-        plot_marker(p, &pg->axes, t->x[s], t->y[s], PLOT_MARK_TRIANGLE_DOWN, 1.1 * pg->font, track_red,
-                    black);
+        plot_marker(p, &pg->axes, t->x[s], t->y[s], PLOT_MARK_TRIANGLE_DOWN, 1.1 * pg->font,
+                    track_red, black);
         plot_axes_page(&pg->axes, t->x[s], t->y[s], &px, &py);
         snprintf(buf, sizeof buf, "source, z = %.0f m", t->z[s]);
         plot_text(p, px + 0.8 * pg->font, py - 0.6 * pg->font, 0.8 * pg->font, 0, 1, 0, 1, buf);
@@ -154,10 +153,8 @@ int render_map(const struct render_in *in, struct err *e)
     render_page(in, &pg);
     const struct plot_axes *a = &pg.axes;
     struct plot *p = plot_open(in->path, pg.width, pg.height, e);
-    if (!p)
-        return -1;
-    if (plot_raster(p, a, g->v, g->nx, g->ny, g->x0, g->dx, g->y0, g->dy, in->map, in->range,
-                    e)) {
+    if (!p) return -1;
+    if (plot_raster(p, a, g->v, g->nx, g->ny, g->x0, g->dx, g->y0, g->dy, in->map, in->range, e)) {
         plot_discard(p);
         return -1;
     }
@@ -171,7 +168,6 @@ int render_map(const struct render_in *in, struct err *e)
     plot_axes_frame(p, a, &xt, &yt, "x [m]", "y [m]", 0.85 * pg.font);
     plot_colorbar(p, pg.bar[0], pg.bar[1], pg.bar[2], pg.bar[3], in->map, in->range, NULL,
                   in->bar_label, 0.85 * pg.font);
-    if (in->title)
-        plot_text(p, pg.width / 2, 0.8 * pg.font, pg.font, 0.5, 0, 0, 1, in->title);
+    if (in->title) plot_text(p, pg.width / 2, 0.8 * pg.font, pg.font, 0.5, 0, 0, 1, in->title);
     return plot_close(p, e);
 }

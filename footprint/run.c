@@ -27,20 +27,23 @@ static int check_metrics(const struct ground *g, const struct run_opts *o, struc
     for (int k = 0; k < o->nm; k++) {
         const struct metric_info *mi = &metric_info[o->met[k]];
         if (!mi->flight && !o->g.one_wp && g->nwp > 1)
-            return err_set(e, "%s: %s is a level at one waypoint and the stream holds %d: "
-                              "choose one with --wp",
+            return err_set(e,
+                           "%s: %s is a level at one waypoint and the stream holds %d: "
+                           "choose one with --wp",
                            g->file, mi->name, g->nwp);
         if ((o->met[k] == MET_SEL || o->met[k] == MET_LAEQ) && g->nwp < 2)
-            return err_set(e, "%s: %s integrates over the waypoints' durations (from their t_s "
-                              "spacing), and the stream holds one waypoint",
+            return err_set(e,
+                           "%s: %s integrates over the waypoints' durations (from their t_s "
+                           "spacing), and the stream holds one waypoint",
                            g->file, mi->name);
     }
     const struct ground_wp *w = &g->wp[0];
     if (o->g.one_wp && !o->g.harmonics && w->nh > 1) {
         char hs[256];
         ground_harmonics_text(w, hs, sizeof hs);
-        return err_set(e, "%s:%ld: waypoint %lld holds harmonics %s: an instantaneous map shows "
-                          "the harmonics chosen with -H (one, or a list summed incoherently)",
+        return err_set(e,
+                       "%s:%ld: waypoint %lld holds harmonics %s: an instantaneous map shows "
+                       "the harmonics chosen with -H (one, or a list summed incoherently)",
                        g->file, w->line, w->id, hs);
     }
     return 0;
@@ -54,8 +57,10 @@ static void describe_ground(const struct ground *g, const struct run_opts *o, st
     int one = w->nh == 1;
     if (o->g.one_wp || g->nwp == 1) {
         if (one)
-            snprintf(run->what, sizeof run->what, "at waypoint %lld (t = %g s), harmonic %s "
-                     "(%.4g Hz)", w->id, w->t_s, hs, w->f_Hz[0]);
+            snprintf(run->what, sizeof run->what,
+                     "at waypoint %lld (t = %g s), harmonic %s "
+                     "(%.4g Hz)",
+                     w->id, w->t_s, hs, w->f_Hz[0]);
         else
             snprintf(run->what, sizeof run->what, "at waypoint %lld (t = %g s), harmonics %s",
                      w->id, w->t_s, hs);
@@ -70,8 +75,7 @@ static int from_ground(struct rec_reader *r, const struct run_opts *o, struct ru
 {
     struct ground g;
     memset(&g, 0, sizeof g);
-    if (ground_read(r, &o->g, &g, e) || ground_finish(&g, &o->g, e) ||
-        check_metrics(&g, o, e)) {
+    if (ground_read(r, &o->g, &g, e) || ground_finish(&g, &o->g, e) || check_metrics(&g, o, e)) {
         ground_free(&g);
         return -1;
     }
@@ -128,22 +132,21 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
 {
     const char *file = rec_filename(r);
     if (o->g.one_wp || o->g.harmonics)
-        return err_set(e, "%s: --wp and -H choose among the rows of a ground/1 stream; this is a "
-                          "footprint/1 table",
+        return err_set(e,
+                       "%s: --wp and -H choose among the rows of a ground/1 stream; this is a "
+                       "footprint/1 table",
                        file);
     enum { P_X, P_Y, P_Z, P_SURF, NPOS };
     static const char *const pos[NPOS] = {"rx_m", "ry_m", "rz_m", "surface"};
     int hp[NPOS], h[MET_COUNT];
-    if (rec_bind_as(r, "footprint/1", pos, NPOS, REC_REQUIRED, hp, e))
-        return -1;
+    if (rec_bind_as(r, "footprint/1", pos, NPOS, REC_REQUIRED, hp, e)) return -1;
     run->nm = 0;
     for (int k = 0; k < (o->explicit_metrics ? o->nm : MET_COUNT); k++) {
         int m = o->explicit_metrics ? o->met[k] : k;
         if (rec_bind_as(r, "footprint/1", &metric_info[m].column, 1,
-                         (o->explicit_metrics ? REC_REQUIRED : 0) | REC_NAN_OK, &h[run->nm], e))
+                        (o->explicit_metrics ? REC_REQUIRED : 0) | REC_NAN_OK, &h[run->nm], e))
             return -1;
-        if (h[run->nm] >= 0)
-            run->met[run->nm++] = m;
+        if (h[run->nm] >= 0) run->met[run->nm++] = m;
     }
     if (!run->nm)
         return err_set(e, "%s: no metric columns (%s, %s, ...)", file, metric_info[0].column,
@@ -153,17 +156,17 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
         double x = rec_num(r, hp[P_X]), y = rec_num(r, hp[P_Y]), z = rec_num(r, hp[P_Z]);
         int s = surface_parse(rec_str(r, hp[P_SURF]));
         if (s < 0)
-            return err_set(e, "%s:%ld: column %d 'surface': unknown surface '%.40s' (ground, "
-                              "roof, facade or free)",
+            return err_set(e,
+                           "%s:%ld: column %d 'surface': unknown surface '%.40s' (ground, "
+                           "roof, facade or free)",
                            file, rec_line(r), rec_find(r, "surface") + 1, rec_str(r, hp[P_SURF]));
-        if (!(o->g.surfaces & 1u << s))
-            continue;
+        if (!(o->g.surfaces & 1u << s)) continue;
         if (!isfinite(x) || !isfinite(y) || !isfinite(z))
             return err_set(e, "%s:%ld: the receiver position must be finite", file, rec_line(r));
         int i = rxset_find(&run->rx, x, y, z);
         if (i >= 0)
-            return err_set(e, "%s:%ld: the receiver at (%g, %g, %g) is on line %ld already",
-                           file, rec_line(r), x, y, z, run->rx.line[i]);
+            return err_set(e, "%s:%ld: the receiver at (%g, %g, %g) is on line %ld already", file,
+                           rec_line(r), x, y, z, run->rx.line[i]);
         i = rxset_add(&run->rx, x, y, z, s, rec_line(r));
         if (run->rx.cap > cap) {
             cap = run->rx.cap;
@@ -173,10 +176,8 @@ static int from_table(struct rec_reader *r, const struct run_opts *o, struct run
         for (int k = 0; k < run->nm; k++)
             run->v[k][i] = rec_num(r, h[k]);
     }
-    if (st < 0)
-        return -1;
-    if (!run->rx.n)
-        return err_set(e, "%s: no receivers: an empty table", file);
+    if (st < 0) return -1;
+    if (!run->rx.n) return err_set(e, "%s: no receivers: an empty table", file);
     snprintf(run->what, sizeof run->what, "from %s", file);
     return 0;
 }
@@ -185,8 +186,7 @@ int run_read(const char *path, const struct run_opts *o, struct run *run, struct
 {
     memset(run, 0, sizeof *run);
     struct rec_reader *r = rec_open_path(path, NULL, REC_CHECK_DECLARED, e);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     run->r = r;
     run->file = dup(rec_filename(r));
     const char *schema = rec_schema(r);
@@ -201,11 +201,11 @@ int run_read(const char *path, const struct run_opts *o, struct run *run, struct
     else if (table)
         rc = from_table(r, o, run, e);
     else
-        rc = err_set(e, "%s: a %s stream: footprint reads ground/1 levels or a footprint/1 "
-                        "table",
+        rc = err_set(e,
+                     "%s: a %s stream: footprint reads ground/1 levels or a footprint/1 "
+                     "table",
                      run->file, *schema ? schema : "plain CSV");
-    if (rc)
-        run_free(run);
+    if (rc) run_free(run);
     return rc;
 }
 
@@ -222,14 +222,12 @@ int run_diff(const struct run *A, const struct run *B, struct run *D, long *only
                 kb[D->nm] = j;
                 D->met[D->nm++] = A->met[k];
             }
-    if (!D->nm)
-        return err_set(e, "%s and %s hold no metric in common", A->file, B->file);
+    if (!D->nm) return err_set(e, "%s and %s hold no metric in common", A->file, B->file);
     int *ia = err_xrealloc(NULL, (size_t)(A->rx.n ? A->rx.n : 1) * sizeof *ia);
     int *ib = err_xrealloc(NULL, (size_t)(A->rx.n ? A->rx.n : 1) * sizeof *ib), n = 0;
     for (int i = 0; i < A->rx.n; i++) {
         int j = rxset_find(&B->rx, A->rx.x[i], A->rx.y[i], A->rx.z[i]);
-        if (j >= 0)
-            ia[n] = i, ib[n++] = j;
+        if (j >= 0) ia[n] = i, ib[n++] = j;
     }
     *only_a = A->rx.n - n;
     *only_b = B->rx.n - n;
@@ -259,8 +257,7 @@ int run_diff(const struct run *A, const struct run *B, struct run *D, long *only
 
 void run_free(struct run *run)
 {
-    if (run->r)
-        rec_close(run->r);
+    if (run->r) rec_close(run->r);
     for (int k = 0; k < MET_COUNT; k++) {
         free(run->v[k]);
         free(run->a[k]);

@@ -13,7 +13,7 @@ struct run_opts {
     int met[MET_COUNT], nm; /* the metrics asked for, in order */
     int explicit_metrics;   /* given with --metric (a table must hold them) */
     struct ground_opts g;
-    double period_s;        /* LAeq period; 0: the flight's duration */
+    double period_s; /* LAeq period; 0: the flight's duration */
 };
 
 struct run {
@@ -29,7 +29,7 @@ struct run {
     int has_wp;     /* the levels are of one waypoint: */
     long long wp;
     double wp_t_s;
-    int nwp;            /* the waypoints of a ground/1 stream (0 for a table) */
+    int nwp; /* the waypoints of a ground/1 stream (0 for a table) */
     long long *wp_ids;
     double *wp_times;
 };

@@ -12,8 +12,7 @@ const char *const surface_names[SURF_COUNT] = {"ground", "roof", "facade", "free
 int surface_parse(const char *s)
 {
     for (int i = 0; i < SURF_COUNT; i++)
-        if (strcmp(s, surface_names[i]) == 0)
-            return i;
+        if (strcmp(s, surface_names[i]) == 0) return i;
     return -1;
 }
 
@@ -21,8 +20,7 @@ int surface_parse(const char *s)
 static uint64_t bits(double x)
 {
     uint64_t u;
-    if (x == 0)
-        x = 0;
+    if (x == 0) x = 0;
     memcpy(&u, &x, sizeof u);
     return u;
 }
@@ -37,14 +35,11 @@ static size_t hash(double x, double y, double z)
 
 int rxset_find(const struct rxset *s, double x, double y, double z)
 {
-    if (!s->nslot)
-        return -1;
+    if (!s->nslot) return -1;
     for (size_t k = hash(x, y, z) & (s->nslot - 1);; k = (k + 1) & (s->nslot - 1)) {
         int i = s->slot[k];
-        if (i < 0)
-            return -1;
-        if (s->x[i] == x && s->y[i] == y && s->z[i] == z)
-            return i;
+        if (i < 0) return -1;
+        if (s->x[i] == x && s->y[i] == y && s->z[i] == z) return i;
     }
 }
 

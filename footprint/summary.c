@@ -21,8 +21,7 @@ int region_parse(const char *s, struct region *r, struct err *e)
                            s);
     memcpy(r->name, s, n);
     r->name[n] = '\0';
-    if (strcmp(r->name, "all") == 0)
-        return err_set(e, "region '%s': 'all' names the whole map", s);
+    if (strcmp(r->name, "all") == 0) return err_set(e, "region '%s': 'all' names the whole map", s);
     double v[4];
     const char *p = c + 1;
     for (int k = 0; k < 4; k++) {
@@ -45,27 +44,21 @@ void summary_region(const struct summary_in *in, const struct region *r, struct 
     double wsum = 0, esum = 0, dsum = 0, dw = 0, ea = 0, eb = 0, abw = 0;
     for (int i = 0; i < in->n; i++) {
         double w = in->area[i];
-        if (!(w > 0))
-            continue;
-        if (r && !(in->x[i] >= r->x0 && in->x[i] <= r->x1 && in->y[i] >= r->y0 &&
-                   in->y[i] <= r->y1))
+        if (!(w > 0)) continue;
+        if (r &&
+            !(in->x[i] >= r->x0 && in->x[i] <= r->x1 && in->y[i] >= r->y0 && in->y[i] <= r->y1))
             continue;
         s->receivers++;
         s->area += w;
         double v = in->v[i];
-        if (isnan(v))
-            continue;
-        if (s->imax < 0 || v > s->max)
-            s->max = v, s->imax = i;
-        if (s->imin < 0 || v < s->min)
-            s->min = v, s->imin = i;
+        if (isnan(v)) continue;
+        if (s->imax < 0 || v > s->max) s->max = v, s->imax = i;
+        if (s->imin < 0 || v < s->min) s->min = v, s->imin = i;
         for (int t = 0; t < in->nthresholds; t++)
-            if (v >= in->thresholds[t])
-                s->area_ge[t] += w;
+            if (v >= in->thresholds[t]) s->area_ge[t] += w;
         wsum += w;
         esum += w * db_to_energy(v);
-        if (isfinite(v))
-            dsum += w * v, dw += w;
+        if (isfinite(v)) dsum += w * v, dw += w;
         if (in->a && !isnan(in->a[i]) && !isnan(in->b[i])) {
             ea += w * db_to_energy(in->a[i]);
             eb += w * db_to_energy(in->b[i]);
@@ -78,10 +71,24 @@ void summary_region(const struct summary_in *in, const struct region *r, struct 
     s->energy_mean_b = abw > 0 ? db_from_energy(eb / abw) : NAN;
 }
 
-enum { S_METRIC, S_REGION, S_X0, S_X1, S_Y0, S_Y1, S_STAT, S_THR, S_VALUE, S_UNIT, S_X, S_Y, S_Z,
-       NS };
-static const char *scols[NS] = {"metric", "region", "x0_m", "x1_m", "y0_m", "y1_m", "stat",
-                                "threshold_dB", "value", "unit", "x_m", "y_m", "z_m"};
+enum {
+    S_METRIC,
+    S_REGION,
+    S_X0,
+    S_X1,
+    S_Y0,
+    S_Y1,
+    S_STAT,
+    S_THR,
+    S_VALUE,
+    S_UNIT,
+    S_X,
+    S_Y,
+    S_Z,
+    NS
+};
+static const char *scols[NS] = {"metric",       "region", "x0_m", "x1_m", "y0_m", "y1_m", "stat",
+                                "threshold_dB", "value",  "unit", "x_m",  "y_m",  "z_m"};
 
 struct out {
     struct rec_writer *w;
@@ -113,8 +120,7 @@ static int row(const struct out *o, const char *stat, double thr, double value, 
 int summary_columns(struct rec_writer *w, struct err *e)
 {
     for (int k = 0; k < NS; k++)
-        if (rec_w_schema_col(w, scols[k], e) < 0)
-            return -1;
+        if (rec_w_schema_col(w, scols[k], e) < 0) return -1;
     return 0;
 }
 
@@ -132,16 +138,14 @@ int summary_write(struct rec_writer *w, const struct summary_in *in, const struc
                  row(&o, "area", NAN, s.area, "m2", -1, e) ||
                  row(&o, "max", NAN, s.max, "dB", s.imax, e) ||
                  row(&o, "min", NAN, s.min, "dB", s.imin, e);
-        if (!rc && !in->a)
-            rc = row(&o, "energy_mean", NAN, s.energy_mean, "dB", -1, e);
+        if (!rc && !in->a) rc = row(&o, "energy_mean", NAN, s.energy_mean, "dB", -1, e);
         if (!rc && in->a)
             rc = row(&o, "mean", NAN, s.mean, "dB", -1, e) ||
                  row(&o, "energy_mean_a", NAN, s.energy_mean_a, "dB", -1, e) ||
                  row(&o, "energy_mean_b", NAN, s.energy_mean_b, "dB", -1, e);
         for (int t = 0; !rc && t < in->nthresholds; t++)
             rc = row(&o, "area_ge", in->thresholds[t], s.area_ge[t], "m2", -1, e);
-        if (rc)
-            return -1;
+        if (rc) return -1;
     }
     return 0;
 }

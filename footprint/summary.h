@@ -34,10 +34,10 @@ struct summary_in {
 struct region_stats {
     int receivers;
     double area;
-    double max, min;     /* nan if no value */
-    int imax, imin;      /* receivers, or -1 */
-    double energy_mean;  /* levels: 10 lg of the area-weighted mean of 10^(v/10) */
-    double mean;         /* differences: the area-weighted mean of the finite v */
+    double max, min;    /* nan if no value */
+    int imax, imin;     /* receivers, or -1 */
+    double energy_mean; /* levels: 10 lg of the area-weighted mean of 10^(v/10) */
+    double mean;        /* differences: the area-weighted mean of the finite v */
     double energy_mean_a, energy_mean_b;
     double area_ge[SUMMARY_MAX_LEVELS];
 };

@@ -10,8 +10,7 @@
 int track_find(const struct track *t, long long wp)
 {
     for (int i = 0; i < t->n; i++)
-        if (t->wp[i] == wp)
-            return i;
+        if (t->wp[i] == wp) return i;
     return -1;
 }
 
@@ -33,8 +32,7 @@ int track_load(const char *path, struct track *t, struct err *e)
 {
     memset(t, 0, sizeof *t);
     struct rec_reader *r = rec_open_path(path, NULL, REC_CHECK_DECLARED, e);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     size_t fl = strlen(rec_filename(r)) + 1;
     t->file = memcpy(err_xrealloc(NULL, fl), rec_filename(r), fl);
     static const char *const names[5] = {"wp", "t_s", "x_m", "y_m", "z_m"};
@@ -45,27 +43,25 @@ int track_load(const char *path, struct track *t, struct err *e)
         double v[4];
         for (int k = 0; k < 4; k++)
             v[k] = rec_num(r, h[k + 1]);
-        if (last >= 0 && t->wp[last] == wp)
-            continue;
+        if (last >= 0 && t->wp[last] == wp) continue;
         int i = track_find(t, wp);
         if (i >= 0) {
             if (t->t[i] != v[0] || t->x[i] != v[1] || t->y[i] != v[2] || t->z[i] != v[3])
-                rc = err_set(e, "%s:%ld: waypoint %lld is at another time or place than on line "
-                                "%ld",
+                rc = err_set(e,
+                             "%s:%ld: waypoint %lld is at another time or place than on line "
+                             "%ld",
                              t->file, rec_line(r), wp, t->line[i]);
             last = i;
             continue;
         }
         if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2]) || !isfinite(v[3]))
-            rc = err_set(e, "%s:%ld: waypoint %lld: t_s and the position must be finite",
-                         t->file, rec_line(r), wp);
+            rc = err_set(e, "%s:%ld: waypoint %lld: t_s and the position must be finite", t->file,
+                         rec_line(r), wp);
         add(t, wp, v, rec_line(r));
         last = t->n - 1;
     }
-    if (!rc && st < 0)
-        rc = -1;
-    if (!rc && t->n == 0)
-        rc = err_set(e, "%s: no waypoints in the track", t->file);
+    if (!rc && st < 0) rc = -1;
+    if (!rc && t->n == 0) rc = err_set(e, "%s: no waypoints in the track", t->file);
     rec_close(r);
     /* in time order, for the line (insertion: tracks are short and mostly sorted) */
     for (int i = 1; !rc && i < t->n; i++)
@@ -80,8 +76,7 @@ int track_load(const char *path, struct track *t, struct err *e)
                 col[k][j] = col[k][j - 1], col[k][j - 1] = v;
             }
         }
-    if (rc)
-        track_free(t);
+    if (rc) track_free(t);
     return rc;
 }
 

@@ -20,7 +20,7 @@ vec3 hub_in_heading(double pitch_rad, double hx, double hy, double hz);
  * (from psi = 0, left, towards the blade's motion); *cos_alpha gets
  * Hanson's alpha (flight direction against the axis).  Returns -1 if the
  * observer sits on the hub or M >= 1. */
-int observe(const struct flight_state *fs, vec3 hub, int spin, vec3 mic,
-            struct hanson_observer *o, double *cos_alpha);
+int observe(const struct flight_state *fs, vec3 hub, int spin, vec3 mic, struct hanson_observer *o,
+            double *cos_alpha);
 
 #endif

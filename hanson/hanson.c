@@ -62,7 +62,9 @@ static const struct opt_prog prog = {
     "[options] [LOADS]",
     "Tonal rotor noise on a noise sphere by Hanson's formulation; loads/1 in, sphere/1 out.",
     specs,
-    1, "kernel terms", HANSON_WORK_LIMIT,
+    1,
+    "kernel terms",
+    HANSON_WORK_LIMIT,
 };
 
 struct options {
@@ -79,8 +81,7 @@ static void parse_harmonics(const struct opt_state *st, const char *arg, struct 
 {
     long long m[HANSON_MAX_M];
     op->nm = num_parse_int_list(arg, m, HANSON_MAX_M);
-    if (op->nm <= 0)
-        opt_usage_error(st, "-H: '%s' is not a list of harmonics (1-10, 1,3,5)", arg);
+    if (op->nm <= 0) opt_usage_error(st, "-H: '%s' is not a list of harmonics (1-10, 1,3,5)", arg);
     for (int i = 0; i < op->nm; i++)
         if (m[i] < 1 || m[i] > HANSON_MAX_M)
             opt_usage_error(st, "-H: harmonic %lld is not in 1..%d", m[i], HANSON_MAX_M);
@@ -99,33 +100,19 @@ static void parse_options(int argc, char **argv, struct opt_state *st, struct op
     int c;
     while ((c = opt_next(st, &arg)) != -1) {
         switch (c) {
-        case 'H':
-            parse_harmonics(st, arg, op);
-            break;
-        case OPT_RADIUS:
-            op->radius = opt_double(st, "--radius", arg, 1e-3, 1e6);
-            break;
+        case 'H': parse_harmonics(st, arg, op); break;
+        case OPT_RADIUS: op->radius = opt_double(st, "--radius", arg, 1e-3, 1e6); break;
         case OPT_GRID:
             op->grid_deg = opt_double(st, "--grid", arg, 0.1, 90);
             /* the grid must close: the poles and 360 degrees of longitude */
             if (fabs(180 / op->grid_deg - round(180 / op->grid_deg)) > 1e-9)
                 opt_usage_error(st, "--grid %s: the step must divide 180 degrees", arg);
             break;
-        case OPT_PER_ROTOR:
-            op->per_rotor = 1;
-            break;
-        case OPT_OBSERVERS:
-            op->observers = arg;
-            break;
-        case OPT_PARTS:
-            op->parts = 1;
-            break;
-        case OPT_TSHAPE:
-            op->shape_spec[0] = arg;
-            break;
-        case OPT_LSHAPE:
-            op->shape_spec[1] = arg;
-            break;
+        case OPT_PER_ROTOR: op->per_rotor = 1; break;
+        case OPT_OBSERVERS: op->observers = arg; break;
+        case OPT_PARTS: op->parts = 1; break;
+        case OPT_TSHAPE: op->shape_spec[0] = arg; break;
+        case OPT_LSHAPE: op->shape_spec[1] = arg; break;
         }
     }
     if (!op->nm) {

@@ -158,8 +158,7 @@ void hanson_harmonics(const struct hanson_rotor *r, const struct hanson_observer
 
 double hanson_work(int B, int K, int n, int nm, const int *m)
 {
-    if (K > KMAX)
-        K = KMAX;
+    if (K > KMAX) K = KMAX;
     double per_station = 0;
     for (int i = 0; i < nm; i++)
         per_station += 16 + (2 * K + 1) + ((double)m[i] * B + K) / 8;

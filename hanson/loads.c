@@ -16,9 +16,15 @@
  * were bound, so the first bad field of a row is the one named). */
 enum { W_T, W_X, W_Y, W_Z, W_HEAD, W_PITCH, W_GAMMA, W_V, W_RHO, W_C, NWCOL };
 static const char *const wp_cols[NWCOL] = {
-    [W_T] = "t_s",           [W_X] = "x_m",           [W_Y] = "y_m",
-    [W_Z] = "z_m",           [W_HEAD] = "heading_deg", [W_PITCH] = "pitch_deg",
-    [W_GAMMA] = "gamma_deg", [W_V] = "V_mps",         [W_RHO] = "rho_kgpm3",
+    [W_T] = "t_s",
+    [W_X] = "x_m",
+    [W_Y] = "y_m",
+    [W_Z] = "z_m",
+    [W_HEAD] = "heading_deg",
+    [W_PITCH] = "pitch_deg",
+    [W_GAMMA] = "gamma_deg",
+    [W_V] = "V_mps",
+    [W_RHO] = "rho_kgpm3",
     [W_C] = "c_mps",
 };
 enum {
@@ -43,12 +49,15 @@ enum {
     NCOL
 };
 static const char *const incols[NCOL] = {
-    [C_ROTOR] = "rotor",       [C_BLADES] = "blades",    [C_R] = "R_m",
-    [C_HX] = "hub_x_m",        [C_HY] = "hub_y_m",       [C_HZ] = "hub_z_m",
-    [C_SPIN] = "spin",         [C_OMEGA] = "omega_radps", [C_STATION] = "station",
-    [C_RS] = "r_m",            [C_DR] = "dr_m",          [C_CHORD] = "chord_m",
-    [C_TC] = "tc",             [C_K] = "k",              [C_FXR] = "fx_re_Npm",
-    [C_FXI] = "fx_im_Npm",     [C_FPR] = "fphi_re_Npm",  [C_FPI] = "fphi_im_Npm",
+    [C_ROTOR] = "rotor",     [C_BLADES] = "blades",
+    [C_R] = "R_m",           [C_HX] = "hub_x_m",
+    [C_HY] = "hub_y_m",      [C_HZ] = "hub_z_m",
+    [C_SPIN] = "spin",       [C_OMEGA] = "omega_radps",
+    [C_STATION] = "station", [C_RS] = "r_m",
+    [C_DR] = "dr_m",         [C_CHORD] = "chord_m",
+    [C_TC] = "tc",           [C_K] = "k",
+    [C_FXR] = "fx_re_Npm",   [C_FXI] = "fx_im_Npm",
+    [C_FPR] = "fphi_re_Npm", [C_FPI] = "fphi_im_Npm",
 };
 
 /* What every waypoint of a stream shares with its first: its rotors (by
@@ -63,8 +72,8 @@ struct loads_reader {
     struct wpgroup g;
     int h[NCOL];
     struct waypoint w;
-    long nwp;                   /* waypoints returned */
-    long long first_wp;         /* the first waypoint's shape */
+    long nwp;           /* waypoints returned */
+    long long first_wp; /* the first waypoint's shape */
     long first_line;
     int first_nrot;
     struct shape_rotor *first;
@@ -192,8 +201,8 @@ static int rotor_of(struct waypoint *w, const struct rec_reader *r, const int *h
             return same_rotor(*out, r, h, e);
         }
     if (w->nrot == MAX_ROTORS)
-        return err_set(e, "%s:%ld: more than %d rotors at a waypoint", rec_filename(r),
-                       rec_line(r), MAX_ROTORS);
+        return err_set(e, "%s:%ld: more than %d rotors at a waypoint", rec_filename(r), rec_line(r),
+                       MAX_ROTORS);
     if (w->nrot == w->cap) { /* new blocks empty, later ones keep their arrays */
         int cap = w->cap ? 2 * w->cap : 4;
         w->rot = err_xrealloc(w->rot, sizeof *w->rot * cap);

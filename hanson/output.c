@@ -27,8 +27,7 @@ static const char *const names[NOUT] = {
     [O_SPLL] = "spl_loading_dB",
 };
 
-int output_cols(struct output *o, struct rec_writer *w, int per_rotor, int parts,
-                struct err *e)
+int output_cols(struct output *o, struct rec_writer *w, int per_rotor, int parts, struct err *e)
 {
     o->w = w, o->per_rotor = per_rotor, o->parts = parts;
     for (int k = 0; k < NOUT; k++) {
@@ -50,8 +49,8 @@ static double spl(double prms)
 /* One row at observer q; P (the complex amplitude) only for a single
  * rotor, pv and pl (the parts' rms pressures) only with --parts. */
 static int put_row(const struct output *o, const struct waypoint *wp, const struct observers *ob,
-                   int q, const char *source, int m, double f, double prms,
-                   const double complex *P, const double *pv, const double *pl, struct err *e)
+                   int q, const char *source, int m, double f, double prms, const double complex *P,
+                   const double *pv, const double *pl, struct err *e)
 {
     struct rec_writer *w = o->w;
     const int *c = o->col;

@@ -29,10 +29,10 @@ enum {
     O_LON,
     O_PRMS,
     O_SPL,
-    O_PRE,   /* --per-rotor */
-    O_PIM,   /* --per-rotor */
-    O_SPLV,  /* --parts */
-    O_SPLL,  /* --parts */
+    O_PRE,  /* --per-rotor */
+    O_PIM,  /* --per-rotor */
+    O_SPLV, /* --parts */
+    O_SPLL, /* --parts */
     NOUT
 };
 
@@ -44,8 +44,7 @@ struct output {
 
 /* Declares the columns on w (sphere/1): those of the options; then the
  * stage adds its history and begins.  -1 with e set (a program error). */
-int output_cols(struct output *o, struct rec_writer *w, int per_rotor, int parts,
-                struct err *e);
+int output_cols(struct output *o, struct rec_writer *w, int per_rotor, int parts, struct err *e);
 
 /* Writes the rows of a waypoint: for each harmonic plan->m[mi] and
  * observer of ob, a row per rotor or one for all.  -1 with e set (a write

@@ -51,9 +51,9 @@ static struct hanson_station *stations(const struct waypoint *wp, const struct h
         const struct rotor_block *b = &wp->rot[i];
         st[i] = p;
         for (int s = 0; s < b->n; s++)
-            *p++ = (struct hanson_station){b->r[s] / b->R,          b->dr[s] / b->R,
+            *p++ = (struct hanson_station){b->r[s] / b->R,           b->dr[s] / b->R,
                                            b->chord[s] / (2 * b->R), b->tc[s],
-                                           b->fx + s * LOADS_NK,      b->fphi + s * LOADS_NK};
+                                           b->fx + s * LOADS_NK,     b->fphi + s * LOADS_NK};
     }
     return all;
 }
@@ -63,8 +63,7 @@ static struct hanson_station *stations(const struct waypoint *wp, const struct h
  * (1 - M)), with 5 % to spare: shapes[j] NULL for a closed form, else
  * &tab[j] (shape_free it). */
 static int build_shapes(const struct waypoint *wp, const struct hanson_plan *p,
-                        struct hanson_shape *tab, const struct hanson_shape **shapes,
-                        struct err *e)
+                        struct hanson_shape *tab, const struct hanson_shape **shapes, struct err *e)
 {
     const char *spec[2] = {p->thickness, p->loading};
     shapes[0] = shapes[1] = NULL;

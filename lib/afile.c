@@ -37,8 +37,7 @@ static int create_tmp(struct afile *af, const struct stat *old)
         /* the base cut so that the name stays within NAME_MAX */
         snprintf(af->tmp, size, "%.*s.%.200s.%ld.%d", dirlen, af->dest, base, (long)getpid(), n);
         fd = open(af->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            break;
+        if (fd < 0 && errno != EEXIST) break;
     }
     if (fd >= 0 && old)
         (void)fchmod(fd, old->st_mode & 0777); /* best effort: the data matter more */
@@ -50,12 +49,10 @@ int afile_open(struct afile *af, const char *path, struct err *e)
     memset(af, 0, sizeof *af);
     struct stat st;
     int exists = stat(path, &st) == 0; /* through links */
-    if (exists && S_ISDIR(st.st_mode))
-        return err_set(e, "%s: is a directory", path);
+    if (exists && S_ISDIR(st.st_mode)) return err_set(e, "%s: is a directory", path);
     if (exists && !S_ISREG(st.st_mode)) {
         /* a device or FIFO: written in place, never replaced nor removed */
-        if (!(af->fp = fopen(path, "wb")))
-            return err_set(e, "%s: %s", path, strerror(errno));
+        if (!(af->fp = fopen(path, "wb"))) return err_set(e, "%s: %s", path, strerror(errno));
         af->path = copy(path);
         return 0;
     }
@@ -85,33 +82,26 @@ int afile_close(struct afile *af, struct err *e)
         return err_set(e, "afile_close: not open");
     }
     int why = 0;
-    if (ferror(af->fp))
-        why = errno ? errno : EIO;
-    if (fflush(af->fp) != 0 && !why)
-        why = errno;
+    if (ferror(af->fp)) why = errno ? errno : EIO;
+    if (fflush(af->fp) != 0 && !why) why = errno;
     /* the data on the disk before the name points at them (EINVAL: a file
      * system that cannot sync) */
-    if (!why && af->tmp && fsync(fileno(af->fp)) != 0 && errno != EINVAL)
-        why = errno;
-    if (fclose(af->fp) != 0 && !why)
-        why = errno;
+    if (!why && af->tmp && fsync(fileno(af->fp)) != 0 && errno != EINVAL) why = errno;
+    if (fclose(af->fp) != 0 && !why) why = errno;
     af->fp = NULL;
     int rc = 0;
     if (why)
         rc = err_set(e, "%s: write error: %s", af->path, strerror(why));
     else if (af->tmp && rename(af->tmp, af->dest) != 0)
         rc = err_set(e, "%s: cannot replace it with %s: %s", af->path, af->tmp, strerror(errno));
-    if (rc && af->tmp)
-        unlink(af->tmp);
+    if (rc && af->tmp) unlink(af->tmp);
     release(af);
     return rc;
 }
 
 void afile_discard(struct afile *af)
 {
-    if (af->fp)
-        fclose(af->fp);
-    if (af->tmp)
-        unlink(af->tmp);
+    if (af->fp) fclose(af->fp);
+    if (af->tmp) unlink(af->tmp);
     release(af);
 }

@@ -12,8 +12,7 @@ static int verbosity = 0;
 
 int err_vset(struct err *e, const char *fmt, va_list ap)
 {
-    if (e)
-        vsnprintf(e->msg, sizeof e->msg, fmt, ap);
+    if (e) vsnprintf(e->msg, sizeof e->msg, fmt, ap);
     return -1;
 }
 
@@ -28,8 +27,7 @@ int err_set(struct err *e, const char *fmt, ...)
 
 int err_prefix(struct err *e, const char *fmt, ...)
 {
-    if (!e)
-        return -1;
+    if (!e) return -1;
     /* both parts copied out first: the arguments may point into e->msg */
     char old[sizeof e->msg], pre[sizeof e->msg];
     memcpy(old, e->msg, sizeof old);
@@ -83,8 +81,7 @@ static void vprint(const char *kind, const char *fmt, va_list ap)
 
 void err_warn(const char *fmt, ...)
 {
-    if (verbosity < 0)
-        return;
+    if (verbosity < 0) return;
     va_list ap;
     va_start(ap, fmt);
     vprint("warning: ", fmt, ap);
@@ -93,8 +90,7 @@ void err_warn(const char *fmt, ...)
 
 void err_info(const char *fmt, ...)
 {
-    if (verbosity < 1)
-        return;
+    if (verbosity < 1) return;
     va_list ap;
     va_start(ap, fmt);
     vprint("", fmt, ap);
@@ -127,7 +123,6 @@ void err_die(int status, const char *fmt, ...)
 void *err_xrealloc(void *p, size_t n)
 {
     void *q = realloc(p, n ? n : 1);
-    if (!q)
-        err_die(EXIT_DATA, "out of memory");
+    if (!q) err_die(EXIT_DATA, "out of memory");
     return q;
 }

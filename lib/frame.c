@@ -28,12 +28,9 @@ void frame_body_axes(double pitch, double heading, vec3 *xb, vec3 *yb, vec3 *zb)
     const double ct = cos(pitch), st = sin(pitch);
     /* docs/physics.md §1.1: the body axes at heading 0, then
      * rotated by the heading about +z. */
-    if (xb)
-        *xb = rot_z(v3(ct, 0.0, st), heading);
-    if (yb)
-        *yb = rot_z(v3(0.0, -1.0, 0.0), heading);
-    if (zb)
-        *zb = rot_z(v3(st, 0.0, -ct), heading);
+    if (xb) *xb = rot_z(v3(ct, 0.0, st), heading);
+    if (yb) *yb = rot_z(v3(0.0, -1.0, 0.0), heading);
+    if (zb) *zb = rot_z(v3(st, 0.0, -ct), heading);
 }
 
 vec3 frame_body_to_earth(vec3 v_b, double pitch, double heading)
@@ -78,10 +75,8 @@ void frame_dir_latlon(vec3 d, double *lat, double *lon)
     double lo = rho > 0.0 ? atan2(d.y, d.x) : 0.0;
     if (lo <= -PI) /* atan2 gives -pi for d.y = -0, d.x < 0: map to +pi */
         lo = PI;
-    if (lat)
-        *lat = la;
-    if (lon)
-        *lon = lo;
+    if (lat) *lat = la;
+    if (lon) *lon = lo;
 }
 
 vec3 frame_thrust_axis(double pitch)
@@ -96,12 +91,9 @@ void frame_rotor_basis(double pitch, int spin, vec3 *a_hat, vec3 *e1, vec3 *e2)
     const vec3 a = frame_thrust_axis(pitch);
     const vec3 left = v3(0.0, 1.0, 0.0);
     /* docs/physics.md §4.1: e1 = left, e2 = s (a x e1) = s (-cos th, 0, -sin th). */
-    if (a_hat)
-        *a_hat = a;
-    if (e1)
-        *e1 = left;
-    if (e2)
-        *e2 = v3_scale(v3_cross(a, left), s);
+    if (a_hat) *a_hat = a;
+    if (e1) *e1 = left;
+    if (e2) *e2 = v3_scale(v3_cross(a, left), s);
 }
 
 vec3 frame_blade_dir(double pitch, double psi)

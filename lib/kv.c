@@ -46,8 +46,7 @@ static void *xmalloc(size_t n)
 static const struct key_lines *key_index(const struct kv *kv, const char *key)
 {
     for (int k = 0; k < kv->nkeys; k++)
-        if (strcmp(kv->keys[k].key, key) == 0)
-            return &kv->keys[k];
+        if (strcmp(kv->keys[k].key, key) == 0) return &kv->keys[k];
     return NULL;
 }
 
@@ -58,8 +57,7 @@ static const struct entry *find(const struct kv *kv, const char *key, int n)
         return kl && n >= 0 && n < kl->n ? &kv->ent[kl->ent[n]] : NULL;
     }
     for (int i = 0; i < kv->nent; i++)
-        if (strcmp(kv->ent[i].key, key) == 0 && n-- == 0)
-            return &kv->ent[i];
+        if (strcmp(kv->ent[i].key, key) == 0 && n-- == 0) return &kv->ent[i];
     return NULL;
 }
 
@@ -92,14 +90,12 @@ static int split_values(char *p, struct entry *en, const char *file, long line, 
     for (;;) {
         while (*p == ' ' || *p == '\t')
             p++;
-        if (!*p || *p == '#')
-            break;
+        if (!*p || *p == '#') break;
         char *tok = xmalloc(strlen(p) + 1), *o = tok;
         if (*p == '"') {
             p++;
             while (*p && *p != '"') {
-                if (*p == '\\' && (p[1] == '"' || p[1] == '\\'))
-                    p++;
+                if (*p == '\\' && (p[1] == '"' || p[1] == '\\')) p++;
                 *o++ = *p++;
             }
             if (*p != '"') {
@@ -144,8 +140,7 @@ static int check_entry(const struct kv *kv, struct entry *en, struct err *e)
     if (f->count ? en->nvals != f->count : en->nvals < 1)
         return f->count ? err_set(e, "%s:%ld: key '%s' takes %d value%s, not %d", kv->file,
                                   en->line, en->key, f->count, f->count > 1 ? "s" : "", en->nvals)
-                        : err_set(e, "%s:%ld: key '%s' has no value", kv->file, en->line,
-                                  en->key);
+                        : err_set(e, "%s:%ld: key '%s' has no value", kv->file, en->line, en->key);
     if (!f->repeat && find(kv, en->key, 0) != en)
         return err_set(e, "%s:%ld: key '%s' is set again (first on line %ld)", kv->file, en->line,
                        en->key, find(kv, en->key, 0)->line);
@@ -157,18 +152,17 @@ static int check_entry(const struct kv *kv, struct entry *en, struct err *e)
         if (strcmp(f->datatype, "float64") == 0) {
             st = num_parse_double(v, strlen(v), &en->nums[i]);
             if (st == NUM_OK && !(en->nums[i] == en->nums[i]))
-                return err_set(e, "%s:%ld: key '%s': value %d is nan", kv->file, en->line,
-                               en->key, i + 1);
+                return err_set(e, "%s:%ld: key '%s': value %d is nan", kv->file, en->line, en->key,
+                               i + 1);
         } else if (strcmp(f->datatype, "int64") == 0) {
             st = num_parse_int(v, strlen(v), &en->ints[i]);
             en->nums[i] = (double)en->ints[i];
         }
         if (st != NUM_OK)
-            return err_set(e, "%s:%ld: key '%s': value %d '%s': %s", kv->file, en->line, en->key,
-                           i + 1, v,
-                           st == NUM_SYNTAX && strcmp(f->datatype, "int64") == 0
-                               ? "not an integer"
-                               : num_status_str(st));
+            return err_set(
+                e, "%s:%ld: key '%s': value %d '%s': %s", kv->file, en->line, en->key, i + 1, v,
+                st == NUM_SYNTAX && strcmp(f->datatype, "int64") == 0 ? "not an integer"
+                                                                      : num_status_str(st));
     }
     return 0;
 }
@@ -187,8 +181,7 @@ static int check_ranges(const struct kv *kv, struct err *e)
     for (int i = 0; i < kv->nent; i++) {
         const struct entry *en = &kv->ent[i];
         const struct schema_field *f = schema_field_find(kv->schema, en->key);
-        if (strcmp(f->datatype, "string") == 0)
-            continue;
+        if (strcmp(f->datatype, "string") == 0) continue;
         double lo = ref_value(kv, f->range ? f->range->lo.ref : NULL);
         double hi = ref_value(kv, f->range ? f->range->hi.ref : NULL);
         for (int k = 0; k < en->nvals; k++)
@@ -210,30 +203,27 @@ static int parse_line(struct kv *kv, char *line, long lineno, struct err *e)
     char *p = line;
     while (*p == ' ' || *p == '\t')
         p++;
-    if (!*p || *p == '#')
-        return 0;
+    if (!*p || *p == '#') return 0;
     char *eq = strchr(p, '=');
-    if (!eq)
-        return err_set(e, "%s:%ld: expected 'key = value'", kv->file, lineno);
+    if (!eq) return err_set(e, "%s:%ld: expected 'key = value'", kv->file, lineno);
     char *kend = eq;
     while (kend > p && (kend[-1] == ' ' || kend[-1] == '\t'))
         kend--;
-    if (kend == p)
-        return err_set(e, "%s:%ld: no key before '='", kv->file, lineno);
+    if (kend == p) return err_set(e, "%s:%ld: no key before '='", kv->file, lineno);
     for (char *q = p; q < kend; q++)
         if (!((*q >= 'a' && *q <= 'z') || (*q >= 'A' && *q <= 'Z') || (*q >= '0' && *q <= '9') ||
               *q == '_'))
             return err_set(e, "%s:%ld: key '%.*s' has a character other than letters, digits, _",
                            kv->file, lineno, (int)(kend - p), p);
     if (kv->nent == kv->cap)
-        kv->ent = err_xrealloc(kv->ent, (size_t)(kv->cap = kv->cap ? 2 * kv->cap : 16) * sizeof *kv->ent);
+        kv->ent =
+            err_xrealloc(kv->ent, (size_t)(kv->cap = kv->cap ? 2 * kv->cap : 16) * sizeof *kv->ent);
     struct entry *en = &kv->ent[kv->nent++];
     memset(en, 0, sizeof *en);
     en->key = xmalloc((size_t)(kend - p) + 1);
     memcpy(en->key, p, (size_t)(kend - p));
     en->line = lineno;
-    if (split_values(eq + 1, en, kv->file, lineno, e) < 0)
-        return -1;
+    if (split_values(eq + 1, en, kv->file, lineno, e) < 0) return -1;
     return check_entry(kv, en, e);
 }
 
@@ -268,8 +258,7 @@ struct kv *kv_load(const char *path, const char *schema, struct err *e)
             line[--n] = '\0';
         bad = parse_line(kv, line, lineno, e) < 0;
     }
-    if (!bad && ferror(fp))
-        bad = err_set(e, "%s: read error: %s", path, strerror(errno));
+    if (!bad && ferror(fp)) bad = err_set(e, "%s: read error: %s", path, strerror(errno));
     free(line);
     fclose(fp);
     for (int i = 0; !bad && i < s->nfields; i++)
@@ -289,8 +278,7 @@ struct kv *kv_load(const char *path, const char *schema, struct err *e)
 
 void kv_free(struct kv *kv)
 {
-    if (!kv)
-        return;
+    if (!kv) return;
     for (int i = 0; i < kv->nent; i++) {
         for (int j = 0; j < kv->ent[i].nvals; j++)
             free(kv->ent[i].vals[j]);
@@ -357,8 +345,7 @@ long kv_line(const struct kv *kv, const char *key, int n)
 char *kv_path(const struct kv *kv, const char *key, int n, int i, char *buf, size_t size)
 {
     const char *v = kv_str(kv, key, n, i);
-    if (!v)
-        return NULL;
+    if (!v) return NULL;
     const char *slash = strrchr(kv->file, '/');
     int len;
     if (v[0] == '/' || !slash)
@@ -368,14 +355,13 @@ char *kv_path(const struct kv *kv, const char *key, int n, int i, char *buf, siz
     return len >= 0 && (size_t)len < size ? buf : NULL;
 }
 
-static int kv_verror(const struct kv *kv, const char *key, int n, struct err *e,
-                     const char *fmt, va_list ap)
+static int kv_verror(const struct kv *kv, const char *key, int n, struct err *e, const char *fmt,
+                     va_list ap)
 {
     char msg[900];
     vsnprintf(msg, sizeof msg, fmt, ap);
     long line = kv_line(kv, key, n);
-    if (line)
-        return err_set(e, "%s:%ld: %s: %s", kv->file, line, key, msg);
+    if (line) return err_set(e, "%s:%ld: %s: %s", kv->file, line, key, msg);
     return err_set(e, "%s: %s: %s", kv->file, key, msg);
 }
 

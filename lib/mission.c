@@ -16,8 +16,7 @@ int mission_load(const char *path, struct mission *m, struct err *e)
 {
     memset(m, 0, sizeof *m);
     struct kv *kv = kv_load(path, "mission/1", e);
-    if (!kv)
-        return -1;
+    if (!kv) return -1;
     int rc = -1;
     const char *man = kv_str(kv, "manoeuvre", 0, 0);
     if (strcmp(man, "approach") == 0)

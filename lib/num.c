@@ -47,7 +47,8 @@ static enum num_status parse_special(const char *s, size_t len, double *out)
         p++;
         n--;
     }
-    if ((n == 3 && strncasecmp(p, "inf", 3) == 0) || (n == 8 && strncasecmp(p, "infinity", 8) == 0)) {
+    if ((n == 3 && strncasecmp(p, "inf", 3) == 0) ||
+        (n == 8 && strncasecmp(p, "infinity", 8) == 0)) {
         *out = neg ? -INFINITY : INFINITY;
         return NUM_OK;
     }
@@ -91,8 +92,7 @@ static inline int scan_significand(const char *s, size_t len, size_t *i, struct 
             } else if (d->mant != 0) {
                 d->ndigits++;
             }
-            if (d->ndigits <= 19)
-                d->exp10--;
+            if (d->ndigits <= 19) d->exp10--;
             (*i)++;
         }
     }
@@ -103,8 +103,7 @@ static inline int scan_significand(const char *s, size_t len, size_t *i, struct 
  * digits. */
 static inline int scan_exponent(const char *s, size_t len, size_t *i, struct decimal *d)
 {
-    if (*i >= len || (s[*i] != 'e' && s[*i] != 'E'))
-        return 0;
+    if (*i >= len || (s[*i] != 'e' && s[*i] != 'E')) return 0;
     (*i)++;
     int eneg = 0, e = 0, edigits = 0;
     if (*i < len && (s[*i] == '+' || s[*i] == '-')) {
@@ -112,13 +111,11 @@ static inline int scan_exponent(const char *s, size_t len, size_t *i, struct dec
         (*i)++;
     }
     while (*i < len && is_digit(s[*i])) {
-        if (e < 100000)
-            e = e * 10 + (s[*i] - '0');
+        if (e < 100000) e = e * 10 + (s[*i] - '0');
         edigits++;
         (*i)++;
     }
-    if (edigits == 0)
-        return -1;
+    if (edigits == 0) return -1;
     d->exp10 += eneg ? -e : e;
     return 0;
 }
@@ -129,8 +126,7 @@ static inline int fast_decimal(const struct decimal *d, double *out)
 {
     /* Clinger's fast path: an exact significand times an exact power of ten
      * is one correctly rounded operation. */
-    if (d->ndigits <= 19 && d->mant <= (UINT64_C(1) << 53) && d->exp10 >= -22 &&
-        d->exp10 <= 22) {
+    if (d->ndigits <= 19 && d->mant <= (UINT64_C(1) << 53) && d->exp10 >= -22 && d->exp10 <= 22) {
         double v = (double)d->mant;
         v = d->exp10 < 0 ? v / pow10_exact[-d->exp10] : v * pow10_exact[d->exp10];
         *out = d->neg ? -v : v;
@@ -169,8 +165,7 @@ static enum num_status slow_decimal(const char *s, size_t len, double *out)
 {
     char stackbuf[128];
     char *buf = len < sizeof stackbuf ? stackbuf : malloc(len + 1);
-    if (!buf)
-        return NUM_RANGE;
+    if (!buf) return NUM_RANGE;
     memcpy(buf, s, len);
     buf[len] = '\0';
     char *end;
@@ -178,20 +173,16 @@ static enum num_status slow_decimal(const char *s, size_t len, double *out)
     double v = strtod_l(buf, &end, get_c_locale());
     int bad = end != buf + len;
     int range = errno == ERANGE && isinf(v);
-    if (buf != stackbuf)
-        free(buf);
-    if (bad)
-        return NUM_SYNTAX;
-    if (range)
-        return NUM_RANGE;
+    if (buf != stackbuf) free(buf);
+    if (bad) return NUM_SYNTAX;
+    if (range) return NUM_RANGE;
     *out = v;
     return NUM_OK;
 }
 
 enum num_status num_parse_double(const char *s, size_t len, double *out)
 {
-    if (len == 0)
-        return NUM_EMPTY;
+    if (len == 0) return NUM_EMPTY;
     /* Validate the syntax ourselves (strtod accepts hex, leading spaces, ...),
      * collecting the decimal significand for the fast paths. */
     size_t i = 0;
@@ -200,40 +191,32 @@ enum num_status num_parse_double(const char *s, size_t len, double *out)
         d.neg = s[i] == '-';
         i++;
     }
-    if (!scan_significand(s, len, &i, &d))
-        return parse_special(s, len, out);
-    if (scan_exponent(s, len, &i, &d) < 0 || i != len)
-        return NUM_SYNTAX;
-    if (fast_decimal(&d, out))
-        return NUM_OK;
+    if (!scan_significand(s, len, &i, &d)) return parse_special(s, len, out);
+    if (scan_exponent(s, len, &i, &d) < 0 || i != len) return NUM_SYNTAX;
+    if (fast_decimal(&d, out)) return NUM_OK;
     return slow_decimal(s, len, out);
 }
 
 enum num_status num_parse_int(const char *s, size_t len, long long *out)
 {
-    if (len == 0)
-        return NUM_EMPTY;
+    if (len == 0) return NUM_EMPTY;
     size_t i = 0;
     int neg = 0;
     if (s[0] == '+' || s[0] == '-') {
         neg = s[0] == '-';
         i++;
     }
-    if (i == len)
-        return NUM_SYNTAX;
+    if (i == len) return NUM_SYNTAX;
     /* Accumulate as a negative number so that INT64_MIN fits. */
     long long v = 0;
     for (; i < len; i++) {
-        if (!is_digit(s[i]))
-            return NUM_SYNTAX;
+        if (!is_digit(s[i])) return NUM_SYNTAX;
         int d = s[i] - '0';
-        if (v < (INT64_MIN + d) / 10)
-            return NUM_RANGE;
+        if (v < (INT64_MIN + d) / 10) return NUM_RANGE;
         v = v * 10 - d;
     }
     if (!neg) {
-        if (v == INT64_MIN)
-            return NUM_RANGE;
+        if (v == INT64_MIN) return NUM_RANGE;
         v = -v;
     }
     *out = v;
@@ -243,14 +226,10 @@ enum num_status num_parse_int(const char *s, size_t len, long long *out)
 const char *num_status_str(enum num_status st)
 {
     switch (st) {
-    case NUM_OK:
-        return "ok";
-    case NUM_EMPTY:
-        return "empty field";
-    case NUM_SYNTAX:
-        return "not a number";
-    case NUM_RANGE:
-        return "out of range";
+    case NUM_OK: return "ok";
+    case NUM_EMPTY: return "empty field";
+    case NUM_SYNTAX: return "not a number";
+    case NUM_RANGE: return "out of range";
     }
     return "?";
 }
@@ -263,8 +242,7 @@ static int round_digits(char *d, int p, int *e10)
     int half = d[p] == '5';
     for (int i = p + 1; i < 17 && half; i++)
         half = d[i] == '0';
-    if (half)
-        return 0;
+    if (half) return 0;
     if (d[p] >= '5') {
         int i = p - 1;
         while (i >= 0 && d[i] == '9')
@@ -285,8 +263,7 @@ static int round_digits(char *d, int p, int *e10)
 static int format_g(char *buf, int neg, const char *d, int p, int e10)
 {
     char *o = buf;
-    if (neg)
-        *o++ = '-';
+    if (neg) *o++ = '-';
     int last = p - 1;
     while (last > 0 && d[last] == '0')
         last--;
@@ -320,10 +297,8 @@ static int format_g(char *buf, int neg, const char *d, int p, int e10)
 
 int num_format_double(double x, char *buf)
 {
-    if (isnan(x))
-        return (int)(strcpy(buf, "nan"), 3);
-    if (isinf(x))
-        return x > 0 ? (int)(strcpy(buf, "inf"), 3) : (int)(strcpy(buf, "-inf"), 4);
+    if (isnan(x)) return (int)(strcpy(buf, "nan"), 3);
+    if (isinf(x)) return x > 0 ? (int)(strcpy(buf, "inf"), 3) : (int)(strcpy(buf, "-inf"), 4);
     if (x == 0) /* keep the sign of -0, which reads back as -0 */
         return signbit(x) ? (int)(strcpy(buf, "-0"), 2) : (int)(strcpy(buf, "0"), 1);
     /* The shortest of %.15g, %.16g, %.17g that reads back as x.  One printf
@@ -350,8 +325,7 @@ int num_format_double(double x, char *buf)
         else
             n = format_g(buf, neg, d, p, e);
         double back;
-        if (p == 17 || (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x))
-            break;
+        if (p == 17 || (num_parse_double(buf, (size_t)n, &back) == NUM_OK && back == x)) break;
     }
     uselocale(old);
     return n;
@@ -361,8 +335,7 @@ int num_parse_int_list(const char *s, long long *out, int max)
 {
     int count = 0;
     const char *p = s;
-    if (!*p)
-        return -1;
+    if (!*p) return -1;
     for (;;) {
         const char *end = p;
         while (*end && *end != ',')
@@ -377,27 +350,23 @@ int num_parse_int_list(const char *s, long long *out, int max)
         }
         long long a, b, step = 1;
         if (!dash) {
-            if (num_parse_int(p, (size_t)(end - p), &a) != NUM_OK)
-                return -1;
+            if (num_parse_int(p, (size_t)(end - p), &a) != NUM_OK) return -1;
             b = a;
         } else {
             const char *bend = colon ? colon : end;
             if (num_parse_int(p, (size_t)(dash - p), &a) != NUM_OK ||
                 num_parse_int(dash + 1, (size_t)(bend - dash - 1), &b) != NUM_OK)
                 return -1;
-            if (colon && (num_parse_int(colon + 1, (size_t)(end - colon - 1), &step) != NUM_OK ||
-                          step <= 0))
+            if (colon &&
+                (num_parse_int(colon + 1, (size_t)(end - colon - 1), &step) != NUM_OK || step <= 0))
                 return -1;
-            if (b < a)
-                return -1;
+            if (b < a) return -1;
         }
         for (long long v = a; v <= b; v += step) {
-            if (count >= max)
-                return -1;
+            if (count >= max) return -1;
             out[count++] = v;
         }
-        if (!*end)
-            break;
+        if (!*end) break;
         p = end + 1;
     }
     return count;

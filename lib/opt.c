@@ -32,8 +32,7 @@ static void append_word(char **buf, size_t *len, size_t *cap, const char *w)
 {
     int plain = *w != '\0';
     for (const char *p = w; *p; p++)
-        if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%",
-                    *p))
+        if (!strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=./,:@%", *p))
             plain = 0;
     size_t need = *len + 4 * strlen(w) + 4;
     if (need > *cap) {
@@ -41,16 +40,14 @@ static void append_word(char **buf, size_t *len, size_t *cap, const char *w)
         *buf = err_xrealloc(*buf, *cap);
     }
     char *o = *buf + *len;
-    if (*len)
-        *o++ = ' ';
+    if (*len) *o++ = ' ';
     if (plain) {
         o = stpcpy(o, w);
     } else {
         /* Double quotes: the history line is written single-quoted in YAML. */
         *o++ = '"';
         for (const char *p = w; *p; p++) {
-            if (*p == '"' || *p == '\\' || *p == '$' || *p == '`')
-                *o++ = '\\';
+            if (*p == '"' || *p == '\\' || *p == '$' || *p == '`') *o++ = '\\';
             *o++ = *p;
         }
         *o++ = '"';
@@ -61,18 +58,16 @@ static void append_word(char **buf, size_t *len, size_t *cap, const char *w)
 
 static void add_spec(struct opt_state *st, int *nl, const struct opt_spec *s)
 {
-    if (*nl >= OPT_MAX)
-        err_die(EXIT_USAGE, "too many options");
+    if (*nl >= OPT_MAX) err_die(EXIT_USAGE, "too many options");
     if (s->key > 0 && s->key < 256) {
         size_t n = strlen(st->shorts);
         st->shorts[n++] = (char)s->key;
-        if (s->arg)
-            st->shorts[n++] = ':';
+        if (s->arg) st->shorts[n++] = ':';
         st->shorts[n] = '\0';
     }
     if (s->lng) {
-        st->longs[*nl] = (struct option){s->lng, s->arg ? required_argument : no_argument, NULL,
-                                         s->key};
+        st->longs[*nl] =
+            (struct option){s->lng, s->arg ? required_argument : no_argument, NULL, s->key};
         (*nl)++;
     }
 }
@@ -108,10 +103,8 @@ void opt_init(struct opt_state *st, const struct opt_prog *prog, int argc, char 
     st->shorts[1] = '\0';
     for (const struct opt_spec *s = common_specs; s->key; s++)
         add_spec(st, &nl, s);
-    if (prog->writes_stream)
-        add_spec(st, &nl, &header_spec);
-    if (prog->work_unit)
-        add_spec(st, &nl, &work_spec);
+    if (prog->writes_stream) add_spec(st, &nl, &header_spec);
+    if (prog->work_unit) add_spec(st, &nl, &work_spec);
     for (const struct opt_spec *s = prog->specs; s && s->key; s++)
         add_spec(st, &nl, s);
     st->longs[nl] = (struct option){0, 0, 0, 0};
@@ -141,10 +134,8 @@ static _Noreturn void usage(const struct opt_state *st)
     printf("Usage: %s %s\n%s\n\nOptions:\n", p->name, p->synopsis, p->summary);
     for (const struct opt_spec *s = p->specs; s && s->key; s++)
         print_spec(s);
-    if (p->writes_stream)
-        print_spec(&header_spec);
-    if (p->work_unit)
-        print_spec(&work_spec);
+    if (p->writes_stream) print_spec(&header_spec);
+    if (p->work_unit) print_spec(&work_spec);
     for (const struct opt_spec *s = common_specs; s->key; s++)
         print_spec(s);
     printf("\nSee %s(1).\n", p->name);
@@ -182,21 +173,14 @@ int opt_next(struct opt_state *st, const char **arg)
         *arg = optarg;
         char name[64];
         switch (c) {
-        case -1:
-            err_verbosity(st->verbosity);
-            return -1;
-        case 'h':
-            usage(st);
+        case -1: err_verbosity(st->verbosity); return -1;
+        case 'h': usage(st);
         case 'V':
             printf("%s %s\n", st->prog->name, VTOL_VERSION);
             opt_finish();
             exit(0);
-        case 'q':
-            st->verbosity = -1;
-            continue;
-        case 'v':
-            st->verbosity = st->verbosity < 0 ? 1 : st->verbosity + 1;
-            continue;
+        case 'q': st->verbosity = -1; continue;
+        case 'v': st->verbosity = st->verbosity < 0 ? 1 : st->verbosity + 1; continue;
         case KEY_HEADER:
             if (strcmp(optarg, "full") == 0)
                 st->header_mode = REC_HEADER_FULL;
@@ -207,19 +191,14 @@ int opt_next(struct opt_state *st, const char **arg)
             else
                 opt_usage_error(st, "--header: expected full, names or none, not '%s'", optarg);
             continue;
-        case KEY_MAX_WORK:
-            st->max_work = opt_double(st, "--max-work", optarg, 1, 1e300);
-            continue;
+        case KEY_MAX_WORK: st->max_work = opt_double(st, "--max-work", optarg, 1, 1e300); continue;
         case ':':
             opt_usage_error(st, "option %s needs an argument",
-                            optopt ? optname(st, optopt, name, sizeof name)
-                                   : st->argv[optind - 1]);
+                            optopt ? optname(st, optopt, name, sizeof name) : st->argv[optind - 1]);
         case '?':
-            if (optopt)
-                opt_usage_error(st, "unknown option -%c", optopt);
+            if (optopt) opt_usage_error(st, "unknown option -%c", optopt);
             opt_usage_error(st, "unknown option %s", st->argv[optind - 1]);
-        default:
-            return c;
+        default: return c;
         }
     }
 }
@@ -229,10 +208,8 @@ double opt_double(const struct opt_state *st, const char *opt, const char *arg, 
 {
     double v;
     enum num_status s = num_parse_double(arg, strlen(arg), &v);
-    if (s != NUM_OK)
-        opt_usage_error(st, "%s: '%s': %s", opt, arg, num_status_str(s));
-    if (!(v >= lo && v <= hi))
-        opt_usage_error(st, "%s: %s is outside [%g, %g]", opt, arg, lo, hi);
+    if (s != NUM_OK) opt_usage_error(st, "%s: '%s': %s", opt, arg, num_status_str(s));
+    if (!(v >= lo && v <= hi)) opt_usage_error(st, "%s: %s is outside [%g, %g]", opt, arg, lo, hi);
     return v;
 }
 
@@ -241,10 +218,8 @@ long long opt_int(const struct opt_state *st, const char *opt, const char *arg, 
 {
     long long v;
     enum num_status s = num_parse_int(arg, strlen(arg), &v);
-    if (s != NUM_OK)
-        opt_usage_error(st, "%s: '%s': %s", opt, arg, num_status_str(s));
-    if (v < lo || v > hi)
-        opt_usage_error(st, "%s: %s is outside [%lld, %lld]", opt, arg, lo, hi);
+    if (s != NUM_OK) opt_usage_error(st, "%s: '%s': %s", opt, arg, num_status_str(s));
+    if (v < lo || v > hi) opt_usage_error(st, "%s: %s is outside [%lld, %lld]", opt, arg, lo, hi);
     return v;
 }
 
@@ -254,8 +229,7 @@ static int size_side(const char *s, size_t len, double lo, double hi, unsigned h
 {
     long long k;
     if (how & OPT_SIZE_WHOLE) {
-        if (num_parse_int(s, len, &k) != NUM_OK)
-            return -1;
+        if (num_parse_int(s, len, &k) != NUM_OK) return -1;
         *v = (double)k;
     } else if (num_parse_double(s, len, v) != NUM_OK) {
         return -1;
@@ -267,8 +241,7 @@ int opt_parse_size(const char *arg, double lo, double hi, unsigned how, double *
 {
     const char *x = strchr(arg, 'x');
     double a, b = 0;
-    if (!x && !(how & OPT_SIZE_W_ALONE))
-        return -1;
+    if (!x && !(how & OPT_SIZE_W_ALONE)) return -1;
     if (size_side(arg, x ? (size_t)(x - arg) : strlen(arg), lo, hi, how, &a) ||
         (x && size_side(x + 1, strlen(x + 1), lo, hi, how, &b)))
         return -1;
@@ -279,8 +252,7 @@ int opt_parse_size(const char *arg, double lo, double hi, unsigned how, double *
 
 void opt_check_work(const struct opt_state *st, double est, const char *what)
 {
-    if (est <= st->max_work)
-        return;
+    if (est <= st->max_work) return;
     err_die(EXIT_DATA, "%s: about %.3g %s, above the limit of %.3g; --max-work=N raises it", what,
             est, st->prog->work_unit, st->max_work);
 }
@@ -293,8 +265,7 @@ void opt_finish(void)
         bad = 1;
         e = errno;
     }
-    if (bad)
-        err_die(EXIT_DATA, "write error on standard output: %s", strerror(e));
+    if (bad) err_die(EXIT_DATA, "write error on standard output: %s", strerror(e));
 }
 
 void opt_free(struct opt_state *st)

@@ -42,10 +42,10 @@ struct opt_state {
     const struct opt_prog *prog;
     int argc;
     char **argv;
-    int header_mode;   /* enum rec_header */
-    int verbosity;     /* -1, 0, 1, 2 ... */
-    double max_work;   /* prog->work_limit, or --max-work */
-    char *command;     /* "prog VERSION: prog args..." for meta.history */
+    int header_mode; /* enum rec_header */
+    int verbosity;   /* -1, 0, 1, 2 ... */
+    double max_work; /* prog->work_limit, or --max-work */
+    char *command;   /* "prog VERSION: prog args..." for meta.history */
     char shorts[3 * OPT_MAX + 8];
     struct option longs[OPT_MAX + 8];
 };

@@ -26,7 +26,7 @@ struct plot {
 static cairo_status_t write_fp(void *closure, const unsigned char *data, unsigned int length)
 {
     return fwrite(data, 1, length, closure) == length ? CAIRO_STATUS_SUCCESS
-                                                       : CAIRO_STATUS_WRITE_ERROR;
+                                                      : CAIRO_STATUS_WRITE_ERROR;
 }
 
 static int ends_with(const char *s, const char *suffix)
@@ -59,15 +59,14 @@ struct plot *plot_open(const char *path, double width, double height, struct err
     p->width = width;
     p->height = height;
     if (format == FORMAT_PNG)
-        p->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(width),
-                                                (int)ceil(height));
+        p->surface =
+            cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(width), (int)ceil(height));
     else
         p->surface = cairo_svg_surface_create_for_stream(write_fp, p->out.fp, width, height);
     p->cr = cairo_create(p->surface);
     cairo_set_source_rgb(p->cr, 1, 1, 1);
     cairo_paint(p->cr);
-    cairo_select_font_face(p->cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
-                           CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_select_font_face(p->cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     if (cairo_status(p->cr) != CAIRO_STATUS_SUCCESS) {
         err_set(e, "%s: cairo: %s", path, cairo_status_to_string(cairo_status(p->cr)));
         plot_discard(p);
@@ -85,8 +84,7 @@ static void plot_free(struct plot *p)
 
 void plot_discard(struct plot *p)
 {
-    if (!p)
-        return;
+    if (!p) return;
     cairo_surface_finish(p->surface);
     afile_discard(&p->out);
     plot_free(p);
@@ -100,8 +98,7 @@ int plot_close(struct plot *p, struct err *e)
         st = cairo_surface_write_to_png_stream(p->surface, write_fp, p->out.fp);
     }
     cairo_surface_finish(p->surface);
-    if (st == CAIRO_STATUS_SUCCESS)
-        st = cairo_surface_status(p->surface);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(p->surface);
     int rc;
     if (st == CAIRO_STATUS_WRITE_ERROR && ferror(p->out.fp))
         rc = afile_close(&p->out, e); /* fails, with the reason (a full disk) */
@@ -162,8 +159,8 @@ double plot_text_width(struct plot *p, double size, int bold, const char *utf8)
     return te.x_advance;
 }
 
-void plot_text(struct plot *p, double x, double y, double size, double ax, double ay,
-               double angle, int bold, const char *utf8)
+void plot_text(struct plot *p, double x, double y, double size, double ax, double ay, double angle,
+               int bold, const char *utf8)
 {
     cairo_t *cr = p->cr;
     cairo_text_extents_t te;
@@ -214,11 +211,11 @@ void plot_axes_frame(struct plot *p, const struct plot_axes *a, const struct plo
     }
     cairo_restore(cr);
     if (xlabel)
-        plot_text(p, a->left + a->width / 2, a->top + a->height + tick + 2 * gap + 1.2 * size,
-                  size, 0.5, 0, 0, 0, xlabel);
+        plot_text(p, a->left + a->width / 2, a->top + a->height + tick + 2 * gap + 1.2 * size, size,
+                  0.5, 0, 0, 0, xlabel);
     if (ylabel)
-        plot_text(p, a->left - tick - 2 * gap - widest - 0.3 * size, a->top + a->height / 2,
-                  size, 0.5, 1, M_PI / 2, 0, ylabel);
+        plot_text(p, a->left - tick - 2 * gap - widest - 0.3 * size, a->top + a->height / 2, size,
+                  0.5, 1, M_PI / 2, 0, ylabel);
 }
 
 /* ---- raster, colour bar ---- */
@@ -284,8 +281,7 @@ void plot_colorbar(struct plot *p, double left, double top, double width, double
 {
     /* one row of the image per page unit of height, value at its centre */
     int n = (int)ceil(height);
-    if (n < 2)
-        n = 2;
+    if (n < 2) n = 2;
     double *v = err_xrealloc(NULL, sizeof *v * (size_t)n);
     for (int j = 0; j < n; j++)
         v[j] = r.hi - (j + 0.5) / n * (r.hi - r.lo);
@@ -348,8 +344,7 @@ void plot_line(struct plot *p, const struct plot_axes *a, const double *x, const
             cairo_move_to(cr, px, py);
         pen = 1;
     }
-    if (closed && unbroken && n > 2)
-        cairo_close_path(cr);
+    if (closed && unbroken && n > 2) cairo_close_path(cr);
     cairo_stroke(cr);
     cairo_restore(cr);
 }

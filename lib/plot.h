@@ -127,8 +127,8 @@ void plot_axes_page(const struct plot_axes *a, double x, double y, double *px, d
  * is the fraction of the text's advance left of the point (0 left-aligned,
  * 0.5 centred, 1 right-aligned), ay that of its height above it (0 the top of
  * the font at the point, 1 its bottom).  size in page units. */
-void plot_text(struct plot *p, double x, double y, double size, double ax, double ay,
-               double angle, int bold, const char *utf8);
+void plot_text(struct plot *p, double x, double y, double size, double ax, double ay, double angle,
+               int bold, const char *utf8);
 
 /* The advance width of the text at size. */
 double plot_text_width(struct plot *p, double size, int bold, const char *utf8);

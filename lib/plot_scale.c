@@ -17,23 +17,17 @@ const struct plot_rgb plot_nodata = {0.5, 0.5, 0.5};
  * Walt, Smith and Firing, matplotlib, CC0), joined by Catmull-Rom cubics.  The
  * fit is within 0.0021 (half a step of 8-bit colour) of every published entry. */
 static const double viridis_knots[33][3] = {
-    {0.267004, 0.004874, 0.329415}, {0.276987, 0.050151, 0.375542},
-    {0.282302, 0.094624, 0.417024}, {0.282902, 0.135449, 0.453035},
-    {0.278919, 0.174879, 0.482972}, {0.270788, 0.213324, 0.506643},
-    {0.259266, 0.250672, 0.524378}, {0.245374, 0.286704, 0.536971},
-    {0.230223, 0.321297, 0.545488}, {0.214836, 0.354470, 0.551027},
-    {0.199995, 0.386377, 0.554533}, {0.186132, 0.417256, 0.556682},
-    {0.173302, 0.447386, 0.557850}, {0.161265, 0.477036, 0.558125},
-    {0.149668, 0.506440, 0.557329}, {0.138415, 0.535767, 0.555090},
-    {0.128148, 0.565107, 0.550893}, {0.120875, 0.594465, 0.544158},
-    {0.120325, 0.623765, 0.534308}, {0.130961, 0.652859, 0.520817},
-    {0.155378, 0.681539, 0.503240}, {0.192974, 0.709556, 0.481231},
-    {0.241467, 0.736626, 0.454543}, {0.298636, 0.762445, 0.423019},
-    {0.362859, 0.786695, 0.386589}, {0.432985, 0.809056, 0.345271},
-    {0.508094, 0.829231, 0.299221}, {0.587266, 0.846982, 0.248871},
-    {0.669358, 0.862217, 0.195444}, {0.752867, 0.875089, 0.142650},
-    {0.835913, 0.886110, 0.102462}, {0.916550, 0.896130, 0.100822},
-    {0.993248, 0.906157, 0.143936},
+    {0.267004, 0.004874, 0.329415}, {0.276987, 0.050151, 0.375542}, {0.282302, 0.094624, 0.417024},
+    {0.282902, 0.135449, 0.453035}, {0.278919, 0.174879, 0.482972}, {0.270788, 0.213324, 0.506643},
+    {0.259266, 0.250672, 0.524378}, {0.245374, 0.286704, 0.536971}, {0.230223, 0.321297, 0.545488},
+    {0.214836, 0.354470, 0.551027}, {0.199995, 0.386377, 0.554533}, {0.186132, 0.417256, 0.556682},
+    {0.173302, 0.447386, 0.557850}, {0.161265, 0.477036, 0.558125}, {0.149668, 0.506440, 0.557329},
+    {0.138415, 0.535767, 0.555090}, {0.128148, 0.565107, 0.550893}, {0.120875, 0.594465, 0.544158},
+    {0.120325, 0.623765, 0.534308}, {0.130961, 0.652859, 0.520817}, {0.155378, 0.681539, 0.503240},
+    {0.192974, 0.709556, 0.481231}, {0.241467, 0.736626, 0.454543}, {0.298636, 0.762445, 0.423019},
+    {0.362859, 0.786695, 0.386589}, {0.432985, 0.809056, 0.345271}, {0.508094, 0.829231, 0.299221},
+    {0.587266, 0.846982, 0.248871}, {0.669358, 0.862217, 0.195444}, {0.752867, 0.875089, 0.142650},
+    {0.835913, 0.886110, 0.102462}, {0.916550, 0.896130, 0.100822}, {0.993248, 0.906157, 0.143936},
 };
 
 static double clamp01(double x)
@@ -46,8 +40,7 @@ static struct plot_rgb sequential(double t)
     const int K = 33;
     double s = t * (K - 1);
     int k = (int)s;
-    if (k >= K - 1)
-        k = K - 2;
+    if (k >= K - 1) k = K - 2;
     double u = s - k, c[3];
     /* Catmull-Rom: Hermite cubics with central-difference tangents
      * (one-sided at the ends). */
@@ -101,8 +94,7 @@ static struct plot_rgb diverging(double t)
 
 struct plot_rgb plot_cmap_rgb(enum plot_cmap map, double t)
 {
-    if (isnan(t))
-        return plot_nodata;
+    if (isnan(t)) return plot_nodata;
     t = clamp01(t);
     return map == PLOT_CMAP_DIVERGING ? diverging(t) : sequential(t);
 }
@@ -131,13 +123,11 @@ int plot_range_parse(const char *s, struct plot_range *r, struct err *e)
 /* The nice step (1, 2 or 5 times a power of ten) no smaller than raw. */
 static double nice_step(double raw)
 {
-    if (!(raw > 0) || !isfinite(raw))
-        return 1;
+    if (!(raw > 0) || !isfinite(raw)) return 1;
     double mag = pow(10, floor(log10(raw)));
     static const double mult[] = {1, 2, 5, 10};
     for (int i = 0; i < 4; i++)
-        if (mult[i] * mag >= raw * (1 - 1e-9))
-            return mult[i] * mag;
+        if (mult[i] * mag >= raw * (1 - 1e-9)) return mult[i] * mag;
     return 10 * mag;
 }
 
@@ -145,12 +135,9 @@ static int finite_extent(const double *v, size_t n, double *lo, double *hi)
 {
     int any = 0;
     for (size_t i = 0; i < n; i++) {
-        if (!isfinite(v[i]))
-            continue;
-        if (!any || v[i] < *lo)
-            *lo = v[i];
-        if (!any || v[i] > *hi)
-            *hi = v[i];
+        if (!isfinite(v[i])) continue;
+        if (!any || v[i] < *lo) *lo = v[i];
+        if (!any || v[i] > *hi) *hi = v[i];
         any = 1;
     }
     return any;
@@ -159,10 +146,8 @@ static int finite_extent(const double *v, size_t n, double *lo, double *hi)
 int plot_range_auto(const double *v, size_t n, double span_max, struct plot_range *r)
 {
     double lo = 0, hi = 0;
-    if (!finite_extent(v, n, &lo, &hi))
-        return -1;
-    if (span_max > 0 && hi - lo > span_max)
-        lo = hi - span_max;
+    if (!finite_extent(v, n, &lo, &hi)) return -1;
+    if (span_max > 0 && hi - lo > span_max) lo = hi - span_max;
     if (hi - lo <= 0) {
         r->lo = lo - 1;
         r->hi = hi + 1;
@@ -171,19 +156,16 @@ int plot_range_auto(const double *v, size_t n, double span_max, struct plot_rang
     double step = nice_step((hi - lo) / 6);
     r->lo = floor(lo / step + 1e-9) * step;
     r->hi = ceil(hi / step - 1e-9) * step;
-    if (!(r->hi > r->lo))
-        r->hi = r->lo + step;
+    if (!(r->hi > r->lo)) r->hi = r->lo + step;
     return 0;
 }
 
 int plot_range_symmetric(const double *v, size_t n, struct plot_range *r)
 {
     double lo = 0, hi = 0;
-    if (!finite_extent(v, n, &lo, &hi))
-        return -1;
+    if (!finite_extent(v, n, &lo, &hi)) return -1;
     double a = fmax(fabs(lo), fabs(hi));
-    if (a == 0)
-        a = 1;
+    if (a == 0) a = 1;
     double step = nice_step(a / 5);
     a = ceil(a / step - 1e-9) * step;
     r->lo = -a;
@@ -195,32 +177,28 @@ void plot_ticks_step(double lo, double hi, double step, struct plot_ticks *t)
 {
     t->n = 0;
     t->step = step;
-    if (!(step > 0) || !(hi >= lo) || !isfinite(lo) || !isfinite(hi))
-        return;
+    if (!(step > 0) || !(hi >= lo) || !isfinite(lo) || !isfinite(hi)) return;
     double k0 = ceil(lo / step - 1e-9);
     for (double k = k0; t->n < PLOT_MAX_TICKS; k++) {
         double v = k * step;
-        if (v > hi + 1e-9 * step)
-            break;
+        if (v > hi + 1e-9 * step) break;
         t->v[t->n++] = fabs(v) < 1e-12 * step ? 0 : v;
     }
 }
 
 void plot_ticks_nice(double lo, double hi, int target, struct plot_ticks *t)
 {
-    if (target < 1)
-        target = 1;
+    if (target < 1) target = 1;
     plot_ticks_step(lo, hi, nice_step((hi - lo) / target), t);
 }
 
 void plot_tick_label(double v, double step, char *buf, size_t size)
 {
     int d = 0;
-    while (d < 6 && fabs(step * pow(10, d) - nearbyint(step * pow(10, d))) > 1e-6 * step * pow(10, d))
+    while (d < 6 &&
+           fabs(step * pow(10, d) - nearbyint(step * pow(10, d))) > 1e-6 * step * pow(10, d))
         d++;
     double shown = nearbyint(v * pow(10, d)) / pow(10, d);
-    if (shown == 0)
-        shown = 0; /* no "-0" */
+    if (shown == 0) shown = 0; /* no "-0" */
     snprintf(buf, size, "%.*f", d, shown);
 }
-

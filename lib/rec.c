@@ -13,27 +13,21 @@
 
 int rec_type_fits(const char *declared, enum rec_type want)
 {
-    if (!*declared)
-        return 1; /* plain CSV: checked field by field */
+    if (!*declared) return 1; /* plain CSV: checked field by field */
     int is_float = strncmp(declared, "float", 5) == 0;
     int is_int = strncmp(declared, "int", 3) == 0 || strncmp(declared, "uint", 4) == 0;
     switch (want) {
-    case REC_FLOAT64:
-        return is_float || is_int;
-    case REC_INT64:
-        return is_int;
-    case REC_STRING:
-        return 1;
+    case REC_FLOAT64: return is_float || is_int;
+    case REC_INT64: return is_int;
+    case REC_STRING: return 1;
     }
     return 0;
 }
 
 enum rec_type rec_type_of(const char *datatype)
 {
-    if (strcmp(datatype, "int64") == 0)
-        return REC_INT64;
-    if (strcmp(datatype, "string") == 0)
-        return REC_STRING;
+    if (strcmp(datatype, "int64") == 0) return REC_INT64;
+    if (strcmp(datatype, "string") == 0) return REC_STRING;
     return REC_FLOAT64;
 }
 
@@ -49,12 +43,10 @@ static ssize_t read_fd(void *ctx, char *buf, size_t n)
     int fd = *(int *)ctx;
     for (;;) {
         ssize_t k = read(fd, buf, n);
-        if (k < 0 && errno == EINTR)
-            continue;
+        if (k < 0 && errno == EINTR) continue;
         return k;
     }
 }
-
 
 /* A reader over fn/ctx, its header read and checked; NULL with e set. */
 static struct rec_reader *reader_open(rec_readfn fn, void *ctx, int fd, const char *filename,
@@ -101,8 +93,7 @@ struct rec_reader *rec_open_fd(int fd, const char *filename, const char *schema,
 struct rec_reader *rec_open_path(const char *path, const char *schema, unsigned flags,
                                  struct err *e)
 {
-    if (strcmp(path, "-") == 0)
-        return rec_open_fd(0, "-", schema, flags, e);
+    if (strcmp(path, "-") == 0) return rec_open_fd(0, "-", schema, flags, e);
     int fd = open(path, O_RDONLY);
     if (fd < 0) {
         err_set(e, "%s: %s", path, strerror(errno));
@@ -119,10 +110,8 @@ struct rec_reader *rec_open_path(const char *path, const char *schema, unsigned 
 
 void rec_close(struct rec_reader *r)
 {
-    if (!r)
-        return;
-    if (r->own_fd)
-        close(r->fd);
+    if (!r) return;
+    if (r->own_fd) close(r->fd);
     csv_free(&r->csv);
     for (int i = 0; i < r->ncols; i++) {
         free(r->cols[i].name);
@@ -175,8 +164,7 @@ const struct rec_col *rec_col(const struct rec_reader *r, int i)
 int rec_find(const struct rec_reader *r, const char *name)
 {
     for (int i = 0; i < r->ncols; i++)
-        if (strcmp(r->cols[i].name, name) == 0)
-            return i;
+        if (strcmp(r->cols[i].name, name) == 0) return i;
     return -1;
 }
 
@@ -210,9 +198,11 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
         return err_set(e, "%s:%ld: column '%s' has unit '%s', expected '%s'", r->filename,
                        rec_col_place(r, c), name, r->cols[c].unit, unit);
     if (!rec_type_fits(r->cols[c].datatype, type))
-        return err_set(e, "%s:%ld: column '%s' is %s, expected %s", r->filename, rec_col_place(r, c),
-                       name, r->cols[c].datatype,
-                       type == REC_INT64 ? "an integer" : type == REC_FLOAT64 ? "a number" : "text");
+        return err_set(e, "%s:%ld: column '%s' is %s, expected %s", r->filename,
+                       rec_col_place(r, c), name, r->cols[c].datatype,
+                       type == REC_INT64     ? "an integer"
+                       : type == REC_FLOAT64 ? "a number"
+                                             : "text");
     for (int b = 0; b < r->nbind; b++)
         if (r->bind[b].col == c && r->bind[b].type == type) {
             *handle = b;
@@ -220,14 +210,12 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
         }
     int nan_ok = (flags & REC_NAN_OK) != 0;
     const struct schema_field *f = r->expect ? schema_field_find(r->expect, name) : NULL;
-    if (f)
-        nan_ok = f->nan_ok;
+    if (f) nan_ok = f->nan_ok;
     r->bind = xrealloc(r->bind, (size_t)(r->nbind + 1) * sizeof *r->bind);
     int b = r->nbind++;
     r->bind[b] = (struct binding){c, type, nan_ok, 0, 0, CHECK_NONE, 0, 0, f, -1, -1};
     *handle = b;
-    if (!f || type == REC_STRING)
-        return 0;
+    if (!f || type == REC_STRING) return 0;
     const struct schema_range *rg = f->range;
     struct binding *bd = &r->bind[b];
     if (!rg) {
@@ -249,8 +237,7 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
     for (int k = 0; k < 2; k++) {
         int h = -1;
         const struct schema_field *rf = refs[k] ? schema_field_find(r->expect, refs[k]) : NULL;
-        if (rf && rec_bind(r, rf->name, rf->unit, REC_FLOAT64, 0, &h, e) < 0)
-            return -1;
+        if (rf && rec_bind(r, rf->name, rf->unit, REC_FLOAT64, 0, &h, e) < 0) return -1;
         if (k == 0)
             r->bind[b].lo_ref = h; /* r->bind may have moved: no bd here */
         else
@@ -260,8 +247,8 @@ int rec_bind(struct rec_reader *r, const char *name, const char *unit, enum rec_
 }
 
 /* Binds name with its unit and type in schema s (NULL: none). */
-static int bind_from(struct rec_reader *r, const struct schema *s, const char *name,
-                     unsigned flags, int *handle, struct err *e)
+static int bind_from(struct rec_reader *r, const struct schema *s, const char *name, unsigned flags,
+                     int *handle, struct err *e)
 {
     *handle = -1;
     const struct schema_field *f = s ? schema_field_find(s, name) : NULL;
@@ -282,8 +269,7 @@ int rec_bind_as(struct rec_reader *r, const char *schema, const char *const *nam
 {
     const struct schema *s = schema_find(schema);
     for (int k = 0; k < n; k++)
-        if (bind_from(r, s, names[k], flags, &handle[k], e) < 0)
-            return -1;
+        if (bind_from(r, s, names[k], flags, &handle[k], e) < 0) return -1;
     return 0;
 }
 
@@ -291,8 +277,7 @@ int rec_bind_fields(struct rec_reader *r, const char *const *names, int n, unsig
                     int *handle, struct err *e)
 {
     for (int k = 0; k < n; k++)
-        if (rec_bind_field(r, names[k], flags, &handle[k], e) < 0)
-            return -1;
+        if (rec_bind_field(r, names[k], flags, &handle[k], e) < 0) return -1;
     return 0;
 }
 
@@ -302,14 +287,12 @@ struct rec_row *rec_row_save(const struct rec_reader *r, struct rec_row *row)
 {
     if (!row) {
         row = calloc(1, sizeof *row);
-        if (!row)
-            return NULL;
+        if (!row) return NULL;
     }
     if (row->ncols != r->ncols) {
         size_t *off = realloc(row->off, sizeof *off * (r->ncols ? r->ncols : 1));
         size_t *flen = off ? realloc(row->flen, sizeof *flen * (r->ncols ? r->ncols : 1)) : NULL;
-        if (off)
-            row->off = off;
+        if (off) row->off = off;
         if (!flen) {
             rec_row_free(row);
             return NULL;
@@ -325,8 +308,7 @@ struct rec_row *rec_row_save(const struct rec_reader *r, struct rec_row *row)
         }
         row->text = t, row->cap = r->arena_len;
     }
-    if (r->arena_len)
-        memcpy(row->text, r->arena, r->arena_len);
+    if (r->arena_len) memcpy(row->text, r->arena, r->arena_len);
     memcpy(row->off, r->off, sizeof *row->off * r->ncols);
     memcpy(row->flen, r->flen, sizeof *row->flen * r->ncols);
     row->line = r->row_line;
@@ -340,8 +322,7 @@ long rec_row_line(const struct rec_row *row)
 
 void rec_row_free(struct rec_row *row)
 {
-    if (!row)
-        return;
+    if (!row) return;
     free(row->text), free(row->off), free(row->flen);
     free(row);
 }

@@ -60,7 +60,7 @@ struct rec_reader *rec_open_fn(rec_readfn fn, void *ctx, const char *filename, c
 void rec_close(struct rec_reader *r);
 
 const char *rec_filename(const struct rec_reader *r);
-int rec_is_plain(const struct rec_reader *r);      /* no ECSV header */
+int rec_is_plain(const struct rec_reader *r);       /* no ECSV header */
 const char *rec_schema(const struct rec_reader *r); /* meta.schema, "" if none */
 int rec_ncols(const struct rec_reader *r);
 const struct rec_col *rec_col(const struct rec_reader *r, int i);

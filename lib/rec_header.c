@@ -60,14 +60,11 @@ static char *yaml_scalar(const char **pp, const char *stops, int *bad)
     } else {
         int depth = 0;
         for (; *p; p++) {
-            if (depth == 0 && strchr(stops, *p))
-                break;
+            if (depth == 0 && strchr(stops, *p)) break;
             if (*p == '#' && n > 0 && (out[n - 1] == ' ' || out[n - 1] == '\t'))
                 break; /* comment */
-            if (*p == '{' || *p == '[')
-                depth++;
-            if ((*p == '}' || *p == ']') && depth > 0)
-                depth--;
+            if (*p == '{' || *p == '[') depth++;
+            if ((*p == '}' || *p == ']') && depth > 0) depth--;
             out[n++] = *p;
         }
         while (n > 0 && (out[n - 1] == ' ' || out[n - 1] == '\t'))
@@ -85,13 +82,12 @@ static int parse_column_map(struct rec_reader *r, const char *p, struct err *e)
     int bad = 0;
     p = skip_ws(p);
     if (*p != '{')
-        return err_set(e, "%s:%ld: expected a {name: ..., datatype: ...} column entry",
-                       r->filename, r->lineno);
+        return err_set(e, "%s:%ld: expected a {name: ..., datatype: ...} column entry", r->filename,
+                       r->lineno);
     p++;
     while (!bad) {
         p = skip_ws(p);
-        if (*p == '}')
-            break;
+        if (*p == '}') break;
         const char *k = p;
         while (*p && *p != ':' && *p != ',' && *p != '}')
             p++;
@@ -127,10 +123,8 @@ static int parse_column_map(struct rec_reader *r, const char *p, struct err *e)
         return err_set(e, "%s:%ld: malformed column entry (a flow mapping with name and datatype)",
                        r->filename, r->lineno);
     }
-    if (!c.unit)
-        c.unit = xstrdup("");
-    if (!c.description)
-        c.description = xstrdup("");
+    if (!c.unit) c.unit = xstrdup("");
+    if (!c.description) c.description = xstrdup("");
     r->cols = xrealloc(r->cols, (size_t)(r->ncols + 1) * sizeof *r->cols);
     r->col_line = xrealloc(r->col_line, (size_t)(r->ncols + 1) * sizeof *r->col_line);
     r->col_line[r->ncols] = r->lineno;
@@ -141,13 +135,11 @@ static int parse_column_map(struct rec_reader *r, const char *p, struct err *e)
 static int is_key_line(const char *p, size_t *keylen)
 {
     const char *q = p;
-    if (!((*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') || *q == '_'))
-        return 0;
+    if (!((*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') || *q == '_')) return 0;
     while ((*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') || (*q >= '0' && *q <= '9') ||
            *q == '_' || *q == '-')
         q++;
-    if (*q != ':' || (q[1] != '\0' && q[1] != ' '))
-        return 0;
+    if (*q != ':' || (q[1] != '\0' && q[1] != ' ')) return 0;
     *keylen = (size_t)(q - p);
     return 1;
 }
@@ -169,8 +161,7 @@ static int ecsv_dashes(struct rec_reader *r, struct ecsv_state *h, const char *p
     if (strncmp(p, "---", 3) == 0 && *skip_ws(p + 3) == '\0')
         h->seen_dashes = 1;
     else if (*skip_ws(p) != '\0')
-        return err_set(e, "%s:%ld: expected '# ---' after '# %%ECSV 1.0'", r->filename,
-                       r->lineno);
+        return err_set(e, "%s:%ld: expected '# ---' after '# %%ECSV 1.0'", r->filename, r->lineno);
     return 0;
 }
 
@@ -234,8 +225,7 @@ static void meta_history(struct rec_reader *r, struct ecsv_state *h, const char 
     if (*v == '[') {
         for (v++; !*bad && *(v = skip_ws(v)) && *v != ']';) {
             push_str(&r->history, &r->nhist, yaml_scalar(&v, ",]", bad));
-            if (*v == ',')
-                v++;
+            if (*v == ',') v++;
         }
         *bad = *bad || *v != ']';
     } else if (*v != '\0') {
@@ -255,8 +245,7 @@ static int meta_entry(struct rec_reader *r, struct ecsv_state *h, const char *q,
     char *flow = NULL;
     if (*q == '{') {
         const char *in = skip_ws(q + 1), *close = strrchr(in, '}');
-        if (close)
-            q = flow = xstrndup(in, (size_t)(close - in));
+        if (close) q = flow = xstrndup(in, (size_t)(close - in));
     }
     if (!is_key_line(q, &kl)) {
         free(flow);
@@ -273,8 +262,7 @@ static int meta_entry(struct rec_reader *r, struct ecsv_state *h, const char *q,
         if (!bad && strcasecmp(b, "true") != 0 && strcasecmp(b, "false") != 0) {
             free(b);
             free(flow);
-            return err_set(e, "%s:%ld: meta.trailer must be true or false", r->filename,
-                           r->lineno);
+            return err_set(e, "%s:%ld: meta.trailer must be true or false", r->filename, r->lineno);
         }
         r->trailer = strcasecmp(b, "true") == 0;
         free(b);
@@ -304,10 +292,8 @@ static int meta_line(struct rec_reader *r, struct ecsv_state *h, const char *p, 
         h->meta_key_indent = indent;
     }
     int is_entry = h->omap ? dash && indent == h->meta_key_indent : !dash;
-    if (is_entry)
-        return meta_entry(r, h, q, e);
-    if (!dash)
-        return err_set(e, "%s:%ld: cannot read this meta line", r->filename, r->lineno);
+    if (is_entry) return meta_entry(r, h, q, e);
+    if (!dash) return err_set(e, "%s:%ld: cannot read this meta line", r->filename, r->lineno);
     return meta_item(r, h, p, q, e);
 }
 
@@ -315,22 +301,18 @@ static int meta_line(struct rec_reader *r, struct ecsv_state *h, const char *p, 
  * space. */
 static int ecsv_line(struct rec_reader *r, struct ecsv_state *h, const char *p, struct err *e)
 {
-    if (!h->seen_dashes)
-        return ecsv_dashes(r, h, p, e);
+    if (!h->seen_dashes) return ecsv_dashes(r, h, p, e);
     int indent = (int)(skip_ws(p) - p);
     p = skip_ws(p);
-    if (*p == '\0' || *p == '#')
-        return 0;
-    if (indent == 0 && strncmp(p, "- ", 2) != 0)
-        return ecsv_top_key(r, h, p, e);
+    if (*p == '\0' || *p == '#') return 0;
+    if (indent == 0 && strncmp(p, "- ", 2) != 0) return ecsv_top_key(r, h, p, e);
     if (h->sec == SEC_DATATYPE) {
         if (strncmp(p, "- ", 2) != 0)
             return err_set(e, "%s:%ld: expected a '- {name: ...}' column entry", r->filename,
                            r->lineno);
         return parse_column_map(r, p + 2, e);
     }
-    if (h->sec == SEC_META)
-        return meta_line(r, h, p, indent, e);
+    if (h->sec == SEC_META) return meta_line(r, h, p, indent, e);
     return 0; /* SEC_OTHER (e.g. "schema: astropy-2.0") is ignored */
 }
 
@@ -342,15 +324,15 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, struct err
     size_t len;
     char *line;
     while ((line = rec_next_line(r, &len, e))) {
-        if (len > 0 && line[len - 1] == '\r')
-            line[--len] = '\0';
+        if (len > 0 && line[len - 1] == '\r') line[--len] = '\0';
         if (line[0] != '#') {
             if (!h.seen_dashes) {
                 err_set(e, "%s:%ld: ECSV header has no '# ---' line", r->filename, r->lineno);
                 return NULL;
             }
             if (!h.delim_ok) {
-                err_set(e, "%s:%ld: ECSV header must declare delimiter: ',' (only commas are "
+                err_set(e,
+                        "%s:%ld: ECSV header must declare delimiter: ',' (only commas are "
                         "read; astropy: write with delimiter=',')",
                         r->filename, r->lineno);
                 return NULL;
@@ -359,14 +341,12 @@ static char *parse_ecsv_header(struct rec_reader *r, size_t *namelen, struct err
             return line;
         }
         const char *p = line + 1;
-        if (*p == ' ')
-            p++;
-        if (ecsv_line(r, &h, p, e) < 0)
-            return NULL;
+        if (*p == ' ') p++;
+        if (ecsv_line(r, &h, p, e) < 0) return NULL;
     }
     if (r->eof >= 0)
-        err_set(e, "%s:%ld: the stream ends inside its header (no column names row)",
-                r->filename, r->lineno);
+        err_set(e, "%s:%ld: the stream ends inside its header (no column names row)", r->filename,
+                r->lineno);
     return NULL;
 }
 
@@ -388,8 +368,7 @@ static int check_schema(struct rec_reader *r, struct err *e)
                                r->plain ? r->row_line : r->lineno, f->name, s->name);
             continue;
         }
-        if (r->plain)
-            continue;
+        if (r->plain) continue;
         if (strcmp(r->cols[c].unit, f->unit) != 0)
             return err_set(e, "%s:%ld: column '%s' has unit '%s', %s wants '%s'", r->filename,
                            rec_col_place(r, c), f->name, r->cols[c].unit, s->name, f->unit);
@@ -407,12 +386,10 @@ static char *read_to_names(struct rec_reader *r, unsigned flags, size_t *len, st
 {
     char *line = rec_next_line(r, len, e);
     if (!line) {
-        if (r->eof >= 0)
-            err_set(e, "%s: empty stream (no header)", r->filename);
+        if (r->eof >= 0) err_set(e, "%s: empty stream (no header)", r->filename);
         return NULL;
     }
-    if (*len > 0 && line[*len - 1] == '\r')
-        line[--*len] = '\0';
+    if (*len > 0 && line[*len - 1] == '\r') line[--*len] = '\0';
     if (strncmp(line, "# %ECSV ", 8) == 0) {
         if (strncmp(line + 8, "1.", 2) != 0) {
             err_set(e, "%s:1: ECSV version %s is not read (1.0 is)", r->filename, line + 8);
@@ -428,12 +405,10 @@ static char *read_to_names(struct rec_reader *r, unsigned flags, size_t *len, st
     while (line[0] == '#' || *len == 0) {
         line = rec_next_line(r, len, e);
         if (!line) {
-            if (r->eof >= 0)
-                err_set(e, "%s:%ld: no header row", r->filename, r->lineno);
+            if (r->eof >= 0) err_set(e, "%s:%ld: no header row", r->filename, r->lineno);
             return NULL;
         }
-        if (*len > 0 && line[*len - 1] == '\r')
-            line[--*len] = '\0';
+        if (*len > 0 && line[*len - 1] == '\r') line[--*len] = '\0';
     }
     return line;
 }
@@ -446,8 +421,8 @@ static int read_names(struct rec_reader *r, char *line, size_t len, struct err *
     r->grow_fields = 1;
     size_t n = rec_with_newline(line, len);
     if (csv_parse(&r->csv, line, n, rec_on_field, rec_on_record, r) != n || !r->row_done)
-        return err_set(e, "%s:%ld: cannot read the column names row (%s)", r->filename,
-                       r->lineno, r->row_done ? rec_csv_reason(r) : "a quoted name spans lines");
+        return err_set(e, "%s:%ld: cannot read the column names row (%s)", r->filename, r->lineno,
+                       r->row_done ? rec_csv_reason(r) : "a quoted name spans lines");
     r->row_done = 0;
     r->grow_fields = 0;
     if (r->plain) {
@@ -482,20 +457,17 @@ int rec_read_header(struct rec_reader *r, unsigned flags, struct err *e)
 {
     size_t len;
     char *line = read_to_names(r, flags, &len, e);
-    if (!line || read_names(r, line, len, e) < 0)
-        return -1;
+    if (!line || read_names(r, line, len, e) < 0) return -1;
     if (r->ncols > r->maxfields) {
         r->maxfields = r->ncols;
         r->off = xrealloc(r->off, (size_t)r->maxfields * sizeof *r->off);
         r->flen = xrealloc(r->flen, (size_t)r->maxfields * sizeof *r->flen);
     }
     r->maxfields = r->ncols;
-    if (!r->schema_name)
-        r->schema_name = xstrdup("");
+    if (!r->schema_name) r->schema_name = xstrdup("");
     if (!r->expect && (flags & REC_CHECK_DECLARED) && *r->schema_name)
         r->expect = schema_find(r->schema_name);
-    if (r->expect && check_schema(r, e) < 0)
-        return -1;
+    if (r->expect && check_schema(r, e) < 0) return -1;
     /* Every schema column is checked on every row, used by the program or not. */
     for (int i = 0; r->expect && i < r->expect->nfields; i++) {
         const struct schema_field *f = &r->expect->fields[i];

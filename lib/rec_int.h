@@ -54,8 +54,8 @@ struct rec_reader {
     int nhist;
     char **meta_extra; /* meta lines other than schema, trailer and history, normalised */
     int nextra;
-    int trailer;   /* meta.trailer: true, the stream must end with "# end: N rows" */
-    int end_seen;  /* that line has been read */
+    int trailer;     /* meta.trailer: true, the stream must end with "# end: N rows" */
+    int end_seen;    /* that line has been read */
     long long nrows; /* rows returned by rec_next */
 
     /* current row */

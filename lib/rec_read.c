@@ -37,8 +37,7 @@ static char *next_raw_line(struct rec_reader *r, size_t *len, struct err *e)
             return skip_bom(r, line, len);
         }
         if (r->eof) {
-            if (r->beg == r->end)
-                return NULL;
+            if (r->beg == r->end) return NULL;
             char *line = r->buf + r->beg;
             *len = r->end - r->beg;
             /* room for the NUL and an added newline was kept by the refill */
@@ -65,8 +64,7 @@ static char *next_raw_line(struct rec_reader *r, size_t *len, struct err *e)
             r->eof = -1;
             return NULL;
         }
-        if (k == 0)
-            r->eof = 1;
+        if (k == 0) r->eof = 1;
         r->end += (size_t)k;
     }
 }
@@ -78,8 +76,8 @@ static char *next_line(struct rec_reader *r, size_t *len, struct err *e)
     char *line = next_raw_line(r, len, e);
     const char *nul = line ? memchr(line, '\0', *len) : NULL;
     if (nul) {
-        err_set(e, "%s:%ld: character %ld is a NUL byte (a stream is text)", r->filename,
-                r->lineno, (long)(nul - line) + 1);
+        err_set(e, "%s:%ld: character %ld is a NUL byte (a stream is text)", r->filename, r->lineno,
+                (long)(nul - line) + 1);
         r->eof = -1;
         return NULL;
     }
@@ -146,7 +144,8 @@ static const char end_prefix[] = "# end:";
 
 static int err_missing_end(const struct rec_reader *r, struct err *e)
 {
-    return err_set(e, "%s:%ld: the stream ends without its '# end: N rows' line: the stage that "
+    return err_set(e,
+                   "%s:%ld: the stream ends without its '# end: N rows' line: the stage that "
                    "wrote it did not finish",
                    r->filename, r->lineno);
 }
@@ -156,21 +155,20 @@ static int err_missing_end(const struct rec_reader *r, struct err *e)
 static int end_line(struct rec_reader *r, const char *line, size_t n, struct err *e)
 {
     size_t k = sizeof end_prefix - 1;
-    if (n < k || memcmp(line, end_prefix, k) != 0)
-        return 0;
+    if (n < k || memcmp(line, end_prefix, k) != 0) return 0;
     if (r->end_seen)
         return err_set(e, "%s:%ld: a second '# end: N rows' line", r->filename, r->lineno);
     long long count = 0;
     size_t i = k, digits = 0;
-    if (i < n && line[i] == ' ')
-        i++;
+    if (i < n && line[i] == ' ') i++;
     for (; i < n && line[i] >= '0' && line[i] <= '9' && digits < 18; i++, digits++)
         count = 10 * count + (line[i] - '0');
     if (digits == 0 || n - i != 5 || memcmp(line + i, " rows", 5) != 0)
-        return err_set(e, "%s:%ld: garbled end line '%.*s' (expected '# end: N rows')",
-                       r->filename, r->lineno, (int)(n > 60 ? 60 : n), line);
+        return err_set(e, "%s:%ld: garbled end line '%.*s' (expected '# end: N rows')", r->filename,
+                       r->lineno, (int)(n > 60 ? 60 : n), line);
     if (count != r->nrows)
-        return err_set(e, "%s:%ld: the stream's end line says %lld rows but has %lld: rows were "
+        return err_set(e,
+                       "%s:%ld: the stream's end line says %lld rows but has %lld: rows were "
                        "lost or added after it was written",
                        r->filename, r->lineno, count, r->nrows);
     r->end_seen = 1;
@@ -189,12 +187,11 @@ static int read_record(struct rec_reader *r, struct err *e)
         size_t len;
         char *line = next_line(r, &len, e);
         if (!line) {
-            if (r->eof < 0)
-                return -1;
-            if (!r->pending)
-                return r->trailer && !r->end_seen ? err_missing_end(r, e) : 0;
+            if (r->eof < 0) return -1;
+            if (!r->pending) return r->trailer && !r->end_seen ? err_missing_end(r, e) : 0;
             if (csv_fini(&r->csv, rec_on_field, rec_on_record, r) != 0 || !r->row_done)
-                return err_set(e, "%s:%ld: field %d%s%s%s: unterminated quoted field (the "
+                return err_set(e,
+                               "%s:%ld: field %d%s%s%s: unterminated quoted field (the "
                                "record starts here)",
                                r->filename, r->row_line, r->nfields + 1,
                                r->nfields < r->ncols ? " '" : "",
@@ -204,13 +201,10 @@ static int read_record(struct rec_reader *r, struct err *e)
         }
         if (!r->pending) {
             size_t n = len;
-            if (n > 0 && line[n - 1] == '\r')
-                n--;
-            if (n == 0)
-                continue;
+            if (n > 0 && line[n - 1] == '\r') n--;
+            if (n == 0) continue;
             if (line[0] == '#') {
-                if (r->trailer && end_line(r, line, n, e) < 0)
-                    return -1;
+                if (r->trailer && end_line(r, line, n, e) < 0) return -1;
                 continue;
             }
             if (r->end_seen)
@@ -221,12 +215,11 @@ static int read_record(struct rec_reader *r, struct err *e)
         r->pending = 1;
         size_t n = rec_with_newline(line, len);
         if (csv_parse(&r->csv, line, n, rec_on_field, rec_on_record, r) != n)
-            return err_set(e, "%s:%ld: field %d%s%s%s: %s", r->filename, r->lineno,
-                           r->nfields + 1, r->nfields < r->ncols ? " '" : "",
+            return err_set(e, "%s:%ld: field %d%s%s%s: %s", r->filename, r->lineno, r->nfields + 1,
+                           r->nfields < r->ncols ? " '" : "",
                            r->nfields < r->ncols ? r->cols[r->nfields].name : "",
                            r->nfields < r->ncols ? "'" : "", rec_csv_reason(r));
-        if (r->row_done)
-            break;
+        if (r->row_done) break;
     }
     r->row_done = 0;
     r->pending = 0;
@@ -246,8 +239,7 @@ static int bad_field(struct rec_reader *r, int col, const char *why, struct err 
 int rec_next(struct rec_reader *r, struct err *e)
 {
     int st = read_record(r, e);
-    if (st <= 0)
-        return st;
+    if (st <= 0) return st;
     if (r->nfields != r->ncols)
         return err_set(e, "%s:%ld: %d fields, expected %d", r->filename, r->row_line, r->nfields,
                        r->ncols);
@@ -264,8 +256,7 @@ int rec_next(struct rec_reader *r, struct err *e)
             if ((ns = num_parse_double(s, len, &bd->d)) != NUM_OK)
                 return bad_field(r, bd->col, num_status_str(ns), e);
             if (bd->d != bd->d) {
-                if (!bd->nan_ok)
-                    return bad_field(r, bd->col, "nan is not allowed here", e);
+                if (!bd->nan_ok) return bad_field(r, bd->col, "nan is not allowed here", e);
                 continue;
             }
         } else if (bd->type == REC_INT64) {
@@ -275,8 +266,7 @@ int rec_next(struct rec_reader *r, struct err *e)
             bd->d = (double)bd->i;
         }
         if (bd->check == CHECK_INLINE) {
-            if (bd->d >= bd->lo && bd->d <= bd->hi)
-                continue;
+            if (bd->d >= bd->lo && bd->d <= bd->hi) continue;
             char why[256];
             schema_value_why(bd->field, NAN, NAN, why, sizeof why);
             return bad_field(r, bd->col, why, e);
@@ -284,8 +274,7 @@ int rec_next(struct rec_reader *r, struct err *e)
     }
     for (int k = 0; k < r->nrow_checks; k++) {
         const struct binding *bd = &r->bind[r->row_checks[k]];
-        if (bd->d != bd->d)
-            continue;
+        if (bd->d != bd->d) continue;
         double lo = bd->lo_ref >= 0 ? r->bind[bd->lo_ref].d : NAN;
         double hi = bd->hi_ref >= 0 ? r->bind[bd->hi_ref].d : NAN;
         if (!schema_value_ok(bd->field, bd->d, lo, hi)) {
@@ -314,7 +303,6 @@ const char *rec_str(const struct rec_reader *r, int handle)
 
 const char *rec_text(const struct rec_reader *r, int i, size_t *len)
 {
-    if (len)
-        *len = r->flen[i];
+    if (len) *len = r->flen[i];
     return r->arena + r->off[i];
 }

@@ -50,8 +50,7 @@ struct rec_writer *rec_writer_new(FILE *fp, const char *filename, const char *sc
 int rec_w_find(const struct rec_writer *w, const char *name)
 {
     for (int i = 0; i < w->ncols; i++)
-        if (strcmp(w->cols[i].name, name) == 0)
-            return i;
+        if (strcmp(w->cols[i].name, name) == 0) return i;
     return -1;
 }
 
@@ -59,12 +58,10 @@ static int add_wcol(struct rec_writer *w, const char *name, const char *unit, co
                     const char *description, int input_col)
 {
     int i = rec_w_find(w, name);
-    if (i >= 0)
-        return i;
+    if (i >= 0) return i;
     w->cols = xrealloc(w->cols, (size_t)(w->ncols + 1) * sizeof *w->cols);
-    w->cols[w->ncols] = (struct wcol){xstrdup(name), xstrdup(unit ? unit : ""),
-                                      xstrdup(datatype), xstrdup(description ? description : ""),
-                                      input_col};
+    w->cols[w->ncols] = (struct wcol){xstrdup(name), xstrdup(unit ? unit : ""), xstrdup(datatype),
+                                      xstrdup(description ? description : ""), input_col};
     return w->ncols++;
 }
 
@@ -77,8 +74,7 @@ int rec_w_col(struct rec_writer *w, const char *name, const char *unit, const ch
 int rec_w_schema_col(struct rec_writer *w, const char *name, struct err *e)
 {
     const struct schema_field *f = w->schema ? schema_field_find(w->schema, name) : NULL;
-    if (!f)
-        return err_set(e, "schema '%s' has no column '%s'", w->schema_name, name);
+    if (!f) return err_set(e, "schema '%s' has no column '%s'", w->schema_name, name);
     return add_wcol(w, f->name, f->unit, f->datatype, f->description, -1);
 }
 
@@ -86,8 +82,7 @@ void rec_w_input_cols(struct rec_writer *w, const struct rec_reader *r)
 {
     for (int i = 0; i < r->ncols; i++) {
         const struct rec_col *c = &r->cols[i];
-        if (rec_w_find(w, c->name) >= 0)
-            continue;
+        if (rec_w_find(w, c->name) >= 0) continue;
         const char *dt = c->datatype;
         const char *unit = c->unit, *desc = c->description;
         const struct schema_field *f = w->schema ? schema_field_find(w->schema, c->name) : NULL;
@@ -109,21 +104,18 @@ void rec_w_history(struct rec_writer *w, const struct rec_reader *from, const ch
         for (int i = 0; i < from->nextra; i++)
             push_str(&w->extra, &w->nextra, xstrdup(from->meta_extra[i]));
     }
-    if (line)
-        push_str(&w->hist, &w->nhist, xstrdup(line));
+    if (line) push_str(&w->hist, &w->nhist, xstrdup(line));
 }
 
 /* YAML plain scalars cannot hold these; quote such text with single quotes. */
 static int yaml_needs_quotes(const char *s)
 {
-    if (!*s || *s == ' ' || s[strlen(s) - 1] == ' ')
-        return 1;
-    if (strchr("!&*-?|>%@`'\"[]{},#:", *s))
-        return 1;
+    if (!*s || *s == ' ' || s[strlen(s) - 1] == ' ') return 1;
+    if (strchr("!&*-?|>%@`'\"[]{},#:", *s)) return 1;
     for (const char *p = s; *p; p++)
         if (*p == ',' || *p == '{' || *p == '}' || *p == '[' || *p == ']' || *p == '\'' ||
-            *p == '"' || (*p == ':' && (p[1] == ' ' || !p[1])) || (*p == '#' && p > s && p[-1] == ' ') ||
-            (unsigned char)*p < 0x20)
+            *p == '"' || (*p == ':' && (p[1] == ' ' || !p[1])) ||
+            (*p == '#' && p > s && p[-1] == ' ') || (unsigned char)*p < 0x20)
             return 1;
     return 0;
 }
@@ -136,8 +128,7 @@ static void put_yaml(FILE *fp, const char *s, int force_quotes)
     }
     fputc('\'', fp);
     for (const char *p = s; *p; p++) {
-        if (*p == '\'')
-            fputc('\'', fp);
+        if (*p == '\'') fputc('\'', fp);
         fputc(*p, fp);
     }
     fputc('\'', fp);
@@ -145,11 +136,9 @@ static void put_yaml(FILE *fp, const char *s, int force_quotes)
 
 static int csv_needs_quotes(const char *s, size_t len)
 {
-    if (len == 0 || s[0] == ' ' || s[len - 1] == ' ' || s[0] == '#')
-        return 1;
+    if (len == 0 || s[0] == ' ' || s[len - 1] == ' ' || s[0] == '#') return 1;
     for (size_t i = 0; i < len; i++)
-        if (s[i] == ',' || s[i] == '"' || s[i] == '\n' || s[i] == '\r')
-            return 1;
+        if (s[i] == ',' || s[i] == '"' || s[i] == '\n' || s[i] == '\r') return 1;
     return 0;
 }
 
@@ -162,8 +151,7 @@ static void put_csv(FILE *fp, const char *s, size_t len)
     }
     fputc_unlocked('"', fp);
     for (size_t i = 0; i < len; i++) {
-        if (s[i] == '"')
-            fputc_unlocked('"', fp);
+        if (s[i] == '"') fputc_unlocked('"', fp);
         fputc_unlocked(s[i], fp);
     }
     fputc_unlocked('"', fp);
@@ -212,8 +200,7 @@ static void write_header(struct rec_writer *w)
     }
     if (w->mode != REC_HEADER_NONE) {
         for (int i = 0; i < w->ncols; i++) {
-            if (i)
-                fputc(',', fp);
+            if (i) fputc(',', fp);
             put_csv(fp, w->cols[i].name, strlen(w->cols[i].name));
         }
         fputc('\n', fp);
@@ -301,16 +288,14 @@ void rec_w_copy_row(struct rec_writer *w, const struct rec_row *row)
 int rec_w_row(struct rec_writer *w, struct err *e)
 {
     FILE *fp = w->fp;
-    if (!w->head_done)
-        write_header(w);
+    if (!w->head_done) write_header(w);
     for (int i = 0; i < w->ncols; i++) {
         if (!w->set[i]) {
             w->failed = 1;
             return err_set(e, "%s: column '%s' was not set in this row", w->filename,
                            w->cols[i].name);
         }
-        if (i)
-            putc_unlocked(',', fp);
+        if (i) putc_unlocked(',', fp);
         put_csv(fp, w->arena + w->off[i], w->flen[i]);
         w->set[i] = 0;
     }
@@ -329,8 +314,7 @@ int rec_w_end(struct rec_writer *w, struct err *e)
     int st = 0;
     /* The trailer says the stream is whole: only a full header declares it,
      * and a writer whose header or a row failed leaves it out. */
-    if (w->begun && !w->failed && !w->head_done)
-        write_header(w);
+    if (w->begun && !w->failed && !w->head_done) write_header(w);
     if (w->begun && !w->failed && w->mode == REC_HEADER_FULL)
         fprintf(w->fp, "# end: %lld rows\n", w->nrows);
     if (fflush(w->fp) != 0 || ferror(w->fp))

@@ -23,9 +23,9 @@ struct schema_bound {
  * that end is not checked. */
 struct schema_range {
     struct schema_bound lo, hi;
-    int nset;          /* > 0: the value must be one of set[] (and lo, hi are unused) */
+    int nset; /* > 0: the value must be one of set[] (and lo, hi are unused) */
     const double *set;
-    const char *text;  /* as written: "(0, R_m]", "{-1, 1}" */
+    const char *text; /* as written: "(0, R_m]", "{-1, 1}" */
 };
 
 struct schema_field {
@@ -33,9 +33,9 @@ struct schema_field {
     const char *unit;     /* "" when dimensionless or not a quantity */
     const char *datatype; /* float64, int64, string */
     int required;
-    int nan_ok;   /* columns: nan allowed */
-    int count;    /* keys: number of values, 0 = one or more */
-    int repeat;   /* keys: may appear on several lines */
+    int nan_ok; /* columns: nan allowed */
+    int count;  /* keys: number of values, 0 = one or more */
+    int repeat; /* keys: may appear on several lines */
     const char *description;
     /* The range of the values, NULL if none.  A float64 value outside any
      * range must be finite (nan only where nan_ok); a range with an infinite
@@ -44,10 +44,10 @@ struct schema_field {
 };
 
 struct schema {
-    const char *name;  /* "waypoints/1", "vehicle/1", ... */
+    const char *name; /* "waypoints/1", "vehicle/1", ... */
     enum schema_kind kind;
     const char *title;
-    const char *file;  /* the schemas/ file it came from */
+    const char *file; /* the schemas/ file it came from */
     int nfields;
     const struct schema_field *fields;
 };

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-
 /* Twice the signed area of the triangle a b c: > 0 counter-clockwise. */
 static double orient(const double *a, const double *b, const double *c)
 {
@@ -48,7 +47,8 @@ static int check_edges(const double (*p)[2], int m, char *why, size_t whysz)
 {
     for (int i = 0; i < m; i++) {
         const double *a = p[i], *b = p[(i + 1) % m], *c = p[(i + 2) % m];
-        if (orient(a, b, c) == 0 && (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) < 0) {
+        if (orient(a, b, c) == 0 &&
+            (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) < 0) {
             snprintf(why, whysz, "the footprint folds back on itself at corner %d (%g, %g)",
                      (i + 1) % m + 1, b[0], b[1]);
             return -1;
@@ -139,7 +139,8 @@ int shape_triangulate(const double (*p)[2], int n, int (*tri)[3])
 /* The height of a shape: positive (and finite). */
 static int check_height(const struct kv *kv, const char *key, int n, double h, struct err *e)
 {
-    if (!(h > 0) || !isfinite(h)) return kv_error_at(kv, key, n, e, "the height %g must be positive", h);
+    if (!(h > 0) || !isfinite(h))
+        return kv_error_at(kv, key, n, e, "the height %g must be positive", h);
     return 0;
 }
 
@@ -185,8 +186,9 @@ int shape_read_polygon(const struct kv *kv, int n, struct shape *s, struct err *
     int nv = kv_count(kv, "polygon_m", n);
     if (nv < 7 || nv % 2 == 0)
         return kv_error_at(kv, "polygon_m", n, e,
-                         "wants a height, then x y of 3 corners or more (an odd count of "
-                         "values, not %d)", nv);
+                           "wants a height, then x y of 3 corners or more (an odd count of "
+                           "values, not %d)",
+                           nv);
     s->n = (nv - 1) / 2;
     s->xy = err_xrealloc(NULL, (size_t)s->n * sizeof *s->xy);
     s->height_m = kv_num(kv, "polygon_m", n, 0);

@@ -20,10 +20,10 @@
 struct kv;
 
 struct shape {
-    int n;             /* corners, counter-clockwise */
-    double (*xy)[2];   /* corner k at (xy[k][0], xy[k][1]); malloc'ed */
-    double height_m;   /* of the roof above the lowest ground under it */
-    long line;         /* of the key in the scene file */
+    int n;           /* corners, counter-clockwise */
+    double (*xy)[2]; /* corner k at (xy[k][0], xy[k][1]); malloc'ed */
+    double height_m; /* of the roof above the lowest ground under it */
+    long line;       /* of the key in the scene file */
 };
 
 /* Line n of box_m (x0 y0 x1 y1 height): its four corners from (x0, y0)

@@ -30,8 +30,7 @@ static int set_insert(long long *key, unsigned char *used, size_t cap, long long
     size_t h = (size_t)((unsigned long long)k * 0x9E3779B97F4A7C15ull >> 20) & (cap - 1);
     while (used[h] && key[h] != k)
         h = (h + 1) & (cap - 1);
-    if (used[h])
-        return 0;
+    if (used[h]) return 0;
     used[h] = 1;
     key[h] = k;
     return 1;
@@ -54,28 +53,24 @@ static size_t sort_unique(double *v, size_t n)
             for (size_t j = 0; j < m; j++)
                 set_insert(key, used, cap, llround(v[j] * 1e8));
         }
-        if (set_insert(key, used, cap, llround(v[i] * 1e8)))
-            v[m++] = v[i];
+        if (set_insert(key, used, cap, llround(v[i] * 1e8))) v[m++] = v[i];
     }
     free(key);
     free(used);
     qsort(v, m, sizeof *v, cmp_double);
     size_t u = 0;
     for (size_t i = 0; i < m; i++)
-        if (u == 0 || v[i] - v[u - 1] > 1e-7)
-            v[u++] = v[i];
+        if (u == 0 || v[i] - v[u - 1] > 1e-7) v[u++] = v[i];
     return u;
 }
 
 /* The step of the evenly spaced sorted values u[0..n), or -1 if they are not. */
 static double even_step(const double *u, size_t n)
 {
-    if (n < 2)
-        return -1;
+    if (n < 2) return -1;
     double step = (u[n - 1] - u[0]) / (double)(n - 1);
     for (size_t k = 0; k < n; k++)
-        if (fabs(u[k] - (u[0] + (double)k * step)) > 1e-6)
-            return -1;
+        if (fabs(u[k] - (u[0] + (double)k * step)) > 1e-6) return -1;
     return step;
 }
 
@@ -83,10 +78,8 @@ static double even_step(const double *u, size_t n)
 static double wrap_lon(double lon)
 {
     lon = fmod(lon, 360);
-    if (lon < 0)
-        lon += 360;
-    if (lon > 360 - 1e-7)
-        lon = 0;
+    if (lon < 0) lon += 360;
+    if (lon > 360 - 1e-7) lon = 0;
     return lon;
 }
 
@@ -104,16 +97,13 @@ static int lat_grid(const double *lat, size_t n, int partial, int *nlat, struct 
     size_t nu = sort_unique(u, n);
     double step = even_step(u, nu), lo = u[0], hi = u[nu - 1];
     free(u);
-    if (step <= 0)
-        return fail(f, SPHGRID_LAT_UNEVEN, nu, lo, hi, step);
+    if (step <= 0) return fail(f, SPHGRID_LAT_UNEVEN, nu, lo, hi, step);
     *nlat = (int)lround(180 / step) + 1;
-    if (fabs((*nlat - 1) * step - 180) > 1e-6)
-        return fail(f, SPHGRID_LAT_STEP, nu, lo, hi, step);
+    if (fabs((*nlat - 1) * step - 180) > 1e-6) return fail(f, SPHGRID_LAT_STEP, nu, lo, hi, step);
     double off = (lo + 90) / step;
     if (!partial && (fabs(lo + 90) > 1e-6 || fabs(hi - 90) > 1e-6))
         return fail(f, SPHGRID_LAT_RANGE, nu, lo, hi, step);
-    if (fabs(off - nearbyint(off)) > 1e-6)
-        return fail(f, SPHGRID_LAT_OFFSET, nu, lo, hi, step);
+    if (fabs(off - nearbyint(off)) > 1e-6) return fail(f, SPHGRID_LAT_OFFSET, nu, lo, hi, step);
     return 0;
 }
 
@@ -125,22 +115,18 @@ static int lon_grid(const double *lat, const double *lon, size_t n, int partial,
     double *u = err_xrealloc(NULL, n * sizeof *u);
     size_t m = 0;
     for (size_t k = 0; k < n; k++)
-        if (fabs(lat[k]) < 90 - 1e-7)
-            u[m++] = wrap_lon(lon[k]);
+        if (fabs(lat[k]) < 90 - 1e-7) u[m++] = wrap_lon(lon[k]);
     if (m == 0)
         for (size_t k = 0; k < n; k++)
             u[m++] = wrap_lon(lon[k]);
     size_t nu = sort_unique(u, m);
     /* 0 and 360 - 1e-8 may both survive the wrap: one value */
-    if (nu > 1 && u[nu - 1] > 360 - 1e-6)
-        nu--;
+    if (nu > 1 && u[nu - 1] > 360 - 1e-6) nu--;
     double step = even_step(u, nu), lo = u[0], hi = u[nu - 1];
     free(u);
-    if (step <= 0)
-        return fail(f, SPHGRID_LON_UNEVEN, nu, lo, hi, step);
+    if (step <= 0) return fail(f, SPHGRID_LON_UNEVEN, nu, lo, hi, step);
     *nlon = (int)lround(360 / step);
-    if (fabs(*nlon * step - 360) > 1e-6)
-        return fail(f, SPHGRID_LON_STEP, nu, lo, hi, step);
+    if (fabs(*nlon * step - 360) > 1e-6) return fail(f, SPHGRID_LON_STEP, nu, lo, hi, step);
     if (!partial && (fabs(lo) > 1e-6 || (int)nu != *nlon))
         return fail(f, SPHGRID_LON_RANGE, nu, lo, hi, step);
     return 0;
@@ -157,7 +143,8 @@ static int place_rows(const double *lat, const double *lon, size_t n, const stru
         double lo = wrap_lon(lon[q]);
         long i = lround((lat[q] + 90) / dlat), j = lround(lo / dlon) % nlon;
         double off_lon = fabs(lo - j * dlon);
-        if (fabs(lat[q] - sphgrid_lat_deg(nlat, (int)i)) > 1e-6 || fmin(off_lon, 360 - off_lon) > 1e-6) {
+        if (fabs(lat[q] - sphgrid_lat_deg(nlat, (int)i)) > 1e-6 ||
+            fmin(off_lon, 360 - off_lon) > 1e-6) {
             fail(f, SPHGRID_OFF_GRID, 0, 0, 0, 0);
             f->row = q;
             return -1;
@@ -179,8 +166,7 @@ static void spread_poles(const struct sphgrid *g, size_t *row_of)
     for (int i = 0; i < g->nlat; i += g->nlat - 1) {
         size_t *row = row_of + (size_t)i * g->nlon, given = 0, q = 0;
         for (int j = 0; j < g->nlon; j++)
-            if (row[j] != SPHGRID_NONE)
-                given++, q = row[j];
+            if (row[j] != SPHGRID_NONE) given++, q = row[j];
         if (given == 1)
             for (int j = 0; j < g->nlon; j++)
                 row[j] = q;
@@ -191,8 +177,7 @@ int sphgrid_build(const double *lat_deg, const double *lon_deg, size_t n, int pa
                   struct sphgrid *g, size_t **row_of, struct sphgrid_error *f)
 {
     *row_of = NULL;
-    if (n == 0)
-        return fail(f, SPHGRID_NO_ROWS, 0, 0, 0, 0);
+    if (n == 0) return fail(f, SPHGRID_NO_ROWS, 0, 0, 0, 0);
     if (lat_grid(lat_deg, n, partial, &g->nlat, f) ||
         lon_grid(lat_deg, lon_deg, n, partial, &g->nlon, f))
         return -1;

@@ -27,7 +27,8 @@ enum sphgrid_fault {
     SPHGRID_LAT_STEP,   /* their step does not divide 180 */
     SPHGRID_LAT_RANGE,  /* they run from lo to hi, not from -90 to 90 */
     SPHGRID_LAT_OFFSET, /* (partial) they are not on a grid of step from -90 */
-    SPHGRID_LON_UNEVEN, /* the n distinct longitudes (of the rows off the poles) are not evenly spaced */
+    SPHGRID_LON_UNEVEN, /* the n distinct longitudes (of the rows off the poles) are not evenly
+                           spaced */
     SPHGRID_LON_STEP,   /* their step does not divide 360 */
     SPHGRID_LON_RANGE,  /* the n of them from lo do not run from 0 to 360 - step */
     SPHGRID_OFF_GRID,   /* row is off the grid (a pole row at a longitude between the grid's) */
@@ -37,9 +38,9 @@ enum sphgrid_fault {
 
 struct sphgrid_error {
     enum sphgrid_fault fault;
-    size_t n;              /* distinct values (LAT_UNEVEN, LON_UNEVEN, LON_RANGE) */
-    double lo, hi, step;   /* their range and step */
-    size_t row, first;     /* OFF_GRID, TWICE: the row; TWICE: the row before it */
+    size_t n;                /* distinct values (LAT_UNEVEN, LON_UNEVEN, LON_RANGE) */
+    double lo, hi, step;     /* their range and step */
+    size_t row, first;       /* OFF_GRID, TWICE: the row; TWICE: the row before it */
     double lat_deg, lon_deg; /* MISSING: the direction */
 };
 

@@ -21,8 +21,8 @@ static int load_rotors(const struct kv *kv, struct vehicle *v, struct err *e)
     static const char *per_rotor[] = {"hub_x_m", "hub_y_m", "hub_z_m", "spin"};
     for (int k = 0; k < 4; k++)
         if (kv_count(kv, per_rotor[k], 0) != n)
-            return kv_error(kv, per_rotor[k], e, "%d values for %d rotors", kv_count(kv, per_rotor[k], 0),
-                            n);
+            return kv_error(kv, per_rotor[k], e, "%d values for %d rotors",
+                            kv_count(kv, per_rotor[k], 0), n);
     v->nrotors = n;
     v->n_front = v->n_rear = 0;
     for (int i = 0; i < n; i++) {
@@ -53,8 +53,9 @@ static int load_rotors(const struct kv *kv, struct vehicle *v, struct err *e)
         (*gn)++;
     }
     if (!v->n_front || !v->n_rear)
-        return kv_error(kv, "hub_x_m", e, "the model needs rotors both ahead of and behind the "
-                                          "centre of gravity");
+        return kv_error(kv, "hub_x_m", e,
+                        "the model needs rotors both ahead of and behind the "
+                        "centre of gravity");
     return 0;
 }
 
@@ -62,8 +63,7 @@ int vehicle_load(const char *path, struct vehicle *v, struct err *e)
 {
     memset(v, 0, sizeof *v);
     struct kv *kv = kv_load(path, "vehicle/1", e);
-    if (!kv)
-        return -1;
+    if (!kv) return -1;
     int st = -1;
     const char *name = kv_str(kv, "name", 0, 0);
     snprintf(v->name, sizeof v->name, "%s", name);

@@ -25,11 +25,11 @@ struct vehicle {
     int blades;
     int nrotors;
     struct vehicle_rotor rotor[VEHICLE_MAX_ROTORS];
-    int n_front, n_rear;      /* rotors in each group */
+    int n_front, n_rear;        /* rotors in each group */
     double x_front_m, x_rear_m; /* hub x of each group */
-    char blade_file[1024];    /* resolved against the vehicle file; "" if none */
+    char blade_file[1024];      /* resolved against the vehicle file; "" if none */
     double blade_scale;
-    char rotor_map[1024];     /* rotormap/1 file resolved against the vehicle file; "" if none */
+    char rotor_map[1024]; /* rotormap/1 file resolved against the vehicle file; "" if none */
 };
 
 /* Loads and checks a vehicle file: the keys against vehicle/1, then the values

@@ -4,8 +4,7 @@
 #include <math.h>
 
 /* The pole frequencies of IEC 61672-1 Annex E (E.2-E.5) [Hz]. */
-static const double F1_HZ = 20.598997, F2_HZ = 107.65265, F3_HZ = 737.86223,
-                    F4_HZ = 12194.217;
+static const double F1_HZ = 20.598997, F2_HZ = 107.65265, F3_HZ = 737.86223, F4_HZ = 12194.217;
 
 /* 20 lg R_A(f) without the normalisation. */
 static double a_unnormalised_dB(double f_Hz)
@@ -19,12 +18,9 @@ static double a_unnormalised_dB(double f_Hz)
 
 double weight_a_dB(double f_Hz)
 {
-    if (!(f_Hz >= 0))
-        return NAN;
-    if (f_Hz == 0)
-        return -INFINITY;
-    if (isinf(f_Hz))
-        return -INFINITY;
+    if (!(f_Hz >= 0)) return NAN;
+    if (f_Hz == 0) return -INFINITY;
+    if (isinf(f_Hz)) return -INFINITY;
     /* A1000 of the standard (-2.000 dB as printed): computed, so that
      * A(1000 Hz) is 0 to the last digit. */
     return a_unnormalised_dB(f_Hz) - a_unnormalised_dB(1000.0);
@@ -32,8 +28,7 @@ double weight_a_dB(double f_Hz)
 
 double db_from_prms(double p_Pa)
 {
-    if (!(p_Pa >= 0))
-        return NAN;
+    if (!(p_Pa >= 0)) return NAN;
     return 20.0 * log10(p_Pa / WEIGHT_P_REF_PA);
 }
 
@@ -49,8 +44,7 @@ double db_to_energy(double L_dB)
 
 double db_from_energy(double e)
 {
-    if (!(e >= 0))
-        return NAN;
+    if (!(e >= 0)) return NAN;
     return 10.0 * log10(e);
 }
 
@@ -65,19 +59,16 @@ double db_sum(const double *L_dB, size_t n)
     double top = -INFINITY;
     size_t itop = 0;
     for (size_t i = 0; i < n; i++) {
-        if (isnan(L_dB[i]))
-            return NAN;
+        if (isnan(L_dB[i])) return NAN;
         if (L_dB[i] > top) {
             top = L_dB[i];
             itop = i;
         }
     }
-    if (isinf(top))
-        return top;
+    if (isinf(top)) return top;
     double s = 1; /* the largest term, 10^0 */
     for (size_t i = 0; i < n; i++)
-        if (i != itop)
-            s += pow(10.0, (L_dB[i] - top) / 10.0);
+        if (i != itop) s += pow(10.0, (L_dB[i] - top) / 10.0);
     return top + 10.0 * log10(s);
 }
 
@@ -85,23 +76,16 @@ double db_mean(const double *L_dB, const double *w, size_t n)
 {
     double top = -INFINITY, wsum = 0;
     for (size_t i = 0; i < n; i++) {
-        if (!(w[i] >= 0))
-            return NAN;
-        if (w[i] == 0)
-            continue;
-        if (isnan(L_dB[i]))
-            return NAN;
+        if (!(w[i] >= 0)) return NAN;
+        if (w[i] == 0) continue;
+        if (isnan(L_dB[i])) return NAN;
         wsum += w[i];
-        if (L_dB[i] > top)
-            top = L_dB[i];
+        if (L_dB[i] > top) top = L_dB[i];
     }
-    if (!(wsum > 0))
-        return NAN;
-    if (isinf(top))
-        return top;
+    if (!(wsum > 0)) return NAN;
+    if (isinf(top)) return top;
     double s = 0;
     for (size_t i = 0; i < n; i++)
-        if (w[i] > 0)
-            s += w[i] * pow(10.0, (L_dB[i] - top) / 10.0);
+        if (w[i] > 0) s += w[i] * pow(10.0, (L_dB[i] - top) / 10.0);
     return top + 10.0 * log10(s / wsum);
 }

@@ -65,8 +65,8 @@ static int same(const struct wpgroup *g, struct err *e)
         return err_set(e,
                        "%s:%ld: waypoint %lld: column %s = %s here, %s on the first row of the "
                        "waypoint (line %ld)%s%s",
-                       rec_filename(g->r), rec_line(g->r), g->wp, g->cols[k], here, first,
-                       g->line, g->why ? ": " : "", g->why ? g->why : "");
+                       rec_filename(g->r), rec_line(g->r), g->wp, g->cols[k], here, first, g->line,
+                       g->why ? ": " : "", g->why ? g->why : "");
     }
     return WPGROUP_ROW;
 }

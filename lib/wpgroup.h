@@ -59,17 +59,20 @@ enum { WPGROUP_BEGIN = 1, WPGROUP_ROW, WPGROUP_END };
 
 struct wpgroup {
     /* the current waypoint (at WPGROUP_END: the one that is complete) */
-    long long wp;                 /* its index, column wp */
-    long line;                    /* the line of its first row */
-    double v[WPGROUP_MAX_COLS];   /* its waypoint columns, cols[k], from its first row */
-    long nwp;                     /* waypoints begun so far */
-    long next_line;               /* at WPGROUP_END: the next waypoint's first line, 0 at the end */
+    long long wp;               /* its index, column wp */
+    long line;                  /* the line of its first row */
+    double v[WPGROUP_MAX_COLS]; /* its waypoint columns, cols[k], from its first row */
+    long nwp;                   /* waypoints begun so far */
+    long next_line;             /* at WPGROUP_END: the next waypoint's first line, 0 at the end */
     /* private */
     struct rec_reader *r;
     const char *const *cols;
     const char *why;
     int n, h_wp, h[WPGROUP_MAX_COLS], state;
-    struct { long long wp; long line; } *seen; /* the waypoints begun, in order */
+    struct {
+        long long wp;
+        long line;
+    } * seen; /* the waypoints begun, in order */
     long cap;
     long long wp_max;
 };

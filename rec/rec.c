@@ -39,24 +39,33 @@ enum {
 
 static const struct opt_spec specs[] = {
     {"columns", OPT_COLS, "LIST", "select: the columns to keep, comma separated, in this order"},
-    {"where", OPT_WHERE, "COND", "select: keep rows where COND holds (col=v, col!=v, col<v, col<=v, col>v, col>=v); repeatable"},
+    {"where", OPT_WHERE, "COND",
+     "select: keep rows where COND holds (col=v, col!=v, col<v, col<=v, col>v, col>=v); "
+     "repeatable"},
     {"schema", OPT_SCHEMA, "NAME", "check: the schema the stream must have (default: its own)"},
     {"count", OPT_COUNT, "N", "select: stop after N rows"},
     {"x", OPT_X, "COL", "plot: the column along x"},
-    {"y", OPT_Y, "COL[,COL...]", "plot: a panel of these columns against x; repeat for panels below"},
+    {"y", OPT_Y, "COL[,COL...]",
+     "plot: a panel of these columns against x; repeat for panels below"},
     {"output", OPT_OUT, "FILE", "plot: the figure, FILE.png or FILE.svg"},
     {"by", OPT_BY, "COL", "plot: a line per value of COL (a rotor, a parameter)"},
     {"title", OPT_TITLE, "TEXT", "plot: the figure's title"},
     {"size", OPT_SIZE, "WxH", "plot: the page in pixels (PNG) or points (SVG); default 800 wide"},
     {"xlabel", OPT_XLABEL, "TEXT", "plot: the x axis title (default: the column and its unit)"},
-    {"ylabel", OPT_YLABEL, "TEXT", "plot: a panel's y axis title, the first for the first -y; repeatable"},
+    {"ylabel", OPT_YLABEL, "TEXT",
+     "plot: a panel's y axis title, the first for the first -y; repeatable"},
     {"markers", OPT_MARKERS, NULL, "plot: a dot at every point"},
     {0, 0, 0, 0},
 };
 
 static const struct opt_prog prog = {
-    "rec", "[options] info|cols|check|cat|select|schema|plot [FILE|NAME]",
-    "Inspect, check and reshape the record streams of the vtolnoise toolchain.", specs, 1, NULL, 0,
+    "rec",
+    "[options] info|cols|check|cat|select|schema|plot [FILE|NAME]",
+    "Inspect, check and reshape the record streams of the vtolnoise toolchain.",
+    specs,
+    1,
+    NULL,
+    0,
 };
 
 #define MAX_WHERE 32
@@ -93,8 +102,7 @@ static struct rec_reader *open_input(const char *file, const char *schema)
 {
     struct err e;
     struct rec_reader *r = rec_open_path(file ? file : "-", schema, REC_CHECK_DECLARED, &e);
-    if (!r)
-        die_err(&e);
+    if (!r) die_err(&e);
     return r;
 }
 
@@ -126,16 +134,11 @@ static int holds(const struct cond *c, const char *text, size_t len)
     } else {
         cmp = strcmp(text, c->value);
     }
-    if (strcmp(c->op, "=") == 0)
-        return cmp == 0;
-    if (strcmp(c->op, "!=") == 0)
-        return cmp != 0;
-    if (strcmp(c->op, "<") == 0)
-        return cmp < 0;
-    if (strcmp(c->op, "<=") == 0)
-        return cmp <= 0;
-    if (strcmp(c->op, ">") == 0)
-        return cmp > 0;
+    if (strcmp(c->op, "=") == 0) return cmp == 0;
+    if (strcmp(c->op, "!=") == 0) return cmp != 0;
+    if (strcmp(c->op, "<") == 0) return cmp < 0;
+    if (strcmp(c->op, "<=") == 0) return cmp <= 0;
+    if (strcmp(c->op, ">") == 0) return cmp > 0;
     return cmp >= 0;
 }
 
@@ -146,8 +149,7 @@ static void cmd_info(const struct options *o)
     printf("format: %s\n", rec_is_plain(r) ? "plain CSV" : "ECSV 1.0");
     printf("schema: %s\n", *rec_schema(r) ? rec_schema(r) : "(none)");
     const struct schema *s = *rec_schema(r) ? schema_find(rec_schema(r)) : NULL;
-    if (s)
-        printf("title: %s\n", s->title);
+    if (s) printf("title: %s\n", s->title);
     printf("history:\n");
     for (int i = 0; i < rec_nhistory(r); i++)
         printf("  %s\n", rec_history(r, i));
@@ -190,8 +192,7 @@ static void check_keys(const char *file, const char *schema)
     if (!file)
         err_die(EXIT_DATA, "check -s %s: name the key file (it is not read from stdin)", schema);
     struct kv *kv = kv_load(file, schema, &e);
-    if (!kv)
-        die_err(&e);
+    if (!kv) die_err(&e);
     printf("%s: %s: ok\n", file, schema);
     kv_free(kv);
 }
@@ -213,14 +214,15 @@ static void cmd_check(const struct options *o)
         err_die(EXIT_DATA, "%s: no meta.schema in the stream; say which with -s", rec_filename(r));
     const struct schema *s = schema_find(want);
     if (!s)
-        err_die(EXIT_DATA, "%s: unknown schema '%s' (rec schema lists them)", rec_filename(r), want);
+        err_die(EXIT_DATA, "%s: unknown schema '%s' (rec schema lists them)", rec_filename(r),
+                want);
     for (int i = 0; i < rec_ncols(r); i++) {
         const struct schema_field *f = schema_field_find(s, rec_col(r, i)->name);
         int h;
-        enum rec_type t = !f                                 ? REC_STRING
-                          : strcmp(f->datatype, "int64") == 0 ? REC_INT64
+        enum rec_type t = !f                                    ? REC_STRING
+                          : strcmp(f->datatype, "int64") == 0   ? REC_INT64
                           : strcmp(f->datatype, "float64") == 0 ? REC_FLOAT64
-                                                               : REC_STRING;
+                                                                : REC_STRING;
         if (rec_bind(r, rec_col(r, i)->name, f ? f->unit : rec_col(r, i)->unit, t, 0, &h, &e) < 0)
             die_err(&e);
     }
@@ -228,8 +230,7 @@ static void cmd_check(const struct options *o)
     int st;
     while ((st = rec_next(r, &e)) > 0)
         rows++;
-    if (st < 0)
-        die_err(&e);
+    if (st < 0) die_err(&e);
     err_info("%s: %s, %ld rows, %d columns: ok", rec_filename(r), want, rows, rec_ncols(r));
     printf("%s: %s: %ld rows ok\n", rec_filename(r), want, rows);
     rec_close(r);
@@ -241,10 +242,8 @@ static int list_has(const char *list, const char *name)
     for (const char *p = list; *p;) {
         const char *end = strchr(p, ',');
         size_t len = end ? (size_t)(end - p) : strlen(p);
-        if (len == n && strncmp(p, name, n) == 0)
-            return 1;
-        if (!end)
-            break;
+        if (len == n && strncmp(p, name, n) == 0) return 1;
+        if (!end) break;
         p = end + 1;
     }
     return 0;
@@ -258,16 +257,14 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
     const char *schema = rec_schema(r);
     const struct schema *s = schema_find(schema);
     for (int i = 0; o->columns && s && i < s->nfields; i++)
-        if (s->fields[i].required && !list_has(o->columns, s->fields[i].name))
-            schema = NULL;
+        if (s->fields[i].required && !list_has(o->columns, s->fields[i].name)) schema = NULL;
     struct rec_writer *w = rec_writer_new(stdout, NULL, schema, st->header_mode);
     int *map = NULL, nmap = 0;
     if (o->columns) {
         char *list = strdup(o->columns);
         for (char *tok = strtok(list, ","); tok; tok = strtok(NULL, ",")) {
             int i = rec_find(r, tok);
-            if (i < 0)
-                err_die(EXIT_DATA, "%s: no column '%s'", rec_filename(r), tok);
+            if (i < 0) err_die(EXIT_DATA, "%s: no column '%s'", rec_filename(r), tok);
             const struct rec_col *c = rec_col(r, i);
             map = err_xrealloc(map, (size_t)(nmap + 1) * sizeof *map);
             map[nmap] = i;
@@ -285,8 +282,7 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
         if ((where[k].index = rec_find(r, where[k].col)) < 0)
             err_die(EXIT_DATA, "%s: --where: no column '%s'", rec_filename(r), where[k].col);
     rec_w_history(w, r, st->command);
-    if (rec_w_begin(w, &e) < 0)
-        die_err(&e);
+    if (rec_w_begin(w, &e) < 0) die_err(&e);
     long long n = 0;
     int status = 0;
     while ((o->count < 0 || n < o->count) && (status = rec_next(r, &e)) > 0) {
@@ -296,8 +292,7 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
             const char *t = rec_text(r, where[k].index, &len);
             keep = holds(&where[k], t, len);
         }
-        if (!keep)
-            continue;
+        if (!keep) continue;
         if (map) {
             for (int k = 0; k < nmap; k++) {
                 size_t len;
@@ -307,14 +302,11 @@ static void cmd_copy(struct options *o, const struct opt_state *st)
         } else {
             rec_w_copy_input(w, r);
         }
-        if (rec_w_row(w, &e) < 0)
-            die_err(&e);
+        if (rec_w_row(w, &e) < 0) die_err(&e);
         n++;
     }
-    if (status < 0)
-        die_err(&e);
-    if (rec_w_end(w, &e) < 0)
-        die_err(&e);
+    if (status < 0) die_err(&e);
+    if (rec_w_end(w, &e) < 0) die_err(&e);
     free(map);
     rec_close(r);
 }
@@ -355,8 +347,7 @@ static void cmd_schema(const char *name)
         return;
     }
     const struct schema *s = schema_find(name);
-    if (!s)
-        err_die(EXIT_DATA, "unknown schema '%s' (rec schema lists them)", name);
+    if (!s) err_die(EXIT_DATA, "unknown schema '%s' (rec schema lists them)", name);
     print_schema(s);
 }
 
@@ -398,20 +389,14 @@ int main(int argc, char **argv)
     int c;
     while ((c = opt_next(&st, &arg)) != -1) {
         switch (c) {
-        case OPT_COLS:
-            o.columns = strdup(arg);
-            break;
+        case OPT_COLS: o.columns = strdup(arg); break;
         case OPT_WHERE:
             if (o.nwhere == MAX_WHERE)
                 opt_usage_error(&st, "at most %d --where conditions", MAX_WHERE);
             parse_cond(&st, arg, &o.where[o.nwhere++]);
             break;
-        case OPT_SCHEMA:
-            o.schema = arg;
-            break;
-        case OPT_COUNT:
-            o.count = opt_int(&st, "--count", arg, 0, 1LL << 62);
-            break;
+        case OPT_SCHEMA: o.schema = arg; break;
+        case OPT_COUNT: o.count = opt_int(&st, "--count", arg, 0, 1LL << 62); break;
         default:
             parse_plot_opt(&st, c, arg, &o.plot);
             o.plot_opts = 1;
@@ -421,22 +406,23 @@ int main(int argc, char **argv)
     if (optind >= argc)
         opt_usage_error(&st, "no command (info, cols, check, cat, select, schema or plot)");
     o.command = argv[optind++];
-    if (optind < argc)
-        o.file = argv[optind++];
-    if (optind < argc)
-        opt_usage_error(&st, "too many operands");
+    if (optind < argc) o.file = argv[optind++];
+    if (optind < argc) opt_usage_error(&st, "too many operands");
     int is_select = strcmp(o.command, "select") == 0;
     if (!is_select && (o.columns || o.nwhere || o.count >= 0))
         opt_usage_error(&st, "-c, -w and -n go with select");
-    if (o.schema && strcmp(o.command, "check") != 0)
-        opt_usage_error(&st, "-s goes with check");
+    if (o.schema && strcmp(o.command, "check") != 0) opt_usage_error(&st, "-s goes with check");
     int is_plot = strcmp(o.command, "plot") == 0;
     if (o.plot_opts && !is_plot)
-        opt_usage_error(&st, "-x, -y, -o, --by, --title, --size, --xlabel, --ylabel and --markers go with plot");
+        opt_usage_error(
+            &st,
+            "-x, -y, -o, --by, --title, --size, --xlabel, --ylabel and --markers go with plot");
     if (o.plot.nylabels > o.plot.npanels)
-        opt_usage_error(&st, "%d --ylabel but %d -y: one --ylabel a panel at most", o.plot.nylabels, o.plot.npanels);
+        opt_usage_error(&st, "%d --ylabel but %d -y: one --ylabel a panel at most", o.plot.nylabels,
+                        o.plot.npanels);
     if (is_plot && (!o.plot.x || !o.plot.npanels || !o.plot.out))
-        opt_usage_error(&st, "plot: name the x column with -x, the y columns with -y and the figure with -o");
+        opt_usage_error(
+            &st, "plot: name the x column with -x, the y columns with -y and the figure with -o");
 
     if (strcmp(o.command, "info") == 0)
         cmd_info(&o);

@@ -80,13 +80,11 @@ static void set_short_name(struct column *c)
 }
 
 /* Binds a column for -x or -y: it must exist and hold numbers. */
-static void bind_number(struct rec_reader *r, const char *opt, const char *name,
-                        struct column *c)
+static void bind_number(struct rec_reader *r, const char *opt, const char *name, struct column *c)
 {
     struct err e;
     int i = rec_find(r, name);
-    if (i < 0)
-        err_die(EXIT_DATA, "%s: %s: no column '%s'", rec_filename(r), opt, name);
+    if (i < 0) err_die(EXIT_DATA, "%s: %s: no column '%s'", rec_filename(r), opt, name);
     const struct rec_col *rc = rec_col(r, i);
     if (rec_bind(r, name, rc->unit, REC_FLOAT64, REC_NAN_OK, &c->handle, &e) < 0)
         err_die(EXIT_DATA, "%s (%s)", e.msg, opt);
@@ -94,12 +92,10 @@ static void bind_number(struct rec_reader *r, const char *opt, const char *name,
     set_short_name(c);
 }
 
-static int group_of(struct table *t, const struct rec_reader *r, const char *by,
-                    const char *text)
+static int group_of(struct table *t, const struct rec_reader *r, const char *by, const char *text)
 {
     for (int g = 0; g < t->ngroups; g++)
-        if (strcmp(t->groups[g], text) == 0)
-            return g;
+        if (strcmp(t->groups[g], text) == 0) return g;
     if (t->ngroups == MAX_GROUPS)
         err_die(EXIT_DATA, "%s:%ld: --by %s: more than %d values ('%s' is one more)",
                 rec_filename(r), rec_line(r), by, MAX_GROUPS, text);
@@ -114,8 +110,7 @@ static void grow(struct table *t)
     t->x.v = err_xrealloc(t->x.v, n);
     for (int j = 0; j < t->ny; j++)
         t->y[j].v = err_xrealloc(t->y[j].v, n);
-    if (t->group)
-        t->group = err_xrealloc(t->group, (size_t)t->cap * sizeof *t->group);
+    if (t->group) t->group = err_xrealloc(t->group, (size_t)t->cap * sizeof *t->group);
 }
 
 /* Reads every record into t; the -y columns t->y[].name are named already. */
@@ -128,23 +123,18 @@ static void read_table(struct rec_reader *r, const struct recplot_opts *o, struc
     int by = -1;
     if (o->by && (by = rec_find(r, o->by)) < 0)
         err_die(EXIT_DATA, "%s: --by: no column '%s'", rec_filename(r), o->by);
-    if (o->by)
-        t->group = err_xrealloc(NULL, sizeof *t->group);
+    if (o->by) t->group = err_xrealloc(NULL, sizeof *t->group);
     int st;
     while ((st = rec_next(r, &e)) > 0) {
-        if (t->n == t->cap)
-            grow(t);
+        if (t->n == t->cap) grow(t);
         t->x.v[t->n] = rec_num(r, t->x.handle);
         for (int j = 0; j < t->ny; j++)
             t->y[j].v[t->n] = rec_num(r, t->y[j].handle);
-        if (by >= 0)
-            t->group[t->n] = group_of(t, r, o->by, rec_text(r, by, NULL));
+        if (by >= 0) t->group[t->n] = group_of(t, r, o->by, rec_text(r, by, NULL));
         t->n++;
     }
-    if (st < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
-    if (t->n == 0)
-        err_die(EXIT_DATA, "%s: no records to plot", rec_filename(r));
+    if (st < 0) err_die(EXIT_DATA, "%s", e.msg);
+    if (t->n == 0) err_die(EXIT_DATA, "%s: no records to plot", rec_filename(r));
 }
 
 /* ---- lines and panels ---- */
@@ -180,12 +170,10 @@ static int same_in_every_group(const struct table *t, const double *v)
             while (k < t->n && t->group[k] != g)
                 k++;
             if (i == t->n || k == t->n) {
-                if (i != t->n || k != t->n)
-                    return 0;
+                if (i != t->n || k != t->n) return 0;
                 break;
             }
-            if (!same(t->x.v[i], t->x.v[k]) || !same(v[i], v[k]))
-                return 0;
+            if (!same(t->x.v[i], t->x.v[k]) || !same(v[i], v[k])) return 0;
             i++, k++;
         }
     }
@@ -237,10 +225,9 @@ static void build_panel(struct panel *pn, const struct table *t, const int *cols
             snprintf(part, sizeof part, "%s", c->short_name);
         else
             name_with_unit(part, sizeof part, c->short_name, c->unit);
-        len += (size_t)snprintf(pn->ylabel + len, sizeof pn->ylabel - len, "%s%s",
-                                k ? ", " : "", part);
-        if (len >= sizeof pn->ylabel)
-            len = sizeof pn->ylabel - 1;
+        len += (size_t)snprintf(pn->ylabel + len, sizeof pn->ylabel - len, "%s%s", k ? ", " : "",
+                                part);
+        if (len >= sizeof pn->ylabel) len = sizeof pn->ylabel - 1;
     }
     for (int k = 0; k < ncols; k++) {
         const struct column *c = &t->y[cols[k]];
@@ -265,8 +252,7 @@ static void build_panel(struct panel *pn, const struct table *t, const int *cols
 static void ticks(double lo, double hi, int target, struct plot_ticks *t)
 {
     plot_ticks_nice(lo, hi, target, t);
-    if (t->step < 1e-6)
-        plot_ticks_step(lo, hi, 1e-6, t);
+    if (t->step < 1e-6) plot_ticks_step(lo, hi, 1e-6, t);
 }
 
 /* [lo, hi] widened to multiples of the tick step for about eight ticks
@@ -275,8 +261,7 @@ static void ticks(double lo, double hi, int target, struct plot_ticks *t)
 static int nice_range(double lo, double hi, struct plot_range *r)
 {
     double ext[2] = {lo, hi};
-    if (plot_range_auto(ext, 2, 0, r) < 0)
-        return -1;
+    if (plot_range_auto(ext, 2, 0, r) < 0) return -1;
     if (hi > lo) {
         struct plot_ticks t;
         ticks(lo, hi, 8, &t);
@@ -390,8 +375,8 @@ static void draw_lines(struct plot *p, const struct panel *pn, double lw, double
 
 /* The legend right of the panel: a sample of each line and its label, one a
  * row from the panel's top, smaller if the rows would not fit. */
-static void draw_legend(struct plot *p, const struct panel *pn, const struct page *pg,
-                        double lw, double mark, int markers)
+static void draw_legend(struct plot *p, const struct panel *pn, const struct page *pg, double lw,
+                        double mark, int markers)
 {
     double f = pg->font, size = fmin(0.85 * f, pn->a.height / (1.3 * pn->nlines));
     double x0 = pn->a.left + pn->a.width + f, x1 = x0 + 2.2 * f;
@@ -402,8 +387,7 @@ static void draw_legend(struct plot *p, const struct panel *pn, const struct pag
         struct plot_rgb c = palette[i % NCOLOURS];
         set_style(plot_cairo(p), i, lw);
         plot_line(p, &page, xs, ys, 2, c, lw, 0);
-        if (markers)
-            plot_marker(p, &page, (x0 + x1) / 2, y, PLOT_MARK_CIRCLE, mark, c, c);
+        if (markers) plot_marker(p, &page, (x0 + x1) / 2, y, PLOT_MARK_CIRCLE, mark, c, c);
         plot_text(p, x1 + 0.4 * f, y, size, 0, 0.5, 0, 0, pn->lines[i].label);
     }
     set_style(plot_cairo(p), 0, lw);
@@ -432,13 +416,13 @@ static void draw_figure(struct plot *p, const struct recplot_opts *o, struct pan
     double width = pg->width - left - right;
     if (width < 6 * f) {
         plot_discard(p);
-        err_die(EXIT_DATA, "%s: the legend leaves no room for the plot; make the figure wider with --size",
+        err_die(EXIT_DATA,
+                "%s: the legend leaves no room for the plot; make the figure wider with --size",
                 o->out);
     }
     struct plot_ticks xt;
     ticks(xr.lo, xr.hi, (int)fmax(2, width / (7 * f)), &xt);
-    if (o->title)
-        plot_text(p, pg->width / 2, 0.7 * f, 1.15 * f, 0.5, 0, 0, 1, o->title);
+    if (o->title) plot_text(p, pg->width / 2, 0.7 * f, 1.15 * f, 0.5, 0, 0, 1, o->title);
     for (int k = 0; k < np; k++) {
         struct panel *q = &pn[k];
         q->a.left = left;
@@ -451,10 +435,8 @@ static void draw_figure(struct plot *p, const struct recplot_opts *o, struct pan
         draw_grid(p, &q->a, &xt, &q->yt, fmax(1, f / 14));
         draw_lines(p, q, lw, mark, o->markers);
         plot_axes_frame(p, &q->a, last ? &xt : NULL, &q->yt, last ? xlabel : NULL, q->ylabel, size);
-        if (!last)
-            draw_xticks(p, &q->a, &xt, size);
-        if (q->nlines > 1)
-            draw_legend(p, q, pg, lw, mark, o->markers);
+        if (!last) draw_xticks(p, &q->a, &xt, size);
+        if (q->nlines > 1) draw_legend(p, q, pg, lw, mark, o->markers);
     }
 }
 
@@ -464,8 +446,7 @@ static void draw_figure(struct plot *p, const struct recplot_opts *o, struct pan
 static void report(const struct recplot_opts *o, const struct panel *pn, struct plot_range xr,
                    const char *xlabel)
 {
-    if (!err_is_verbose())
-        return;
+    if (!err_is_verbose()) return;
     err_info("x: '%s' on [%.10g, %.10g]", xlabel, xr.lo, xr.hi);
     for (int k = 0; k < o->npanels; k++) {
         char lines[1024];
@@ -480,8 +461,8 @@ static void report(const struct recplot_opts *o, const struct panel *pn, struct 
 
 /* The -y lists: the distinct columns in t->y, and each panel's indexes into
  * them in cols[k][0..ncols[k]). */
-static void parse_panels(const struct recplot_opts *o, const struct opt_state *st,
-                         struct table *t, int **cols, int *ncols)
+static void parse_panels(const struct recplot_opts *o, const struct opt_state *st, struct table *t,
+                         int **cols, int *ncols)
 {
     for (int k = 0; k < o->npanels; k++) {
         const char *s = o->y[k];
@@ -490,10 +471,10 @@ static void parse_panels(const struct recplot_opts *o, const struct opt_state *s
         for (;;) {
             const char *end = strchr(s, ',');
             size_t len = end ? (size_t)(end - s) : strlen(s);
-            if (len == 0)
-                opt_usage_error(st, "-y: '%s' has an empty column name", o->y[k]);
+            if (len == 0) opt_usage_error(st, "-y: '%s' has an empty column name", o->y[k]);
             int j = 0;
-            while (j < t->ny && !(strlen(t->y[j].name) == len && strncmp(t->y[j].name, s, len) == 0))
+            while (j < t->ny &&
+                   !(strlen(t->y[j].name) == len && strncmp(t->y[j].name, s, len) == 0))
                 j++;
             if (j == t->ny) {
                 t->y = err_xrealloc(t->y, (size_t)(t->ny + 1) * sizeof *t->y);
@@ -501,8 +482,7 @@ static void parse_panels(const struct recplot_opts *o, const struct opt_state *s
             }
             cols[k] = err_xrealloc(cols[k], (size_t)(ncols[k] + 1) * sizeof **cols);
             cols[k][ncols[k]++] = j;
-            if (!end)
-                break;
+            if (!end) break;
             s = end + 1;
         }
     }
@@ -521,16 +501,14 @@ void recplot_run(const struct recplot_opts *o, const char *file, const struct op
     t.x.name = strdup(o->x);
     struct err e;
     struct rec_reader *r = rec_open_path(file ? file : "-", NULL, REC_CHECK_DECLARED, &e);
-    if (!r)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!r) err_die(EXIT_DATA, "%s", e.msg);
     read_table(r, o, &t);
 
     struct panel pn[RECPLOT_MAX_PANELS];
     memset(pn, 0, sizeof pn);
     for (int k = 0; k < o->npanels; k++) {
         build_panel(&pn[k], &t, cols[k], ncols[k], o->by);
-        if (k < o->nylabels)
-            snprintf(pn[k].ylabel, sizeof pn[k].ylabel, "%s", o->ylabel[k]);
+        if (k < o->nylabels) snprintf(pn[k].ylabel, sizeof pn[k].ylabel, "%s", o->ylabel[k]);
         struct plot_range yr;
         if (lines_range(&pn[k], 1, 1, &yr) < 0)
             err_die(EXIT_DATA, "%s: -y %s: no finite value to plot", rec_filename(r), o->y[k]);
@@ -548,11 +526,9 @@ void recplot_run(const struct recplot_opts *o, const char *file, const struct op
     report(o, pn, xr, xlabel);
 
     struct plot *p = plot_open(o->out, pg.width, pg.height, &e);
-    if (!p)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (!p) err_die(EXIT_DATA, "%s", e.msg);
     draw_figure(p, o, pn, &pg, xr, xlabel);
-    if (plot_close(p, &e) < 0)
-        err_die(EXIT_DATA, "%s", e.msg);
+    if (plot_close(p, &e) < 0) err_die(EXIT_DATA, "%s", e.msg);
     plot_release();
 
     for (int k = 0; k < o->npanels; k++) {

@@ -10,8 +10,8 @@
 #define RECPLOT_MAX_PANELS 16
 
 struct recplot_opts {
-    const char *x;                          /* -x: the column along x */
-    const char *y[RECPLOT_MAX_PANELS];      /* -y: a comma-separated list a panel */
+    const char *x;                     /* -x: the column along x */
+    const char *y[RECPLOT_MAX_PANELS]; /* -y: a comma-separated list a panel */
     int npanels;
     const char *ylabel[RECPLOT_MAX_PANELS]; /* --ylabel: the first nylabels panels' titles */
     int nylabels;

@@ -7,15 +7,37 @@
 #include "rec.h"
 #include "schema.h"
 
-enum { C_WP, C_T, C_X, C_Y, C_Z, C_HEAD, C_PITCH, C_GAMMA, C_V, C_RADIUS, C_SOURCE, C_M, C_F,
-       C_LAT, C_LON, C_P, C_SPL, C_PRE, C_PIM, C_SPLA, C_DELTA, NCOL };
+enum {
+    C_WP,
+    C_T,
+    C_X,
+    C_Y,
+    C_Z,
+    C_HEAD,
+    C_PITCH,
+    C_GAMMA,
+    C_V,
+    C_RADIUS,
+    C_SOURCE,
+    C_M,
+    C_F,
+    C_LAT,
+    C_LON,
+    C_P,
+    C_SPL,
+    C_PRE,
+    C_PIM,
+    C_SPLA,
+    C_DELTA,
+    NCOL
+};
 
 /* Their names; their units, types and which are required are sphere/1's
  * (schemas/sphere-1.schema), looked up, not written again here. */
 static const char *const col_names[NCOL] = {
-    "wp",       "t_s",     "x_m",     "y_m",      "z_m",      "heading_deg", "pitch_deg",
-    "gamma_deg", "V_mps",  "radius_m", "source",  "m",        "f_Hz",        "lat_deg",
-    "lon_deg",  "p_rms_Pa", "spl_dB", "p_re_Pa",  "p_im_Pa",  "spla_dBA",    "delta_dB",
+    "wp",        "t_s",      "x_m",      "y_m",     "z_m",     "heading_deg", "pitch_deg",
+    "gamma_deg", "V_mps",    "radius_m", "source",  "m",       "f_Hz",        "lat_deg",
+    "lon_deg",   "p_rms_Pa", "spl_dB",   "p_re_Pa", "p_im_Pa", "spla_dBA",    "delta_dB",
 };
 
 /* The schema's entry of column c. */

@@ -17,30 +17,31 @@ void grid_desc(const struct sph *s, char *buf, size_t size)
 /* b must fit a: same grid and radius. */
 static int check_fit(const struct sph *a, const struct sph *b, struct err *e)
 {
-    if (sph_same_grid(a, b))
-        return 0;
+    if (sph_same_grid(a, b)) return 0;
     char ga[96], gb[96];
     grid_desc(a, ga, sizeof ga);
     grid_desc(b, gb, sizeof gb);
-    return err_set(e, "%s:%ld: source '%s', harmonic %lld: %s, where %s:%ld has %s (sphere "
-                      "resample makes them match)", b->file, b->line, b->source, b->m, gb, a->file,
-                   a->line, ga);
+    return err_set(e,
+                   "%s:%ld: source '%s', harmonic %lld: %s, where %s:%ld has %s (sphere "
+                   "resample makes them match)",
+                   b->file, b->line, b->source, b->m, gb, a->file, a->line, ga);
 }
 
-int sum_spheres(struct sph *out, const struct sph *const *in, int n, int coherent,
-                const char *name, struct err *e)
+int sum_spheres(struct sph *out, const struct sph *const *in, int n, int coherent, const char *name,
+                struct err *e)
 {
     int spla = 1;
     for (int i = 0; i < n; i++) {
-        if (check_fit(in[0], in[i], e))
-            return -1;
+        if (check_fit(in[0], in[i], e)) return -1;
         if (coherent && !in[i]->pre)
-            return err_set(e, "%s:%ld: source '%s', harmonic %lld has no phase (p_re_Pa, "
-                              "p_im_Pa): only an incoherent sum is possible",
+            return err_set(e,
+                           "%s:%ld: source '%s', harmonic %lld has no phase (p_re_Pa, "
+                           "p_im_Pa): only an incoherent sum is possible",
                            in[i]->file, in[i]->line, in[i]->source, in[i]->m);
         if (coherent && fabs(in[i]->f_Hz - in[0]->f_Hz) > 1e-9 * in[0]->f_Hz)
-            return err_set(e, "%s:%ld: source '%s', harmonic %lld is at %g Hz, %s:%ld at %g Hz: "
-                              "a coherent sum needs one frequency",
+            return err_set(e,
+                           "%s:%ld: source '%s', harmonic %lld is at %g Hz, %s:%ld at %g Hz: "
+                           "a coherent sum needs one frequency",
                            in[i]->file, in[i]->line, in[i]->source, in[i]->m, in[i]->f_Hz,
                            in[0]->file, in[0]->line, in[0]->f_Hz);
         spla &= in[i]->spla != NULL;
@@ -80,8 +81,7 @@ int sum_spheres(struct sph *out, const struct sph *const *in, int n, int coheren
 int diff_spheres(struct sph *out, const struct sph *a, const struct sph *b, enum sph_value v,
                  struct err *e)
 {
-    if (check_fit(a, b, e))
-        return -1;
+    if (check_fit(a, b, e)) return -1;
     size_t nd = sph_ndir(a);
     double *La = err_xrealloc(NULL, nd * sizeof *La), *Lb = err_xrealloc(NULL, nd * sizeof *Lb);
     if (sph_levels(a, v, La, e) || sph_levels(b, v, Lb, e)) {

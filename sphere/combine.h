@@ -10,8 +10,8 @@
  * P = sum P_i of the rms phasors, p = |P| (every input must have a phase and
  * the same frequency).  All must have the same grid and radius.  Returns 0,
  * or -1 with e set naming the sphere that does not fit. */
-int sum_spheres(struct sph *out, const struct sph *const *in, int n, int coherent,
-                const char *name, struct err *e);
+int sum_spheres(struct sph *out, const struct sph *const *in, int n, int coherent, const char *name,
+                struct err *e);
 
 /* The difference of the levels v (spl_dB or spla_dBA) of a and b into out: a
  * copy of a with delta = L_a - L_b (nan where both are -inf).  Same grid and

@@ -11,8 +11,20 @@
 #include "resample.h"
 #include "stats.h"
 
-enum cmd { CMD_SELECT, CMD_SUM, CMD_DIFF, CMD_WEIGHT, CMD_OASPL, CMD_SPECTRUM, CMD_STATS,
-           CMD_RESAMPLE, CMD_PNG, CMD_EXPORT, CMD_IMPORT, NCMD };
+enum cmd {
+    CMD_SELECT,
+    CMD_SUM,
+    CMD_DIFF,
+    CMD_WEIGHT,
+    CMD_OASPL,
+    CMD_SPECTRUM,
+    CMD_STATS,
+    CMD_RESAMPLE,
+    CMD_PNG,
+    CMD_EXPORT,
+    CMD_IMPORT,
+    NCMD
+};
 
 enum { FORMAT_NM, FORMAT_HEMI };
 

@@ -10,10 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *nominal[] = {"10",   "12.5", "16",   "20",    "25",    "31.5",  "40",
-                                "50",   "63",   "80",   "100",   "125",   "160",   "200",
-                                "250",  "315",  "400",  "500",   "630",   "800",   "1000",
-                                "1250", "1600", "2000", "2500",  "3150",  "4000",  "5000",
+static const char *nominal[] = {"10",   "12.5", "16",    "20",    "25",    "31.5", "40",
+                                "50",   "63",   "80",    "100",   "125",   "160",  "200",
+                                "250",  "315",  "400",   "500",   "630",   "800",  "1000",
+                                "1250", "1600", "2000",  "2500",  "3150",  "4000", "5000",
                                 "6300", "8000", "10000", "12500", "16000", "20000"};
 
 int band_index(double f_Hz, int third)
@@ -43,10 +43,8 @@ enum { NM_LO = -4, NM_HI = 3, NM_N = 8 };
 static int nm_band(const struct sph *s)
 {
     int n = band_index(s->f_Hz, 0);
-    if (n < NM_LO)
-        n = NM_LO;
-    if (n > NM_HI)
-        n = NM_HI;
+    if (n < NM_LO) n = NM_LO;
+    if (n > NM_HI) n = NM_HI;
     return n - NM_LO;
 }
 
@@ -55,12 +53,15 @@ static int nm_check(const struct sph_set *set, struct err *e)
     for (int i = 0; i < set->n; i++) {
         const struct sph *s = &set->s[i];
         if (strcmp(s->source, set->s[0].source) != 0)
-            return err_set(e, "%s:%ld: waypoint %lld has sources '%s' and '%s': export one "
-                              "source (--source), or sum them first", s->file, s->line,
-                           set->st.wp, set->s[0].source, s->source);
+            return err_set(e,
+                           "%s:%ld: waypoint %lld has sources '%s' and '%s': export one "
+                           "source (--source), or sum them first",
+                           s->file, s->line, set->st.wp, set->s[0].source, s->source);
         if (s->m == 0)
-            return err_set(e, "%s:%ld: an overall level (m = 0) has no band: export the "
-                              "harmonics", s->file, s->line);
+            return err_set(e,
+                           "%s:%ld: an overall level (m = 0) has no band: export the "
+                           "harmonics",
+                           s->file, s->line);
         if (!sph_same_grid(s, &set->s[0]))
             return err_set(e, "%s:%ld: harmonic %lld is on another grid than harmonic %lld",
                            s->file, s->line, s->m, set->s[0].m);
@@ -68,11 +69,10 @@ static int nm_check(const struct sph_set *set, struct err *e)
     return 0;
 }
 
-int export_nm_header(FILE *fp, const struct sph_set *first, const struct export_opts *o,
-                     int *bands, int *nbands, struct err *e)
+int export_nm_header(FILE *fp, const struct sph_set *first, const struct export_opts *o, int *bands,
+                     int *nbands, struct err *e)
 {
-    if (nm_check(first, e))
-        return -1;
+    if (nm_check(first, e)) return -1;
     int have[NM_N] = {0};
     for (int i = 0; i < first->n; i++)
         have[nm_band(&first->s[i])] = 1;
@@ -91,8 +91,7 @@ int export_nm_header(FILE *fp, const struct sph_set *first, const struct export_
 int export_nm_set(FILE *fp, const struct sph_set *set, int dir_id, const int *bands, int nbands,
                   const struct export_opts *o, struct err *e)
 {
-    if (nm_check(set, e))
-        return -1;
+    if (nm_check(set, e)) return -1;
     const struct sph *g = &set->s[0];
     size_t nd = sph_ndir(g);
     /* band levels L[b][k] */
@@ -103,14 +102,14 @@ int export_nm_set(FILE *fp, const struct sph_set *set, int dir_id, const int *ba
     for (int i = 0; i < set->n; i++) {
         int b = nm_band(&set->s[i]), col = -1;
         for (int c = 0; c < nbands; c++)
-            if (bands[c] == b)
-                col = c;
+            if (bands[c] == b) col = c;
         if (col < 0) {
             free(L);
             free(w);
-            return err_set(e, "%s:%ld: waypoint %lld has a harmonic (%g Hz) in an octave band "
-                              "the first waypoint has none in", set->s[i].file, set->s[i].line,
-                           set->st.wp, set->s[i].f_Hz);
+            return err_set(e,
+                           "%s:%ld: waypoint %lld has a harmonic (%g Hz) in an octave band "
+                           "the first waypoint has none in",
+                           set->s[i].file, set->s[i].line, set->st.wp, set->s[i].f_Hz);
         }
         for (size_t k = 0; k < nd; k++)
             L[col * nd + k] = db_add(L[col * nd + k], sph_spl(&set->s[i], k));
@@ -160,22 +159,20 @@ int export_nm_set(FILE *fp, const struct sph_set *set, int dir_id, const int *ba
 
 int export_hemi_bands(const struct sph_set *set, int *bands, int max, struct err *e)
 {
-    if (nm_check(set, e))
-        return -1;
+    if (nm_check(set, e)) return -1;
     int n = 0;
     for (int i = 0; i < set->n; i++) {
         int b = band_index(set->s[i].f_Hz, 1);
         if (!band_nominal(b))
-            return err_set(e, "%s:%ld: harmonic %lld at %g Hz is outside the one-third-octave "
-                              "bands 10 Hz .. 20 kHz", set->s[i].file, set->s[i].line,
-                           set->s[i].m, set->s[i].f_Hz);
+            return err_set(e,
+                           "%s:%ld: harmonic %lld at %g Hz is outside the one-third-octave "
+                           "bands 10 Hz .. 20 kHz",
+                           set->s[i].file, set->s[i].line, set->s[i].m, set->s[i].f_Hz);
         int k = 0;
         while (k < n && bands[k] < b)
             k++;
-        if (k < n && bands[k] == b)
-            continue;
-        if (n == max)
-            return err_set(e, "too many bands");
+        if (k < n && bands[k] == b) continue;
+        if (n == max) return err_set(e, "too many bands");
         memmove(bands + k + 1, bands + k, (size_t)(n - k) * sizeof *bands);
         bands[k] = b;
         n++;
@@ -216,16 +213,16 @@ int export_hemi_set(FILE *fp, const struct sph_set *set, const int *bands, int n
                     const struct export_opts *o, struct err *e)
 {
     int mine[64], n = export_hemi_bands(set, mine, 64, e);
-    if (n < 0)
-        return -1;
+    if (n < 0) return -1;
     for (int i = 0; i < n; i++) {
         int found = 0;
         for (int b = 0; b < nbands; b++)
             found |= bands[b] == mine[i];
         if (!found)
-            return err_set(e, "%s:%ld: waypoint %lld has a harmonic in band %s Hz, which the "
-                              "first waypoint has not", set->file, set->line, set->st.wp,
-                           band_nominal(mine[i]));
+            return err_set(e,
+                           "%s:%ld: waypoint %lld has a harmonic in band %s Hz, which the "
+                           "first waypoint has not",
+                           set->file, set->line, set->st.wp, band_nominal(mine[i]));
     }
     int nth = (int)lround(180 / o->step_deg), nph = nth;
     double *p2 = err_xrealloc(NULL, (size_t)nbands * sizeof *p2);

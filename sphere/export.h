@@ -29,9 +29,9 @@
 #include <stdio.h>
 
 struct export_opts {
-    int reference_max; /* NoiseModelling: attenuation relative to the maximum, not the mean */
-    const char *prefix; /* NoiseModelling band column prefix, "HZ" or "LW" */
-    double step_deg;    /* hemisphere: angle step */
+    int reference_max;   /* NoiseModelling: attenuation relative to the maximum, not the mean */
+    const char *prefix;  /* NoiseModelling band column prefix, "HZ" or "LW" */
+    double step_deg;     /* hemisphere: angle step */
     const char *history; /* comment lines of the hemisphere table, '\n'-separated */
 };
 
@@ -44,8 +44,8 @@ int band_index(double f_Hz, int third);
 const char *band_nominal(int n_third);
 
 /* Writes the header line of a NoiseModelling table. */
-int export_nm_header(FILE *fp, const struct sph_set *first, const struct export_opts *o,
-                     int *bands, int *nbands, struct err *e);
+int export_nm_header(FILE *fp, const struct sph_set *first, const struct export_opts *o, int *bands,
+                     int *nbands, struct err *e);
 /* Writes the rows of one waypoint (one source) with DIR_ID dir_id. */
 int export_nm_set(FILE *fp, const struct sph_set *set, int dir_id, const int *bands, int nbands,
                   const struct export_opts *o, struct err *e);

@@ -13,8 +13,7 @@
 
 static double *values(size_t n, int want)
 {
-    if (!want)
-        return NULL;
+    if (!want) return NULL;
     double *v = err_xrealloc(NULL, n * sizeof *v);
     memset(v, 0, n * sizeof *v);
     return v;
@@ -44,8 +43,7 @@ void sph_free(struct sph *s)
 
 static double *dup_values(const double *v, size_t n)
 {
-    if (!v)
-        return NULL;
+    if (!v) return NULL;
     return memcpy(err_xrealloc(NULL, n * sizeof *v), v, n * sizeof *v);
 }
 
@@ -98,12 +96,10 @@ static void neighbours(int nlat, int nlon, double lat_deg, double lon_deg, size_
 {
     double fi = (fmin(90, fmax(-90, lat_deg)) + 90) / 180 * (nlat - 1);
     int i = (int)floor(fi);
-    if (i >= nlat - 1)
-        i = nlat - 2;
+    if (i >= nlat - 1) i = nlat - 2;
     double u = fi - i;
     double lon = fmod(lon_deg, 360);
-    if (lon < 0)
-        lon += 360;
+    if (lon < 0) lon += 360;
     double fj = lon / 360 * nlon;
     int j = (int)floor(fj);
     double v = fj - j;
@@ -121,8 +117,7 @@ double sph_sample(const double *v, int nlat, int nlon, double lat_deg, double lo
     double w[4], s = 0;
     neighbours(nlat, nlon, lat_deg, lon_deg, k, w);
     for (int q = 0; q < 4; q++) {
-        if (w[q] == 0)
-            continue; /* so that -inf levels at zero weight stay out */
+        if (w[q] == 0) continue; /* so that -inf levels at zero weight stay out */
         s += w[q] * (energy ? db_to_energy(v[k[q]]) : v[k[q]]);
     }
     return energy ? db_from_energy(s) : s;
@@ -150,7 +145,8 @@ int sph_levels(const struct sph *s, enum sph_value v, double *L, struct err *e)
     if (v != V_SPL && !src)
         return err_set(e, "%s:%ld: source '%s', harmonic %lld has no %s (%s)", s->file, s->line,
                        s->source, s->m, sph_value_name(v),
-                       v == V_SPLA ? "sphere weight or sphere oaspl adds it" : "sphere diff adds it");
+                       v == V_SPLA ? "sphere weight or sphere oaspl adds it"
+                                   : "sphere diff adds it");
     for (size_t k = 0; k < n; k++)
         L[k] = src ? src[k] : db_from_prms(s->p[k]);
     return 0;
@@ -194,26 +190,29 @@ static int grid_error(const struct sph *s, const struct row *rows, const struct 
     char id[SPH_NAME_MAX + 64];
     snprintf(id, sizeof id, "source '%s', harmonic %lld", s->source, s->m);
     switch (f->fault) {
-    case SPHGRID_NO_ROWS:
-        return err_set(e, "%s:%ld: %s: no rows", s->file, s->line, id);
+    case SPHGRID_NO_ROWS: return err_set(e, "%s:%ld: %s: no rows", s->file, s->line, id);
     case SPHGRID_LAT_UNEVEN:
-        return err_set(e, "%s:%ld: %s: the latitudes are not evenly spaced (%zu of them from %g "
-                          "to %g)", s->file, s->line, id, f->n, f->lo, f->hi);
+        return err_set(e,
+                       "%s:%ld: %s: the latitudes are not evenly spaced (%zu of them from %g "
+                       "to %g)",
+                       s->file, s->line, id, f->n, f->lo, f->hi);
     case SPHGRID_LAT_STEP:
         return err_set(e, "%s:%ld: %s: the latitude step %g does not divide 180", s->file, s->line,
                        id, f->step);
     case SPHGRID_LAT_RANGE:
-        return err_set(e, "%s:%ld: %s: the latitudes run from %g to %g; a sphere/1 grid runs "
-                          "from -90 to 90", s->file, s->line, id, f->lo, f->hi);
+        return err_set(e,
+                       "%s:%ld: %s: the latitudes run from %g to %g; a sphere/1 grid runs "
+                       "from -90 to 90",
+                       s->file, s->line, id, f->lo, f->hi);
     case SPHGRID_LAT_OFFSET:
         return err_set(e, "%s:%ld: %s: the latitudes are not on a grid of step %g from -90",
                        s->file, s->line, id, f->step);
     case SPHGRID_LON_UNEVEN:
-        return err_set(e, "%s:%ld: %s: the longitudes are not evenly spaced (%zu of them)",
-                       s->file, s->line, id, f->n);
+        return err_set(e, "%s:%ld: %s: the longitudes are not evenly spaced (%zu of them)", s->file,
+                       s->line, id, f->n);
     case SPHGRID_LON_STEP:
-        return err_set(e, "%s:%ld: %s: the longitude step %g does not divide 360", s->file,
-                       s->line, id, f->step);
+        return err_set(e, "%s:%ld: %s: the longitude step %g does not divide 360", s->file, s->line,
+                       id, f->step);
     case SPHGRID_LON_RANGE:
         return err_set(e, "%s:%ld: %s: the longitudes must run from 0 to 360 - %g", s->file,
                        s->line, id, f->step);
@@ -226,11 +225,12 @@ static int grid_error(const struct sph *s, const struct row *rows, const struct 
                        s->file, rows[f->row].line, id, rows[f->row].lat, rows[f->row].lon,
                        rows[f->first].line);
     case SPHGRID_MISSING:
-        return err_set(e, "%s:%ld: %s: direction (lat %g, lon %g) is missing from the %g x %g deg "
-                          "grid", s->file, s->line, id, f->lat_deg, f->lon_deg,
-                       180.0 / (g->nlat - 1), 360.0 / g->nlon);
-    case SPHGRID_OK:
-        break;
+        return err_set(e,
+                       "%s:%ld: %s: direction (lat %g, lon %g) is missing from the %g x %g deg "
+                       "grid",
+                       s->file, s->line, id, f->lat_deg, f->lon_deg, 180.0 / (g->nlat - 1),
+                       360.0 / g->nlon);
+    case SPHGRID_OK: break;
     }
     return err_set(e, "%s:%ld: %s: not a grid", s->file, s->line, id);
 }
@@ -249,26 +249,20 @@ int grid_build(struct sph *s, struct row *rows, size_t n, int phasor, int spla, 
     int rc = sphgrid_build(lat, lon, n, fill, &g, &row_of, &f);
     free(lat);
     free(lon);
-    if (rc)
-        return grid_error(s, rows, &g, &f, e);
+    if (rc) return grid_error(s, rows, &g, &f, e);
     sph_alloc(s, g.nlat, g.nlon, phasor, spla, delta);
     for (size_t k = 0; k < sph_ndir(s); k++) {
         if (row_of[k] == SPHGRID_NONE) { /* an imported hemisphere's missing half */
             s->p[k] = db_to_prms(fill_dB);
-            if (spla)
-                s->spla[k] = fill_dB;
-            if (delta)
-                s->delta[k] = NAN;
+            if (spla) s->spla[k] = fill_dB;
+            if (delta) s->delta[k] = NAN;
             continue;
         }
         const struct row *r = &rows[row_of[k]];
         s->p[k] = r->p;
-        if (phasor)
-            s->pre[k] = r->pre, s->pim[k] = r->pim;
-        if (spla)
-            s->spla[k] = r->spla;
-        if (delta)
-            s->delta[k] = r->delta;
+        if (phasor) s->pre[k] = r->pre, s->pim[k] = r->pim;
+        if (spla) s->spla[k] = r->spla;
+        if (delta) s->delta[k] = r->delta;
     }
     free(row_of);
     return 0;

@@ -24,13 +24,13 @@ struct sph {
     long long m;
     double f_Hz, radius_m;
     int nlat, nlon;
-    double *p;     /* rms pressure [Pa] */
-    double *pre;   /* the rms phasor, or NULL where the stream has none */
+    double *p;   /* rms pressure [Pa] */
+    double *pre; /* the rms phasor, or NULL where the stream has none */
     double *pim;
     double *spla;  /* A-weighted level [dB], or NULL */
     double *delta; /* level difference [dB], or NULL */
     const char *file;
-    long line;     /* the sphere's first row in file, for messages */
+    long line; /* the sphere's first row in file, for messages */
 };
 
 /* The flight state a sphere belongs to. */

@@ -12,8 +12,7 @@
 
 /* Binds column name, standing for sphere/1's column `as`: its unit, when
  * the file declares one, must be that of `as`. */
-static int bind_col(struct rec_reader *r, const char *name, const char *as, int *h,
-                    struct err *e)
+static int bind_col(struct rec_reader *r, const char *name, const char *as, int *h, struct err *e)
 {
     const char *unit = schema_field_find(schema_find("sphere/1"), as)->unit;
     int c = rec_find(r, name);
@@ -29,8 +28,7 @@ int import_table(const char *path, const struct import_opts *o, struct sph *s,
 {
     struct rec_reader *r = rec_open_path(path, NULL, 0, e);
     *rr = r;
-    if (!r)
-        return -1;
+    if (!r) return -1;
     int hlat, hlon, hlev;
     if (bind_col(r, o->lat_col, "lat_deg", &hlat, e) ||
         bind_col(r, o->lon_col, "lon_deg", &hlon, e) ||
@@ -45,9 +43,10 @@ int import_table(const char *path, const struct import_opts *o, struct sph *s,
         double L = rec_num(r, hlev);
         if (!(w.lat >= -90 && w.lat <= 90) || !isfinite(w.lon)) {
             free(rows);
-            return err_set(e, "%s:%ld: column '%s'/'%s': (%g, %g) is not a direction (lat "
-                              "-90..90)", rec_filename(r), line, o->lat_col, o->lon_col, w.lat,
-                           w.lon);
+            return err_set(e,
+                           "%s:%ld: column '%s'/'%s': (%g, %g) is not a direction (lat "
+                           "-90..90)",
+                           rec_filename(r), line, o->lat_col, o->lon_col, w.lat, w.lon);
         }
         if (isnan(L) || (isinf(L) && L > 0)) {
             free(rows);
@@ -55,8 +54,7 @@ int import_table(const char *path, const struct import_opts *o, struct sph *s,
                            o->level_col, L);
         }
         w.p = db_to_prms(L);
-        if (n == cap)
-            rows = err_xrealloc(rows, (cap *= 2) * sizeof *rows);
+        if (n == cap) rows = err_xrealloc(rows, (cap *= 2) * sizeof *rows);
         rows[n++] = w;
     }
     if (st < 0) {

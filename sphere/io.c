@@ -61,7 +61,8 @@ static int cached_value(struct sph_reader *rd, int c, int as_int, double *d, lon
     const char *t = rec_text(rd->r, rd->ci[c], &len);
     struct cached *k = &rd->cache[c];
     if (!(k->valid && len == k->len && memcmp(t, k->text, len) == 0)) {
-        enum num_status ns = as_int ? num_parse_int(t, len, &k->i) : num_parse_double(t, len, &k->d);
+        enum num_status ns =
+            as_int ? num_parse_int(t, len, &k->i) : num_parse_double(t, len, &k->d);
         if (ns == NUM_OK && !as_int && isnan(k->d))
             return err_set(e, "%s:%ld: column %d '%s': nan is not allowed here", rd->file,
                            rec_line(rd->r), rd->ci[c] + 1, col_names[c]);
@@ -76,18 +77,15 @@ static int cached_value(struct sph_reader *rd, int c, int as_int, double *d, lon
             k->len = len;
         }
     }
-    if (d)
-        *d = k->d;
-    if (i)
-        *i = k->i;
+    if (d) *d = k->d;
+    if (i) *i = k->i;
     return 0;
 }
 
 struct sph_reader *sphr_open(const char *path, struct err *e)
 {
     struct rec_reader *r = rec_open_path(path, "sphere/1", 0, e);
-    if (!r)
-        return NULL;
+    if (!r) return NULL;
     struct sph_reader *rd = err_xrealloc(NULL, sizeof *rd);
     memset(rd, 0, sizeof *rd);
     rd->r = r;
@@ -96,8 +94,7 @@ struct sph_reader *sphr_open(const char *path, struct err *e)
     for (int c = 0; c < NCOL; c++) {
         rd->ci[c] = rec_find(r, col_names[c]);
         rd->h[c] = -1;
-        if (is_cached(c))
-            continue;
+        if (is_cached(c)) continue;
         if (rec_bind_field(r, col_names[c], col_field(c)->required ? REC_REQUIRED : 0, &rd->h[c],
                            e)) {
             sphr_close(rd);
@@ -114,8 +111,7 @@ struct sph_reader *sphr_open(const char *path, struct err *e)
 
 void sphr_close(struct sph_reader *rd)
 {
-    if (!rd)
-        return;
+    if (!rd) return;
     rec_close(rd->r);
     for (int i = 0; i < rd->capacc; i++)
         free(rd->acc[i].rows);
@@ -138,21 +134,17 @@ struct rec_reader *sphr_rec(struct sph_reader *rd)
 
 static int selected_int(const long long *v, int n, long long x)
 {
-    if (n == 0)
-        return 1;
+    if (n == 0) return 1;
     for (int i = 0; i < n; i++)
-        if (v[i] == x)
-            return 1;
+        if (v[i] == x) return 1;
     return 0;
 }
 
 static int selected_source(const struct sel *sel, const char *name)
 {
-    if (sel->nsource == 0)
-        return 1;
+    if (sel->nsource == 0) return 1;
     for (int i = 0; i < sel->nsource; i++)
-        if (strcmp(sel->source[i], name) == 0)
-            return 1;
+        if (strcmp(sel->source[i], name) == 0) return 1;
     return 0;
 }
 
@@ -161,8 +153,7 @@ static void note_present(struct sph_reader *rd, const char *name, long long m)
 {
     int i;
     for (i = 0; i < rd->nnames; i++)
-        if (strcmp(rd->names[i], name) == 0)
-            break;
+        if (strcmp(rd->names[i], name) == 0) break;
     if (i == rd->nnames) {
         if (rd->nnames == rd->capnames) {
             rd->capnames = rd->capnames ? 2 * rd->capnames : 8;
@@ -171,8 +162,7 @@ static void note_present(struct sph_reader *rd, const char *name, long long m)
         snprintf(rd->names[rd->nnames++], SPH_NAME_MAX, "%s", name);
     }
     for (i = 0; i < rd->nms; i++)
-        if (rd->ms[i] == m)
-            return;
+        if (rd->ms[i] == m) return;
     if (rd->nms == rd->capms) {
         rd->capms = rd->capms ? 2 * rd->capms : 16;
         rd->ms = err_xrealloc(rd->ms, (size_t)rd->capms * sizeof *rd->ms);
@@ -215,10 +205,8 @@ static int read_state(struct sph_reader *rd, struct sph_state *st, struct err *e
 {
     double v[8];
     for (int c = 0; c < 8; c++)
-        if (cached_value(rd, state_cols[c], 0, &v[c], NULL, e))
-            return -1;
-    if (cached_value(rd, C_WP, 1, NULL, &st->wp, e))
-        return -1;
+        if (cached_value(rd, state_cols[c], 0, &v[c], NULL, e)) return -1;
+    if (cached_value(rd, C_WP, 1, NULL, &st->wp, e)) return -1;
     st->t_s = v[0], st->x_m = v[1], st->y_m = v[2], st->z_m = v[3];
     st->heading_deg = v[4], st->pitch_deg = v[5], st->gamma_deg = v[6], st->V_mps = v[7];
     return 0;
@@ -235,8 +223,10 @@ static int read_values(struct sph_reader *rd, struct row *r, struct err *e)
     r->p = rec_num(rr, rd->h[C_P]);
     double spl = rec_num(rr, rd->h[C_SPL]);
     if (!(r->lat >= -90 && r->lat <= 90) || !isfinite(r->lon))
-        return err_set(e, "%s:%ld: column 'lat_deg'/'lon_deg': direction (%g, %g) is not on the "
-                          "sphere (lat -90..90)", rd->file, line, r->lat, r->lon);
+        return err_set(e,
+                       "%s:%ld: column 'lat_deg'/'lon_deg': direction (%g, %g) is not on the "
+                       "sphere (lat -90..90)",
+                       rd->file, line, r->lat, r->lon);
     if (!(r->p >= 0) || isinf(r->p))
         return err_set(e, "%s:%ld: column 'p_rms_Pa': %g is not a pressure >= 0", rd->file, line,
                        r->p);
@@ -253,8 +243,10 @@ static int read_values(struct sph_reader *rd, struct row *r, struct err *e)
         r->pim = rec_num(rr, rd->h[C_PIM]);
         double mod = hypot(r->pre, r->pim);
         if (!(fabs(mod - r->p) <= 5e-3 * r->p + 1e-300))
-            return err_set(e, "%s:%ld: column 'p_re_Pa': the phasor's modulus %g is not "
-                              "p_rms_Pa %g", rd->file, line, mod, r->p);
+            return err_set(e,
+                           "%s:%ld: column 'p_re_Pa': the phasor's modulus %g is not "
+                           "p_rms_Pa %g",
+                           rd->file, line, mod, r->p);
     }
     r->spla = rd->h[C_SPLA] >= 0 ? rec_num(rr, rd->h[C_SPLA]) : 0;
     r->delta = rd->h[C_DELTA] >= 0 ? rec_num(rr, rd->h[C_DELTA]) : 0;
@@ -262,19 +254,20 @@ static int read_values(struct sph_reader *rd, struct row *r, struct err *e)
 }
 
 /* One row into the current waypoint; *stop is set when it starts the next. */
-static int take_row(struct sph_reader *rd, const struct sel *sel, struct sph_state *st,
-                    int *nrows, long *first_line, int *last, int *stop, struct err *e)
+static int take_row(struct sph_reader *rd, const struct sel *sel, struct sph_state *st, int *nrows,
+                    long *first_line, int *last, int *stop, struct err *e)
 {
     struct rec_reader *rr = rd->r;
     long line = rec_line(rr);
     struct sph_state now;
-    if (read_state(rd, &now, e))
-        return -1;
+    if (read_state(rd, &now, e)) return -1;
     if (*nrows == 0) {
         for (int i = 0; i < rd->nseen; i++)
             if (rd->seen[i] == now.wp)
-                return err_set(e, "%s:%ld: waypoint %lld again, after others: a sphere/1 stream "
-                                  "holds each waypoint's rows together", rd->file, line, now.wp);
+                return err_set(e,
+                               "%s:%ld: waypoint %lld again, after others: a sphere/1 stream "
+                               "holds each waypoint's rows together",
+                               rd->file, line, now.wp);
         if (rd->nseen == rd->capseen) {
             rd->capseen = rd->capseen ? 2 * rd->capseen : 16;
             rd->seen = err_xrealloc(rd->seen, (size_t)rd->capseen * sizeof *rd->seen);
@@ -291,21 +284,21 @@ static int take_row(struct sph_reader *rd, const struct sel *sel, struct sph_sta
         state_values(&now, b);
         for (int c = 0; c < 8; c++)
             if (a[c] != b[c] && !(isnan(a[c]) && isnan(b[c])))
-                return err_set(e, "%s:%ld: column '%s': %.17g, where waypoint %lld has %.17g "
-                                  "(line %ld): the waypoint columns are constant within a "
-                                  "waypoint", rd->file, line, col_names[state_cols[c]], b[c],
-                               now.wp, a[c], *first_line);
+                return err_set(e,
+                               "%s:%ld: column '%s': %.17g, where waypoint %lld has %.17g "
+                               "(line %ld): the waypoint columns are constant within a "
+                               "waypoint",
+                               rd->file, line, col_names[state_cols[c]], b[c], now.wp, a[c],
+                               *first_line);
     }
     (*nrows)++;
     const char *name = rec_text(rr, rd->ci[C_SOURCE], NULL);
     long long m;
-    if (cached_value(rd, C_M, 1, NULL, &m, e))
-        return -1;
+    if (cached_value(rd, C_M, 1, NULL, &m, e)) return -1;
     if (strlen(name) >= SPH_NAME_MAX || !*name)
         return err_set(e, "%s:%ld: column 'source': a name of 1 to %d characters", rd->file, line,
                        SPH_NAME_MAX - 1);
-    if (m < 0)
-        return err_set(e, "%s:%ld: column 'm': harmonic %lld < 0", rd->file, line, m);
+    if (m < 0) return err_set(e, "%s:%ld: column 'm': harmonic %lld < 0", rd->file, line, m);
     note_present(rd, name, m);
     if (!selected_int(sel->wp, sel->nwp, now.wp) || !selected_int(sel->m, sel->nm, m) ||
         !selected_source(sel, name))
@@ -327,14 +320,15 @@ static int take_row(struct sph_reader *rd, const struct sel *sel, struct sph_sta
         a->head.file = rd->file;
         a->head.line = line;
     } else if (f != a->head.f_Hz || radius != a->head.radius_m) {
-        return err_set(e, "%s:%ld: column '%s': source '%s', harmonic %lld has %.17g here and "
-                          "%.17g at line %ld", rd->file, line, f != a->head.f_Hz ? "f_Hz" : "radius_m",
-                       name, m, f != a->head.f_Hz ? f : radius,
+        return err_set(e,
+                       "%s:%ld: column '%s': source '%s', harmonic %lld has %.17g here and "
+                       "%.17g at line %ld",
+                       rd->file, line, f != a->head.f_Hz ? "f_Hz" : "radius_m", name, m,
+                       f != a->head.f_Hz ? f : radius,
                        f != a->head.f_Hz ? a->head.f_Hz : a->head.radius_m, a->head.line);
     }
     struct row r;
-    if (read_values(rd, &r, e))
-        return -1;
+    if (read_values(rd, &r, e)) return -1;
     push_row(a, &r);
     return 0;
 }
@@ -358,8 +352,8 @@ static int check_present(const struct sph_reader *rd, const struct sel *sel,
     }
     for (int i = 0; i < sel->nm; i++)
         if (!selected_int(rd->ms, rd->nms, sel->m[i]) || rd->nms == 0)
-            return err_set(e, "%s:%ld: waypoint %lld has no harmonic %lld", rd->file, line,
-                           st->wp, sel->m[i]);
+            return err_set(e, "%s:%ld: waypoint %lld has no harmonic %lld", rd->file, line, st->wp,
+                           sel->m[i]);
     return 0;
 }
 
@@ -367,8 +361,7 @@ int sphr_next(struct sph_reader *rd, const struct sel *sel, struct sph_set *set,
 {
     set_clear(set);
     for (;;) {
-        if (rd->ended)
-            return 0;
+        if (rd->ended) return 0;
         struct sph_state st;
         int nrows = 0, last = -1, stop = 0, status = 1;
         long first_line = 0;
@@ -379,15 +372,11 @@ int sphr_next(struct sph_reader *rd, const struct sel *sel, struct sph_set *set,
                 rd->pending = 0;
             else if ((status = rec_next(rd->r, e)) <= 0)
                 break;
-            if (take_row(rd, sel, &st, &nrows, &first_line, &last, &stop, e))
-                return -1;
-            if (stop)
-                rd->pending = 1;
+            if (take_row(rd, sel, &st, &nrows, &first_line, &last, &stop, e)) return -1;
+            if (stop) rd->pending = 1;
         }
-        if (status < 0)
-            return -1;
-        if (status == 0)
-            rd->ended = 1;
+        if (status < 0) return -1;
+        if (status == 0) rd->ended = 1;
         if (nrows == 0) {
             if (!rd->any)
                 return err_set(e, "%s:%ld: no sphere rows: the stream ends after its header",
@@ -395,18 +384,16 @@ int sphr_next(struct sph_reader *rd, const struct sel *sel, struct sph_set *set,
             return 0;
         }
         rd->any = 1;
-        if (!selected_int(sel->wp, sel->nwp, st.wp))
-            continue;
-        if (check_present(rd, sel, &st, first_line, e))
-            return -1;
+        if (!selected_int(sel->wp, sel->nwp, st.wp)) continue;
+        if (check_present(rd, sel, &st, first_line, e)) return -1;
         set->st = st;
         set->file = rd->file;
         set->line = first_line;
         for (int i = 0; i < rd->nacc; i++) {
             struct sph *s = set_add(set);
             *s = rd->acc[i].head;
-            if (grid_build(s, rd->acc[i].rows, rd->acc[i].n, rd->h[C_PRE] >= 0,
-                           rd->h[C_SPLA] >= 0, rd->h[C_DELTA] >= 0, NAN, e))
+            if (grid_build(s, rd->acc[i].rows, rd->acc[i].n, rd->h[C_PRE] >= 0, rd->h[C_SPLA] >= 0,
+                           rd->h[C_DELTA] >= 0, NAN, e))
                 return -1;
         }
         return 1;
@@ -420,4 +407,3 @@ int sphr_check_end(const struct sph_reader *rd, const struct sel *sel, struct er
             return err_set(e, "%s: no waypoint %lld", rd->file, sel->wp[i]);
     return 0;
 }
-

@@ -12,15 +12,15 @@ int weight_sphere(struct sph *s, struct err *e)
 {
     if (s->m == 0) {
         if (!s->spla)
-            return err_set(e, "%s:%ld: source '%s': an overall level (m = 0) without spla_dBA "
-                              "cannot be weighted (weight the harmonics, then sum them)",
+            return err_set(e,
+                           "%s:%ld: source '%s': an overall level (m = 0) without spla_dBA "
+                           "cannot be weighted (weight the harmonics, then sum them)",
                            s->file, s->line, s->source);
         return 0;
     }
     size_t n = sph_ndir(s);
     double A = weight_a_dB(s->f_Hz);
-    if (!s->spla)
-        s->spla = err_xrealloc(NULL, n * sizeof *s->spla);
+    if (!s->spla) s->spla = err_xrealloc(NULL, n * sizeof *s->spla);
     for (size_t k = 0; k < n; k++)
         s->spla[k] = db_from_prms(s->p[k]) + A;
     return 0;
@@ -49,7 +49,8 @@ int overall_spheres(struct sph *out, const struct sph *const *in, int n, struct 
     out->f_Hz = 0;
     sph_alloc(out, in[0]->nlat, in[0]->nlon, 0, 1, 0);
     size_t nd = sph_ndir(out);
-    double *A = err_xrealloc(NULL, (size_t)n * sizeof *A), *L = err_xrealloc(NULL, (size_t)n * sizeof *L);
+    double *A = err_xrealloc(NULL, (size_t)n * sizeof *A),
+           *L = err_xrealloc(NULL, (size_t)n * sizeof *L);
     for (int i = 0; i < n; i++)
         A[i] = weight_a_dB(in[i]->f_Hz);
     for (size_t k = 0; k < nd; k++) {

@@ -11,13 +11,13 @@
 #define RENDER_MAX_PANELS 64
 
 struct render_opts {
-    const char *path;  /* .png or .svg */
+    const char *path; /* .png or .svg */
     enum sph_value value;
-    int fixed_range;   /* range given; otherwise automatic, shared by the panels */
+    int fixed_range; /* range given; otherwise automatic, shared by the panels */
     struct plot_range range;
-    int cols;          /* panels a row; 0: about square */
+    int cols;             /* panels a row; 0: about square */
     double width, height; /* page size; 0: from the panel count */
-    const char *title; /* over the whole figure, or NULL */
+    const char *title;    /* over the whole figure, or NULL */
 };
 
 /* Where things went, for tests. */

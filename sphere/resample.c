@@ -27,14 +27,17 @@ void air_describe(const struct air *a, char *buf, size_t size)
 int resample_radius(struct sph *s, double r2, const struct air *a, struct err *e)
 {
     if (s->m == 0)
-        return err_set(e, "%s:%ld: source '%s': an overall level (m = 0) has no frequency for "
-                          "the absorption; resample the harmonics, then sum them",
+        return err_set(e,
+                       "%s:%ld: source '%s': an overall level (m = 0) has no frequency for "
+                       "the absorption; resample the harmonics, then sum them",
                        s->file, s->line, s->source);
     double r1 = s->radius_m, dr = r2 - r1;
     double alpha = atmos_absorption_dBpm(s->f_Hz, a->T_K, a->p_Pa, a->rh_pct);
     if (!isfinite(alpha))
-        return err_set(e, "sphere: no ISO 9613-1 absorption at %g Hz in air of T = %g K, "
-                          "rh = %g %%, p = %g Pa", s->f_Hz, a->T_K, a->rh_pct, a->p_Pa);
+        return err_set(e,
+                       "sphere: no ISO 9613-1 absorption at %g Hz in air of T = %g K, "
+                       "rh = %g %%, p = %g Pa",
+                       s->f_Hz, a->T_K, a->rh_pct, a->p_Pa);
     double gain_dB = -20 * log10(r2 / r1) - alpha * dr;
     double gain = pow(10, gain_dB / 20);
     double complex turn = cexp(I * 2 * M_PI * s->f_Hz / air_c(a) * dr);
@@ -46,8 +49,7 @@ int resample_radius(struct sph *s, double r2, const struct air *a, struct err *e
             s->pre[k] = creal(P);
             s->pim[k] = cimag(P);
         }
-        if (s->spla)
-            s->spla[k] += gain_dB;
+        if (s->spla) s->spla[k] += gain_dB;
     }
     s->radius_m = r2;
     return 0;
@@ -63,10 +65,8 @@ static void interpolate(struct sph *out, const struct sph *in, int nlat, int nlo
             size_t k = (size_t)i * nlon + j;
             double lat = sph_lat_deg(nlat, i), lon = sph_lon_deg(nlon, j) - rot_deg;
             out->p[k] = sqrt(sph_sample_p2(in, lat, lon));
-            if (in->spla)
-                out->spla[k] = sph_sample(in->spla, in->nlat, in->nlon, lat, lon, 1);
-            if (in->delta)
-                out->delta[k] = sph_sample(in->delta, in->nlat, in->nlon, lat, lon, 0);
+            if (in->spla) out->spla[k] = sph_sample(in->spla, in->nlat, in->nlon, lat, lon, 1);
+            if (in->delta) out->delta[k] = sph_sample(in->delta, in->nlat, in->nlon, lat, lon, 0);
         }
 }
 
@@ -77,8 +77,7 @@ void resample_grid(struct sph *out, const struct sph *in, int nlat, int nlon)
 
 static void shift_columns(double *v, int nlat, int nlon, int shift)
 {
-    if (!v)
-        return;
+    if (!v) return;
     double *row = err_xrealloc(NULL, (size_t)nlon * sizeof *row);
     for (int i = 0; i < nlat; i++) {
         double *r = v + (size_t)i * nlon;

@@ -13,10 +13,41 @@
 #include <string.h>
 
 enum {
-    O_WP = 256, O_SOURCE, O_COHERENT, O_NAME, O_VALUE, O_TEMP, O_HUMID, O_PRESS, O_RADIUS,
-    O_STEP, O_ROTATE, O_HEADING, O_REGION, O_DIR, O_PNG, O_RANGE, O_GRID, O_COLS, O_SIZE,
-    O_TITLE, O_FORMAT, O_PREFIX, O_DIRID, O_REFERENCE, O_LAT, O_LON, O_LEVEL, O_FILL, O_FREQ,
-    O_TIME, O_POSITION, O_PITCH, O_GAMMA, O_SPEED, O_END
+    O_WP = 256,
+    O_SOURCE,
+    O_COHERENT,
+    O_NAME,
+    O_VALUE,
+    O_TEMP,
+    O_HUMID,
+    O_PRESS,
+    O_RADIUS,
+    O_STEP,
+    O_ROTATE,
+    O_HEADING,
+    O_REGION,
+    O_DIR,
+    O_PNG,
+    O_RANGE,
+    O_GRID,
+    O_COLS,
+    O_SIZE,
+    O_TITLE,
+    O_FORMAT,
+    O_PREFIX,
+    O_DIRID,
+    O_REFERENCE,
+    O_LAT,
+    O_LON,
+    O_LEVEL,
+    O_FILL,
+    O_FREQ,
+    O_TIME,
+    O_POSITION,
+    O_PITCH,
+    O_GAMMA,
+    O_SPEED,
+    O_END
 };
 
 static const struct opt_spec specs[] = {
@@ -45,7 +76,8 @@ static const struct opt_spec specs[] = {
     {"format", O_FORMAT, "noisemodelling|hemisphere", "export: the table to write"},
     {"prefix", O_PREFIX, "HZ|LW", "export noisemodelling: band column prefix (HZ)"},
     {"dir-id", O_DIRID, "N", "export noisemodelling: DIR_ID of the first waypoint (1)"},
-    {"reference", O_REFERENCE, "mean|max", "export noisemodelling: attenuation re the mean or the maximum (mean)"},
+    {"reference", O_REFERENCE, "mean|max",
+     "export noisemodelling: attenuation re the mean or the maximum (mean)"},
     {"lat", O_LAT, "COL", "import: latitude column (lat_deg)"},
     {"lon", O_LON, "COL", "import: longitude column (lon_deg)"},
     {"level", O_LEVEL, "COL", "import: level column in dB (spl_dB)"},
@@ -61,14 +93,18 @@ static const struct opt_spec specs[] = {
 };
 
 static const struct opt_prog prog = {
-    "sphere", "COMMAND [options] [SPHERE...]",
+    "sphere",
+    "COMMAND [options] [SPHERE...]",
     "Noise spheres (sphere/1): combine, weight, resample, inspect, draw and export them.\n"
     "Commands: select, sum, diff, weight, oaspl, spectrum, stats, resample, png, export, import.",
-    specs, 1, NULL, 0,
+    specs,
+    1,
+    NULL,
+    0,
 };
 
-static const char *cmd_names[NCMD] = {"select", "sum", "diff", "weight", "oaspl", "spectrum",
-                                      "stats", "resample", "png", "export", "import"};
+static const char *cmd_names[NCMD] = {"select", "sum",      "diff", "weight", "oaspl", "spectrum",
+                                      "stats",  "resample", "png",  "export", "import"};
 
 #define ONLY(...) (cmd_mask((const int[]){__VA_ARGS__, -1}))
 static unsigned cmd_mask(const int *c)
@@ -130,12 +166,11 @@ static void parse_numbers(const struct opt_state *st, const char *opt, const cha
     }
 }
 
-static void parse_list(const struct opt_state *st, const char *opt, const char *arg,
-                       long long *out, int *n)
+static void parse_list(const struct opt_state *st, const char *opt, const char *arg, long long *out,
+                       int *n)
 {
     *n = num_parse_int_list(arg, out, 256);
-    if (*n <= 0)
-        opt_usage_error(st, "%s: '%s' is not a list (1-10, 1,3,5)", opt, arg);
+    if (*n <= 0) opt_usage_error(st, "%s: '%s' is not a list (1-10, 1,3,5)", opt, arg);
 }
 
 static void parse_sources(const struct opt_state *st, const char *arg, struct sel *sel)
@@ -152,8 +187,7 @@ static void parse_sources(const struct opt_state *st, const char *arg, struct se
             p += len + (p[len] == ',');
         }
     }
-    if (!sel->nsource)
-        opt_usage_error(st, "--source: a name");
+    if (!sel->nsource) opt_usage_error(st, "--source: a name");
 }
 
 /* Parses one option of export's and import's into o. */
@@ -259,8 +293,7 @@ static void take_option(struct opt_state *st, struct options *o, int key, const 
         o->nregions++;
         break;
     case O_DIR:
-        if (o->ndirs == MAX_DIRS)
-            opt_usage_error(st, "--dir: at most %d directions", MAX_DIRS);
+        if (o->ndirs == MAX_DIRS) opt_usage_error(st, "--dir: at most %d directions", MAX_DIRS);
         parse_numbers(st, "--dir", arg, o->dirs[o->ndirs], 2);
         if (fabs(o->dirs[o->ndirs][0]) > 90)
             opt_usage_error(st, "--dir: latitude %g outside -90..90", o->dirs[o->ndirs][0]);
@@ -269,8 +302,7 @@ static void take_option(struct opt_state *st, struct options *o, int key, const 
     case 'o':
     case O_PNG: o->output = arg; break;
     case O_RANGE:
-        if (plot_range_parse(arg, &o->range, &e))
-            opt_usage_error(st, "--range: %s", e.msg);
+        if (plot_range_parse(arg, &o->range, &e)) opt_usage_error(st, "--range: %s", e.msg);
         o->range_given = 1;
         break;
     case O_GRID: o->grid = 1; break;
@@ -291,12 +323,13 @@ static void check_command(const struct opt_state *st, struct options *o, int nfi
         opt_usage_error(st, "diff: two spheres, A and B (A - B)");
     if (o->cmd != CMD_SUM && o->cmd != CMD_DIFF && nfiles > 1)
         opt_usage_error(st, "%s: at most one input", cmd_names[o->cmd]);
-    if (o->cmd == CMD_SUM && nfiles > 64)
-        opt_usage_error(st, "sum: at most 64 inputs");
+    if (o->cmd == CMD_SUM && nfiles > 64) opt_usage_error(st, "sum: at most 64 inputs");
     if (o->cmd == CMD_PNG && !o->output)
         opt_usage_error(st, "png: the picture's file (-o FILE.png or FILE.svg)");
-    if (o->cmd != CMD_PNG && !o->output && (o->range_given || o->grid || o->cols || o->width || o->title))
-        opt_usage_error(st, "--range, --grid, --cols, --size and --title go with a picture (--png FILE)");
+    if (o->cmd != CMD_PNG && !o->output &&
+        (o->range_given || o->grid || o->cols || o->width || o->title))
+        opt_usage_error(
+            st, "--range, --grid, --cols, --size and --title go with a picture (--png FILE)");
     if (o->cmd == CMD_SPECTRUM && o->ndirs == 0)
         opt_usage_error(st, "spectrum: at least one --dir LAT,LON");
     if (o->cmd == CMD_RESAMPLE && !o->radius_given && !o->step_given && !o->rotate_given &&
@@ -307,24 +340,20 @@ static void check_command(const struct opt_state *st, struct options *o, int nfi
     if (o->cmd == CMD_DIFF && o->value_given && o->value == V_DELTA)
         opt_usage_error(st, "diff: --value spl or spla");
     if (o->cmd == CMD_IMPORT) {
-        if (nfiles != 1)
-            opt_usage_error(st, "import: one table");
+        if (nfiles != 1) opt_usage_error(st, "import: one table");
         if (!o->radius_given || !(o->imp.f_Hz > 0 || o->imp.m == 0))
             opt_usage_error(st, "import: --radius and --frequency (the table's radius and "
                                 "frequency)");
         if (o->sel.nwp > 1 || o->sel.nsource > 1)
             opt_usage_error(st, "import: one --wp and one --source");
         o->imp.st.wp = o->sel.nwp ? o->sel.wp[0] : 0;
-        if (o->sel.nsource)
-            snprintf(o->imp.source, sizeof o->imp.source, "%s", o->sel.source[0]);
+        if (o->sel.nsource) snprintf(o->imp.source, sizeof o->imp.source, "%s", o->sel.source[0]);
         o->imp.radius_m = o->radius;
-        if (o->heading_given)
-            o->imp.st.heading_deg = o->heading;
+        if (o->heading_given) o->imp.st.heading_deg = o->heading;
     }
     if (o->cmd == CMD_EXPORT && o->step_given && o->format != FORMAT_HEMI)
         opt_usage_error(st, "export: --step is for --format hemisphere");
-    if (o->step_given)
-        o->ex.step_deg = o->step;
+    if (o->step_given) o->ex.step_deg = o->step;
 }
 
 int main(int argc, char **argv)
@@ -342,8 +371,7 @@ int main(int argc, char **argv)
     const char *arg;
     int key;
     while ((key = opt_next(&st, &arg)) != -1) {
-        if (key > 0 && key < given_cap)
-            given[key] = 1;
+        if (key > 0 && key < given_cap) given[key] = 1;
         take_option(&st, &o, key, arg);
     }
     o.header_mode = st.header_mode;
@@ -352,15 +380,16 @@ int main(int argc, char **argv)
     int first = optind;
     o.cmd = NCMD;
     for (int c = 0; first < argc && c < NCMD; c++)
-        if (strcmp(argv[first], cmd_names[c]) == 0)
-            o.cmd = (enum cmd)c;
+        if (strcmp(argv[first], cmd_names[c]) == 0) o.cmd = (enum cmd)c;
     if (o.cmd != NCMD)
         first++;
     else if (given[O_PNG])
         o.cmd = CMD_PNG;
     else if (first < argc)
-        opt_usage_error(&st, "unknown command '%s' (select, sum, diff, weight, oaspl, spectrum, "
-                             "stats, resample, png, export, import)", argv[first]);
+        opt_usage_error(&st,
+                        "unknown command '%s' (select, sum, diff, weight, oaspl, spectrum, "
+                        "stats, resample, png, export, import)",
+                        argv[first]);
     else
         opt_usage_error(&st, "a command: select, sum, diff, weight, oaspl, spectrum, stats, "
                              "resample, png, export or import");
@@ -368,8 +397,7 @@ int main(int argc, char **argv)
         if (given[k] && !(option_commands(k) & (1u << o.cmd))) {
             const char *name = "?";
             for (const struct opt_spec *s = specs; s->key; s++)
-                if (s->key == k)
-                    name = s->lng;
+                if (s->key == k) name = s->lng;
             opt_usage_error(&st, "--%s is not an option of 'sphere %s'", name, cmd_names[o.cmd]);
         }
     if (o.cmd == CMD_EXPORT && o.format < 0)

@@ -20,8 +20,7 @@ struct sph_writer {
 void history_of(struct rec_writer *w, struct rec_reader *const *inputs, int ninputs,
                 const char *line)
 {
-    if (ninputs > 0)
-        rec_w_history(w, inputs[0], NULL);
+    if (ninputs > 0) rec_w_history(w, inputs[0], NULL);
     for (int i = 1; i < ninputs; i++)
         for (int k = 0; k < rec_nhistory(inputs[i]); k++)
             rec_w_history(w, NULL, rec_history(inputs[i], k));
@@ -39,12 +38,10 @@ struct sph_writer *sphw_open(FILE *fp, int header_mode, unsigned flags,
         sw->c[c] = -1;
         int want = col_field(c)->required || ((c == C_PRE || c == C_PIM) && (flags & W_PHASOR)) ||
                    (c == C_SPLA && (flags & W_SPLA)) || (c == C_DELTA && (flags & W_DELTA));
-        if (want && (sw->c[c] = rec_w_schema_col(sw->w, col_names[c], e)) < 0)
-            goto fail;
+        if (want && (sw->c[c] = rec_w_schema_col(sw->w, col_names[c], e)) < 0) goto fail;
     }
     history_of(sw->w, inputs, ninputs, history);
-    if (rec_w_begin(sw->w, e))
-        goto fail;
+    if (rec_w_begin(sw->w, e)) goto fail;
     return sw;
 fail:
     rec_w_end(sw->w, NULL);
@@ -67,8 +64,7 @@ static void put_common(struct sph_writer *sw, const struct sph_state *st, const 
 }
 
 int sphw_row(struct sph_writer *w, const struct sph_state *st, const struct sph *s, double lat,
-             double lon, double p, double pre, double pim, double spla, double delta,
-             struct err *e)
+             double lon, double p, double pre, double pim, double spla, double delta, struct err *e)
 {
     put_common(w, st, s);
     rec_w_num(w->w, w->c[C_LAT], lat);
@@ -79,10 +75,8 @@ int sphw_row(struct sph_writer *w, const struct sph_state *st, const struct sph 
         rec_w_num(w->w, w->c[C_PRE], pre);
         rec_w_num(w->w, w->c[C_PIM], pim);
     }
-    if (w->flags & W_SPLA)
-        rec_w_num(w->w, w->c[C_SPLA], spla);
-    if (w->flags & W_DELTA)
-        rec_w_num(w->w, w->c[C_DELTA], delta);
+    if (w->flags & W_SPLA) rec_w_num(w->w, w->c[C_SPLA], spla);
+    if (w->flags & W_DELTA) rec_w_num(w->w, w->c[C_DELTA], delta);
     return rec_w_row(w->w, e);
 }
 
@@ -137,10 +131,8 @@ static int write_sphere(struct sph_writer *w, const struct sph_state *st, const 
                 rec_w_num(rw, w->c[C_PRE], s->pre[k]);
                 rec_w_num(rw, w->c[C_PIM], s->pim[k]);
             }
-            if (w->flags & W_SPLA)
-                rec_w_num(rw, w->c[C_SPLA], s->spla[k]);
-            if (w->flags & W_DELTA)
-                rec_w_num(rw, w->c[C_DELTA], s->delta[k]);
+            if (w->flags & W_SPLA) rec_w_num(rw, w->c[C_SPLA], s->spla[k]);
+            if (w->flags & W_DELTA) rec_w_num(rw, w->c[C_DELTA], s->delta[k]);
             rc = rec_w_row(rw, e);
         }
     free(lat);
@@ -152,16 +144,16 @@ int sphw_set(struct sph_writer *w, const struct sph_set *set, struct err *e)
 {
     for (int q = 0; q < set->n; q++) {
         const struct sph *s = &set->s[q];
-        const char *lack = (w->flags & W_PHASOR) && !s->pre ? "no phase (p_re_Pa, p_im_Pa)"
-                           : (w->flags & W_SPLA) && !s->spla ? "no A-weighted level"
+        const char *lack = (w->flags & W_PHASOR) && !s->pre    ? "no phase (p_re_Pa, p_im_Pa)"
+                           : (w->flags & W_SPLA) && !s->spla   ? "no A-weighted level"
                            : (w->flags & W_DELTA) && !s->delta ? "no level difference"
                                                                : NULL;
         if (lack)
-            return err_set(e, "%s:%ld: waypoint %lld, source '%s', harmonic %lld: %s, which the "
-                              "output's first waypoint has", s->file, s->line, set->st.wp,
-                           s->source, s->m, lack);
-        if (write_sphere(w, &set->st, s, e))
-            return -1;
+            return err_set(e,
+                           "%s:%ld: waypoint %lld, source '%s', harmonic %lld: %s, which the "
+                           "output's first waypoint has",
+                           s->file, s->line, set->st.wp, s->source, s->m, lack);
+        if (write_sphere(w, &set->st, s, e)) return -1;
     }
     return 0;
 }

@@ -15,10 +15,8 @@ static inline ssize_t read_src(void *ctx, char *buf, size_t n)
 {
     struct src *src = ctx;
     size_t k = src->len - src->pos;
-    if (k > src->chunk)
-        k = src->chunk;
-    if (k > n)
-        k = n;
+    if (k > src->chunk) k = src->chunk;
+    if (k > n) k = n;
     memcpy(buf, src->s + src->pos, k);
     src->pos += k;
     return (ssize_t)k;

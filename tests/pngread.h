@@ -40,8 +40,7 @@ static inline struct plot_rgb image_rgb(const struct image *im, int i, int j)
 
 static inline void image_free(struct image *im)
 {
-    if (im->s)
-        cairo_surface_destroy(im->s);
+    if (im->s) cairo_surface_destroy(im->s);
     im->s = NULL;
 }
 

@@ -38,16 +38,14 @@ static int hnz(const struct ocp *o, int j, int l)
  * the interval's start, midpoint and end. */
 static int defect_nz(const struct ocp *o, int part, int b, int i, int j)
 {
-    if (b == 1 && part == 0)
-        return j == i;
+    if (b == 1 && part == 0) return j == i;
     return jnz(o, i, j) || (b != 1 && j == i);
 }
 
 int colloc_init(struct colloc *c, const struct ocp *o, int N, const double *tau, struct err *e)
 {
     memset(c, 0, sizeof *c);
-    if (N < 1)
-        return err_set(e, "collocation needs at least one interval, not %d", N);
+    if (N < 1) return err_set(e, "collocation needs at least one interval, not %d", N);
     if (o->nx + o->nu > COLLOC_MAX_NZ)
         return err_set(e, "%d states and controls exceed the limit of %d", o->nx + o->nu,
                        COLLOC_MAX_NZ);
@@ -95,9 +93,15 @@ static int off_point(int nz, int p)
 {
     return p / 2 * (2 * nz + 1) + (p % 2 ? nz + 1 : 0);
 }
-static int off_T(int nz, int k) { return k * (2 * nz + 1) + nz; }
+static int off_T(int nz, int k)
+{
+    return k * (2 * nz + 1) + nz;
+}
 
-static double point_weight(int b, double dt) { return (b == 1 ? 4 : 1) * dt / 6; }
+static double point_weight(int b, double dt)
+{
+    return (b == 1 ? 4 : 1) * dt / 6;
+}
 
 void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess)
 {
@@ -135,8 +139,8 @@ double colloc_work(const struct ocp *o, int N)
 
 void nlp_init(struct nlp *s, const struct ocp *o, struct colloc *c)
 {
-    *s = (struct nlp){.o = o, .c = c, .nx = o->nx, .nu = o->nu, .nz = o->nx + o->nu,
-                      .P = npoints(c->N)};
+    *s = (struct nlp){
+        .o = o, .c = c, .nx = o->nx, .nu = o->nu, .nz = o->nx + o->nu, .P = npoints(c->N)};
     colloc_sizes(o, c->N, &s->n, &s->m, &s->nnz_jac, &s->nnz_hess);
     int P = s->P, nx = s->nx, nz = s->nz;
     s->F = xcalloc((size_t)P * nx, sizeof(double));
@@ -171,8 +175,7 @@ void nlp_unpack(const struct nlp *s, const double *z, struct colloc *c)
 
 static double bound(const double *override, const double *path, int i, double inf)
 {
-    if (override)
-        return override[i];
+    if (override) return override[i];
     return path ? path[i] : inf;
 }
 
@@ -215,22 +218,19 @@ void nlp_bounds(const struct nlp *s, double inf, double *xl, double *xu, double 
             gs[row] = 1 / o->g_scale[r];
         }
     for (int i = 0; o->steady && i < nx; i++)
-        if (o->steady[i])
-            gs[row++] = o->tf_scale / o->x_scale[i];
+        if (o->steady[i]) gs[row++] = o->tf_scale / o->x_scale[i];
 }
 
 static void eval_points(struct nlp *s, const double *z, int new_x, int jac)
 {
     const struct ocp *o = s->o;
-    if (new_x || s->xcur != z)
-        s->have_f = s->have_j = 0;
+    if (new_x || s->xcur != z) s->have_f = s->have_j = 0;
     s->xcur = z;
     if (!s->have_f) {
         for (int p = 0; p < s->P; p++) {
             const double *x = z + off_point(s->nz, p), *u = x + s->nx;
             o->f(o->ctx, x, u, s->F + p * s->nx);
-            if (o->ng)
-                o->g(o->ctx, x, u, s->G + p * o->ng);
+            if (o->ng) o->g(o->ctx, x, u, s->G + p * o->ng);
             if (o->cost) {
                 double grad[2 * COLLOC_MAX_NZ];
                 o->cost(o->ctx, x, u, s->cost + 2 * p, grad, NULL);
@@ -242,8 +242,7 @@ static void eval_points(struct nlp *s, const double *z, int new_x, int jac)
         for (int p = 0; p < s->P; p++) {
             const double *x = z + off_point(s->nz, p), *u = x + s->nx;
             o->jac(o->ctx, x, u, s->J + p * s->nx * s->nz);
-            if (o->ng)
-                o->gjac(o->ctx, x, u, s->GJ + p * o->ng * s->nz);
+            if (o->ng) o->gjac(o->ctx, x, u, s->GJ + p * o->ng * s->nz);
             if (o->cost) {
                 double L[2];
                 o->cost(o->ctx, x, u, L, s->cgrad + 2 * p * s->nz, NULL);
@@ -310,8 +309,7 @@ void nlp_constraints(struct nlp *s, const double *z, int new_x, double *g)
         for (int r = 0; r < o->ng; r++)
             g[row++] = s->G[p * o->ng + r];
     for (int i = 0; o->steady && i < nx; i++)
-        if (o->steady[i])
-            g[row++] = s->F[(s->P - 1) * nx + i];
+        if (o->steady[i]) g[row++] = s->F[(s->P - 1) * nx + i];
 }
 
 /* One Jacobian entry: its place on the structure pass, its value after. */
@@ -345,8 +343,7 @@ static void jac_defects(struct nlp *s, struct jw *w, const double *z, int k, int
                 int p = 2 * k + b, op = off_point(nz, p);
                 const double *Jp = s->J + p * nx * nz;
                 for (int j = 0; j < nz; j++) {
-                    if (!defect_nz(o, part, b, i, j))
-                        continue;
+                    if (!defect_nz(o, part, b, i, j)) continue;
                     double d = (j == i), Jv = structure ? 0 : Jp[i * nz + j], v;
                     if (part == 0) /* Hermite */
                         v = b == 0 ? -0.5 * d - h / 8 * Jv : b == 1 ? d : -0.5 * d + h / 8 * Jv;
@@ -355,8 +352,8 @@ static void jac_defects(struct nlp *s, struct jw *w, const double *z, int k, int
                     put(w, row, op + j, v);
                 }
             }
-            double vT = part == 0 ? -dt / 8 * (fa[i] - fb[i])
-                                  : -dt / 6 * (fa[i] + 4 * fm[i] + fb[i]);
+            double vT =
+                part == 0 ? -dt / 8 * (fa[i] - fb[i]) : -dt / 6 * (fa[i] + 4 * fm[i] + fb[i]);
             put(w, row, it, structure ? 0 : vT);
         }
 }
@@ -366,8 +363,7 @@ int nlp_jacobian(struct nlp *s, const double *z, int new_x, int *iRow, int *jCol
     const struct ocp *o = s->o;
     int nx = s->nx, nz = s->nz, row = 0;
     struct jw w = {iRow, jCol, val, 0};
-    if (!iRow)
-        eval_points(s, z, new_x, 1);
+    if (!iRow) eval_points(s, z, new_x, 1);
     for (int k = 0; k < s->c->N; k++, row += 2 * nx)
         jac_defects(s, &w, z, k, row);
     for (int k = 0; k + 1 < s->c->N; k++, row++) {
@@ -378,11 +374,9 @@ int nlp_jacobian(struct nlp *s, const double *z, int new_x, int *iRow, int *jCol
         for (int r = 0; r < o->ng; r++, row++)
             for (int j = 0; j < nz; j++)
                 if (gnz(o, r, j))
-                    put(&w, row, off_point(nz, p) + j,
-                        iRow ? 0 : s->GJ[(p * o->ng + r) * nz + j]);
+                    put(&w, row, off_point(nz, p) + j, iRow ? 0 : s->GJ[(p * o->ng + r) * nz + j]);
     for (int i = 0; o->steady && i < nx; i++) {
-        if (!o->steady[i])
-            continue;
+        if (!o->steady[i]) continue;
         int p = s->P - 1;
         for (int j = 0; j < nz; j++)
             if (jnz(o, i, j))
@@ -400,8 +394,7 @@ static void put_sym(struct jw *w, int a, int b, double v)
 
 /* The defects' weights on the f Hessians: omega_p = sum_k T_k eta_kp, and
  * the steady rows' multipliers at the last point. */
-static void hess_weights(struct nlp *s, const double *z, const double *lam,
-                         const double *lsteady)
+static void hess_weights(struct nlp *s, const double *z, const double *lam, const double *lsteady)
 {
     const struct ocp *o = s->o;
     int nx = s->nx, nz = s->nz, P = s->P, N = s->c->N;
@@ -418,8 +411,7 @@ static void hess_weights(struct nlp *s, const double *z, const double *lam,
     }
     if (o->steady)
         for (int i = 0, r = 0; i < nx; i++)
-            if (o->steady[i])
-                s->omega[(P - 1) * nx + i] += lsteady[r++];
+            if (o->steady[i]) s->omega[(P - 1) * nx + i] += lsteady[r++];
 }
 
 /* The Hessian block of point p in its own (x, u), full: the dynamics'
@@ -438,14 +430,12 @@ static void hess_point(struct nlp *s, const double *z, int p, double sigma, cons
         for (int j = 0; j < nz * nz; j++)
             H[j] += Hs[j];
     }
-    if (!o->cost)
-        return;
+    if (!o->cost) return;
     double L[2], grad[2 * COLLOC_MAX_NZ], Hc[2 * COLLOC_MAX_NZ * COLLOC_MAX_NZ];
     o->cost(o->ctx, x, u, L, grad, Hc);
     for (int side = 0; side < 2; side++) {
         int k = p % 2 ? p / 2 : p / 2 - 1 + side;
-        if ((p % 2 && side) || k < 0 || k >= N)
-            continue;
+        if ((p % 2 && side) || k < 0 || k >= N) continue;
         int b = p - 2 * k;
         double T = z[off_T(nz, k)];
         double wq = sigma * point_weight(b, s->c->tau[k + 1] - s->c->tau[k]);
@@ -468,9 +458,9 @@ static void hess_time(struct nlp *s, struct jw *w, const double *z, int k, doubl
         double L[2] = {0, 0};
         if (!structure) {
             for (int i = 0; i < nx; i++)
-                eta[i] = b == 0 ? -dt / 8 * lh[i] - dt / 6 * ls[i]
-                       : b == 1 ? -4 * dt / 6 * ls[i]
-                                : dt / 8 * lh[i] - dt / 6 * ls[i];
+                eta[i] = b == 0   ? -dt / 8 * lh[i] - dt / 6 * ls[i]
+                         : b == 1 ? -4 * dt / 6 * ls[i]
+                                  : dt / 8 * lh[i] - dt / 6 * ls[i];
             if (o->cost) {
                 const double *x = z + op;
                 o->cost(o->ctx, x, x + nx, L, grad, NULL);
@@ -505,12 +495,10 @@ int nlp_hessian(struct nlp *s, const double *z, int new_x, double sigma, const d
     for (int p = 0; p < P; p++) {
         int op = off_point(nz, p);
         double H[COLLOC_MAX_NZ * COLLOC_MAX_NZ] = {0};
-        if (!iRow)
-            hess_point(s, z, p, sigma, lg, H);
+        if (!iRow) hess_point(s, z, p, sigma, lg, H);
         for (int j = 0; j < nz; j++)
             for (int l = 0; l <= j; l++)
-                if (hnz(o, j, l))
-                    put(&w, op + j, op + l, H[j * nz + l]);
+                if (hnz(o, j, l)) put(&w, op + j, op + l, H[j * nz + l]);
     }
     for (int k = 0; k < N; k++)
         hess_time(s, &w, z, k, sigma, lam);
@@ -531,7 +519,8 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
     double *jv = xcalloc(nj, sizeof(double)), *hv = xcalloc(nh, sizeof(double));
     double *gp = xcalloc(m, sizeof(double)), *gm = xcalloc(m, sizeof(double));
     double *Lp = xcalloc(n, sizeof(double)), *Lm = xcalloc(n, sizeof(double));
-    double *Jd = xcalloc((size_t)m * n, sizeof(double)), *Hd = xcalloc((size_t)n * n, sizeof(double));
+    double *Jd = xcalloc((size_t)m * n, sizeof(double)),
+           *Hd = xcalloc((size_t)n * n, sizeof(double));
     nlp_pack(&s, c, z);
     for (int k = 0; k < c->N; k++)
         z[off_T(s.nz, k)] *= 1 + 0.01 * k;
@@ -546,11 +535,9 @@ double colloc_check_derivatives(const struct ocp *o, const struct colloc *c, dou
     nlp_hessian(&s, z, 1, sigma, lam, NULL, NULL, hv);
     double worst = 0;
     for (int k = 0; k < nh; k++) {
-        if (hr[k] < hc[k])
-            worst = 1; /* not the lower triangle */
+        if (hr[k] < hc[k]) worst = 1; /* not the lower triangle */
         Hd[(size_t)hr[k] * n + hc[k]] += hv[k];
-        if (hr[k] != hc[k])
-            Hd[(size_t)hc[k] * n + hr[k]] += hv[k];
+        if (hr[k] != hc[k]) Hd[(size_t)hc[k] * n + hr[k]] += hv[k];
     }
     /* the Lagrangian's gradient sigma grad f + J' lam, differenced */
     for (int j = 0; j < n; j++) {

@@ -55,10 +55,10 @@ struct ocp {
 };
 
 struct colloc {
-    int N;        /* intervals */
-    int nz;       /* nx + nu */
-    double *tau;  /* N + 1 node times in [0, 1], increasing, tau_0 = 0, tau_N = 1 */
-    double *z;    /* (2N + 1) points x nz */
+    int N;       /* intervals */
+    int nz;      /* nx + nu */
+    double *tau; /* N + 1 node times in [0, 1], increasing, tau_0 = 0, tau_N = 1 */
+    double *z;   /* (2N + 1) points x nz */
     double tf;
     /* after colloc_solve */
     int status, iterations;
@@ -75,7 +75,7 @@ struct colloc_options {
      * the restoration phase, the objective and the constraint violation */
     void (*progress)(void *ctx, int iter, int restoration, double objective, double constr_viol);
     void *progress_ctx;
-    int print_level;     /* > 0: Ipopt's own log at this level, on stderr */
+    int print_level; /* > 0: Ipopt's own log at this level, on stderr */
     /* not NULL: Ipopt's own derivative checker (second order) runs at the
      * start point, its report goes to this file, and colloc_solve counts the
      * entries it flags into c->derivative_errors */
@@ -84,12 +84,17 @@ struct colloc_options {
 
 /* Allocates N intervals on a uniform mesh (tau NULL) or the given nodes.
  * z is zeroed; tf = tf_scale. */
-int colloc_init(struct colloc *c, const struct ocp *o, int N, const double *tau,
-                struct err *e);
+int colloc_init(struct colloc *c, const struct ocp *o, int N, const double *tau, struct err *e);
 void colloc_free(struct colloc *c);
 
-static inline double *colloc_node(struct colloc *c, int k) { return c->z + (size_t)2 * k * c->nz; }
-static inline double *colloc_mid(struct colloc *c, int k) { return c->z + (size_t)(2 * k + 1) * c->nz; }
+static inline double *colloc_node(struct colloc *c, int k)
+{
+    return c->z + (size_t)2 * k * c->nz;
+}
+static inline double *colloc_mid(struct colloc *c, int k)
+{
+    return c->z + (size_t)(2 * k + 1) * c->nz;
+}
 
 /* Number of NLP variables, constraints, Jacobian and Hessian nonzeros. */
 void colloc_sizes(const struct ocp *o, int N, int *n, int *m, int *nnz_jac, int *nnz_hess);
@@ -121,8 +126,7 @@ void colloc_eval(const struct ocp *o, const struct colloc *c, double t, double *
  * 1e-10 of the state scales) and returns in err[i] the largest difference
  * from the collocated x_i at the nodes divided by x_scale[i]; the largest of
  * these is the return value, or -1 with e set if the integrator failed. */
-double colloc_simulate(const struct ocp *o, const struct colloc *c, double *err,
-                       struct err *e);
+double colloc_simulate(const struct ocp *o, const struct colloc *c, double *err, struct err *e);
 
 /* Fills fine (N_fine intervals, already initialised) from coarse by
  * interpolation: a warm start on a finer mesh. */

@@ -51,8 +51,8 @@ static Bool cb_g(Index n, Number *z, Bool new_x, Index m, Number *g, UserDataPtr
     return TRUE;
 }
 
-static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *iRow,
-                   Index *jCol, Number *val, UserDataPtr user)
+static Bool cb_jac(Index n, Number *z, Bool new_x, Index m, Index nele, Index *iRow, Index *jCol,
+                   Number *val, UserDataPtr user)
 {
     (void)n;
     (void)m;
@@ -66,13 +66,12 @@ static Bool cb_hess(Index n, Number *z, Bool new_x, Number sigma, Index m, Numbe
     (void)n;
     (void)m;
     (void)new_lambda;
-    return nlp_hessian(&((struct solve *)user)->nlp, z, new_x, sigma, lam, iRow, jCol, val) ==
-           nele;
+    return nlp_hessian(&((struct solve *)user)->nlp, z, new_x, sigma, lam, iRow, jCol, val) == nele;
 }
 
-static Bool cb_progress(Index mode, Index iter, Number obj, Number inf_pr, Number inf_du,
-                        Number mu, Number d_norm, Number reg, Number alpha_du,
-                        Number alpha_pr, Index ls, UserDataPtr user)
+static Bool cb_progress(Index mode, Index iter, Number obj, Number inf_pr, Number inf_du, Number mu,
+                        Number d_norm, Number reg, Number alpha_du, Number alpha_pr, Index ls,
+                        UserDataPtr user)
 {
     (void)inf_du, (void)mu, (void)d_norm, (void)reg, (void)alpha_du, (void)alpha_pr, (void)ls;
     struct solve *sv = user;
@@ -156,13 +155,10 @@ static int count_flagged(const char *path)
     char line[512];
     int ran = 0, flagged = 0;
     while (fp && fgets(line, sizeof line, fp)) {
-        if (strstr(line, "derivative checker"))
-            ran = 1;
-        if (line[0] == '*' && line[1] == ' ')
-            flagged++;
+        if (strstr(line, "derivative checker")) ran = 1;
+        if (line[0] == '*' && line[1] == ' ') flagged++;
     }
-    if (fp)
-        fclose(fp);
+    if (fp) fclose(fp);
     return ran ? flagged : -1;
 }
 
@@ -173,8 +169,7 @@ static int solve_off_stdout(IpoptProblem ip, double *z, double *obj, struct solv
 {
     fflush(stdout);
     int keep = dup(1);
-    if (keep < 0 || dup2(2, 1) < 0)
-        return err_set(e, "cannot redirect Ipopt's output");
+    if (keep < 0 || dup2(2, 1) < 0) return err_set(e, "cannot redirect Ipopt's output");
     *st = IpoptSolve(ip, z, NULL, obj, NULL, NULL, NULL, sv);
     fflush(stdout);
     dup2(keep, 1);
@@ -212,8 +207,7 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     }
     set_options(ip, o, opt, xs, gs);
     clock_t c0 = clock();
-    if ((rc = solve_off_stdout(ip, z, &obj, &sv, &st, e)) < 0)
-        goto out;
+    if ((rc = solve_off_stdout(ip, z, &obj, &sv, &st, e)) < 0) goto out;
     nlp_unpack(s, z, c);
     c->derivative_errors =
         opt->derivative_test_file ? count_flagged(opt->derivative_test_file) : -1;
@@ -225,8 +219,7 @@ int colloc_solve(const struct ocp *o, struct colloc *c, const struct colloc_opti
     if (st != Solve_Succeeded && st != Solved_To_Acceptable_Level)
         rc = err_set(e, "Ipopt failed: %s (status %d)", colloc_status_text(st), (int)st);
 out:
-    if (ip)
-        FreeIpoptProblem(ip);
+    if (ip) FreeIpoptProblem(ip);
     free(xl), free(xu), free(gl), free(gu), free(xs), free(gs), free(z);
     nlp_free(&sv.nlp);
     return rc;

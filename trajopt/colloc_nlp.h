@@ -11,7 +11,10 @@
 #include <string.h>
 
 /* Points of a mesh of N intervals: its nodes and midpoints. */
-static inline int npoints(int N) { return 2 * N + 1; }
+static inline int npoints(int N)
+{
+    return 2 * N + 1;
+}
 
 static inline void *xcalloc(size_t n, size_t size)
 {
@@ -32,7 +35,7 @@ struct nlp {
     double *cost, *cgrad; /* per point: L1, L2; gradients (2 nz) */
     int have_f, have_j;
     const double *xcur;
-    double *omega;        /* scratch: per point, the weights of the f Hessians */
+    double *omega; /* scratch: per point, the weights of the f Hessians */
 };
 
 /* Sizes s for the problem o on c's mesh and allocates its scratch; nlp_free

@@ -66,8 +66,7 @@ static int sim_rhs(double t, const double y[], double dydt[], void *params)
     eval_in(s->o, s->c, s->k, t, NULL, u);
     s->o->f(s->o->ctx, y, u, dydt);
     for (int i = 0; i < s->o->nx; i++)
-        if (!isfinite(dydt[i]))
-            return GSL_EBADFUNC;
+        if (!isfinite(dydt[i])) return GSL_EBADFUNC;
     return GSL_SUCCESS;
 }
 

@@ -48,8 +48,7 @@ struct glauert {
 static void glauert(double l, double mu, double lw, double ct, struct glauert *g)
 {
     double d = l - lw, s = sqrt(mu * mu + d * d);
-    if (s < 1e-12)
-        s = 1e-12;
+    if (s < 1e-12) s = 1e-12;
     double s3 = s * s * s;
     double sl = d / s, smu = mu / s, slw = -d / s;
     double sll = mu * mu / s3, smumu = d * d / s3, slmu = -d * mu / s3;
@@ -95,8 +94,8 @@ double flight_power(const struct flight *fl, const double *z)
     return P;
 }
 
-void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w,
-                  double w_in, double *power_W, double *collective_rad)
+void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w, double w_in,
+                  double *power_W, double *collective_rad)
 {
     if (fl->map) {
         double x[RMAP_DIM] = {u, w, ct}, deg;
@@ -193,9 +192,8 @@ static void fl_ghess(void *ctx, const double *x, const double *u, const double *
     memset(H, 0, sizeof(double) * FZ * FZ);
 #define ADD(a, b, v)                                                                               \
     do {                                                                                           \
-        H[(a) * FZ + (b)] += (v);                                                                  \
-        if ((a) != (b))                                                                            \
-            H[(b) * FZ + (a)] += (v);                                                              \
+        H[(a)*FZ + (b)] += (v);                                                                    \
+        if ((a) != (b)) H[(b)*FZ + (a)] += (v);                                                    \
     } while (0)
     for (int k = 0; k < 2; k++) {
         int wi = group_wi[k], ct = group_ct[k];
@@ -245,8 +243,7 @@ static void fl_cost(void *ctx, const double *x, const double *u, double L[2], do
     L[1] = rw * (u[F_DCTF] * u[F_DCTF] + u[F_DCTR] * u[F_DCTR]);
     grad[FZ + NX + F_DCTF] = 2 * rw * u[F_DCTF];
     grad[FZ + NX + F_DCTR] = 2 * rw * u[F_DCTR];
-    if (!hess)
-        return;
+    if (!hess) return;
     memset(hess, 0, sizeof(double) * 2 * FZ * FZ);
     if (fl->w_energy > 0) {
         double lam[FG] = {0, 0, fl->w_energy * fl->power_available_W};
@@ -317,20 +314,41 @@ void flight_ocp(struct flight *fl, struct ocp *o)
 {
     build_patterns(fl);
     const struct mission *mis = &fl->mis;
-    *o = (struct ocp){.nx = NX, .nu = FU, .ng = FG, .ctx = fl, .f = fl_f, .jac = fl_jac,
-                      .hess = fl_hess, .g = fl_g, .gjac = fl_gjac, .ghess = fl_ghess,
-                      .g_lo = fl->g_lo, .g_hi = fl->g_hi, .g_scale = fl->g_scale,
-                      .jac_pattern = fl->jac_pat, .gjac_pattern = fl->gjac_pat,
+    *o = (struct ocp){.nx = NX,
+                      .nu = FU,
+                      .ng = FG,
+                      .ctx = fl,
+                      .f = fl_f,
+                      .jac = fl_jac,
+                      .hess = fl_hess,
+                      .g = fl_g,
+                      .gjac = fl_gjac,
+                      .ghess = fl_ghess,
+                      .g_lo = fl->g_lo,
+                      .g_hi = fl->g_hi,
+                      .g_scale = fl->g_scale,
+                      .jac_pattern = fl->jac_pat,
+                      .gjac_pattern = fl->gjac_pat,
                       .hess_pattern = fl->hess_pat,
-                      .cost = fl_cost, .c_time = mis->cost == COST_ENERGY ? 0 : 1,
-                      .x_lo = fl->x_lo, .x_hi = fl->x_hi, .u_lo = fl->u_lo, .u_hi = fl->u_hi,
-                      .x0_lo = fl->x0_lo, .x0_hi = fl->x0_hi, .xf_lo = fl->xf_lo,
-                      .xf_hi = fl->xf_hi, .steady = fl->steady, .tf_lo = 0.5,
-                      .tf_hi = mis->t_max_s, .x_scale = fl->x_scale, .u_scale = fl->u_scale};
+                      .cost = fl_cost,
+                      .c_time = mis->cost == COST_ENERGY ? 0 : 1,
+                      .x_lo = fl->x_lo,
+                      .x_hi = fl->x_hi,
+                      .u_lo = fl->u_lo,
+                      .u_hi = fl->u_hi,
+                      .x0_lo = fl->x0_lo,
+                      .x0_hi = fl->x0_hi,
+                      .xf_lo = fl->xf_lo,
+                      .xf_hi = fl->xf_hi,
+                      .steady = fl->steady,
+                      .tf_lo = 0.5,
+                      .tf_hi = mis->t_max_s,
+                      .x_scale = fl->x_scale,
+                      .u_scale = fl->u_scale};
     double V = mis->cruise_speed_mps;
-    o->tf_scale = V / (fl->m.g_mps2 * tan(mis->pitch_max_rad)) + 2 * mis->pitch_max_rad / mis->q_max_radps;
-    if (o->tf_scale > mis->t_max_s)
-        o->tf_scale = mis->t_max_s;
+    o->tf_scale =
+        V / (fl->m.g_mps2 * tan(mis->pitch_max_rad)) + 2 * mis->pitch_max_rad / mis->q_max_radps;
+    if (o->tf_scale > mis->t_max_s) o->tf_scale = mis->t_max_s;
     o->obj_scale = 1 / o->tf_scale;
 }
 
@@ -378,73 +396,68 @@ static void print_iteration(void *ctx, int iter, int restoration, double objecti
             iter, restoration ? " (restoration)" : "", objective, constr_viol);
 }
 
-int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
-                 int maxref, int verbose, struct err *e)
+int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol, int maxref,
+                 int verbose, struct err *e)
 {
     flight_ocp(fl, o);
-    if (colloc_init(c, o, N, NULL, e))
-        return -1;
+    if (colloc_init(c, o, N, NULL, e)) return -1;
     flight_guess(fl, o, c);
     struct colloc_options co = {.progress = verbose > 0 ? print_iteration : NULL,
                                 .print_level = verbose > 1 ? 5 : 0};
     co.derivative_test_file = fl->derivative_test_file;
     for (int ref = 0;; ref++) {
-        if (colloc_solve(o, c, &co, e))
-            return -1;
-        if (c->status == COLLOC_ACCEPTABLE)
-            err_warn("Ipopt: %s", colloc_status_text(c->status));
+        if (colloc_solve(o, c, &co, e)) return -1;
+        if (c->status == COLLOC_ACCEPTABLE) err_warn("Ipopt: %s", colloc_status_text(c->status));
         if (co.derivative_test_file) {
             if (c->derivative_errors < 0)
                 return err_set(e, "Ipopt's derivative checker did not report (%s)",
                                co.derivative_test_file);
             if (verbose >= 0)
-                fprintf(stderr, "trajopt: Ipopt's derivative checker (second order, relative "
-                                "tolerance 1e-4, at the start point): %d entries flagged\n",
+                fprintf(stderr,
+                        "trajopt: Ipopt's derivative checker (second order, relative "
+                        "tolerance 1e-4, at the start point): %d entries flagged\n",
                         c->derivative_errors);
             if (c->derivative_errors > 0)
-                return err_set(e, "Ipopt's derivative checker flags %d entries of the gradient, "
-                                  "Jacobian or Hessian: see %s",
+                return err_set(e,
+                               "Ipopt's derivative checker flags %d entries of the gradient, "
+                               "Jacobian or Hessian: see %s",
                                c->derivative_errors, co.derivative_test_file);
             co.derivative_test_file = NULL;
         }
         double errs[NX];
         double worst = colloc_simulate(o, c, errs, e);
-        if (worst < 0)
-            return -1;
+        if (worst < 0) return -1;
         if (verbose >= 0)
             fprintf(stderr,
                     "trajopt: Ipopt: %s after %d iterations (%.3g s): N = %d, t_f = %.6g s, "
                     "objective %.9g, defect %.2g, forward check %.2g\n",
-                    c->status == 0 ? "solved" : "acceptable", c->iterations, c->cpu_s, c->N,
-                    c->tf, c->objective, c->constr_viol, worst);
-        if (worst <= tol)
-            return 0;
+                    c->status == 0 ? "solved" : "acceptable", c->iterations, c->cpu_s, c->N, c->tf,
+                    c->objective, c->constr_viol, worst);
+        if (worst <= tol) return 0;
         if (ref >= maxref) {
-            static const char *const nm[NX] = {"u", "w", "q", "x", "h", "theta", "C_T,front",
-                                               "C_T,rear"};
+            static const char *const nm[NX] = {"u", "w",     "q",         "x",
+                                               "h", "theta", "C_T,front", "C_T,rear"};
             int iw = 0;
             for (int i = 1; i < NX; i++)
-                if (errs[i] > errs[iw])
-                    iw = i;
-            return err_set(e, "the forward integration of the controls departs from the "
-                              "collocated states by %.3g state scales (in %s) with N = %d, "
-                              "above --check-tol %g: give more intervals",
+                if (errs[i] > errs[iw]) iw = i;
+            return err_set(e,
+                           "the forward integration of the controls departs from the "
+                           "collocated states by %.3g state scales (in %s) with N = %d, "
+                           "above --check-tol %g: give more intervals",
                            worst, nm[iw], c->N, tol);
         }
         double work = colloc_work(o, 2 * c->N);
         if (fl->max_work > 0 && work > fl->max_work)
-            return err_set(e, "the forward check is off by %.3g state scales with N = %d; refining "
-                              "the mesh to N = %d: about %.3g %s, above the limit of %.3g; "
-                              "--max-work=N raises it",
+            return err_set(e,
+                           "the forward check is off by %.3g state scales with N = %d; refining "
+                           "the mesh to N = %d: about %.3g %s, above the limit of %.3g; "
+                           "--max-work=N raises it",
                            worst, c->N, 2 * c->N, work, COLLOC_WORK_UNIT, fl->max_work);
         struct colloc fine;
-        if (colloc_init(&fine, o, 2 * c->N, NULL, e))
-            return -1;
+        if (colloc_init(&fine, o, 2 * c->N, NULL, e)) return -1;
         colloc_resample(o, c, &fine);
         colloc_free(c);
         *c = fine;
-        if (verbose >= 0)
-            fprintf(stderr, "trajopt: refining the mesh to N = %d\n", c->N);
+        if (verbose >= 0) fprintf(stderr, "trajopt: refining the mesh to N = %d\n", c->N);
     }
 }
-

@@ -23,8 +23,8 @@
 #include "rotormap.h"
 #include "vehicle.h"
 
-enum { F_DCTF, F_DCTR, F_WIF, F_WIR, FU };          /* controls */
-enum { G_GLAUERT_F, G_GLAUERT_R, G_POWER, FG };     /* path constraints */
+enum { F_DCTF, F_DCTR, F_WIF, F_WIR, FU };      /* controls */
+enum { G_GLAUERT_F, G_GLAUERT_R, G_POWER, FG }; /* path constraints */
 #define FZ (NX + FU)
 /* The rotor groups (0 front, 1 rear): the state of a group's thrust
  * coefficient, and the entry of z = (x, c) that is its induced velocity. */
@@ -39,14 +39,14 @@ struct flight {
     double max_work;
     struct model m;
     struct rotor_params rp;
-    double vt_mps;      /* tip speed Omega R */
-    double kP_W;        /* rho pi Omega^3 R^5: power per unit C_P of one rotor */
+    double vt_mps; /* tip speed Omega R */
+    double kP_W;   /* rho pi Omega^3 R^5: power per unit C_P of one rotor */
     double power_available_W, ct_max;
-    double w_energy;    /* weight of the energy in the cost [1/J] */
+    double w_energy; /* weight of the energy in the cost [1/J] */
     double rate_weight;
-    double c_mps, T_K;  /* speed of sound and temperature at the altitude */
+    double c_mps, T_K; /* speed of sound and temperature at the altitude */
     struct mission mis;
-    double start[NX], end[NX];        /* the two trims */
+    double start[NX], end[NX]; /* the two trims */
     double x_lo[NX], x_hi[NX], u_lo[FU], u_hi[FU];
     double x0_lo[NX], x0_hi[NX], xf_lo[NX], xf_hi[NX];
     double g_lo[FG], g_hi[FG], g_scale[FG];
@@ -81,8 +81,8 @@ double flight_power(const struct flight *fl, const double *z);
  * thrust coefficient ct, body velocities u, w and induced velocity w_in
  * [m/s]: from the map if there is one, else from the momentum model in air
  * of density rho [kg/m^3]. */
-void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w,
-                  double w_in, double *power_W, double *collective_rad);
+void flight_rotor(const struct flight *fl, double rho, double ct, double u, double w, double w_in,
+                  double *power_W, double *collective_rad);
 
 /* The point of the solution in c furthest outside the map's grid, in grid
  * steps (0: inside, or no map); *t_s its time, x its (u, w, C_T). */
@@ -95,7 +95,7 @@ double flight_map_excursion(const struct flight *fl, const struct colloc *c, dou
  * scales.  verbose >= 0: a summary line per solve on stderr; > 0: Ipopt's
  * iterations; > 1: its log.  On success c holds the solution (colloc_free
  * it). */
-int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol,
-                 int maxref, int verbose, struct err *e);
+int flight_solve(struct flight *fl, struct ocp *o, struct colloc *c, int N, double tol, int maxref,
+                 int verbose, struct err *e);
 
 #endif

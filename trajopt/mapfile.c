@@ -219,8 +219,7 @@ int mapfile_load(const char *path, const struct mapfile_expect *x, struct rotorm
                          name, rows[n - 1].line, ax[0].lo + i * ax[0].h, ax[1].lo + j * ax[1].h,
                          ax[2].lo + k * ax[2].h, n, ax[0].n, ax[1].n, ax[2].n);
         }
-    if (!rc && rotormap_fit(m, ax, 1, MAP_NF, values, e))
-        rc = err_prefix(e, "%s", name);
+    if (!rc && rotormap_fit(m, ax, 1, MAP_NF, values, e)) rc = err_prefix(e, "%s", name);
     free(rows), free(cell), free(values);
     rec_close(r);
     return rc;

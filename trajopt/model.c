@@ -30,8 +30,7 @@ void model_f(const struct model *p, const double x[NX], const double u[NU], doub
     f[X_CTR] = u[U_DCTR];
 }
 
-void model_jacobian(const struct model *p, const double x[NX], const double u[NU],
-                    double J[NX][NZ])
+void model_jacobian(const struct model *p, const double x[NX], const double u[NU], double J[NX][NZ])
 {
     (void)u;
     memset(J, 0, sizeof(double) * NX * NZ);
@@ -118,8 +117,9 @@ int model_trim(const struct model *p, double V, double altitude_m, double x[NX],
     double t_front = total / (1 - p->x_front_m / p->x_rear_m);
     double t_rear = -t_front * p->x_front_m / p->x_rear_m;
     if (!(t_front >= 0 && t_rear >= 0))
-        return err_set(e, "trim at %g m/s needs a negative thrust (front %g N, rear %g N): the "
-                          "rotors must lie on both sides of the centre of gravity",
+        return err_set(e,
+                       "trim at %g m/s needs a negative thrust (front %g N, rear %g N): the "
+                       "rotors must lie on both sides of the centre of gravity",
                        V, t_front, t_rear);
     memset(x, 0, sizeof(double) * NX);
     x[X_U] = V * cos(th);

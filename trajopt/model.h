@@ -17,10 +17,10 @@ enum { U_DCTF, U_DCTR, NU };
 struct model {
     double mass_kg, g_mps2, Iyy_kgm2;
     double rho_kgpm3, drag_area_m2;
-    double kT_N;           /* thrust per unit C_T of one rotor: rho pi Omega^2 R^4 */
-    int n_front, n_rear;   /* rotors in each group */
+    double kT_N;         /* thrust per unit C_T of one rotor: rho pi Omega^2 R^4 */
+    int n_front, n_rear; /* rotors in each group */
     double x_front_m, x_rear_m;
-    double v_smooth_mps;   /* V = sqrt(u^2 + w^2 + v_smooth^2): smooth at hover */
+    double v_smooth_mps; /* V = sqrt(u^2 + w^2 + v_smooth^2): smooth at hover */
 };
 
 /* dx/dt = f(x, u). */
@@ -37,8 +37,7 @@ void model_hessian(const struct model *p, const double x[NX], const double u[NU]
 /* The level, unaccelerated flight at speed V (seed Eq. 26): theta = atan(-D/W),
  * the two groups' thrusts from the force and moment balance.  Fills the state
  * (x_E = 0, h = altitude) with zero rates; fails if a thrust would be negative. */
-int model_trim(const struct model *p, double V_mps, double altitude_m, double x[NX],
-               struct err *e);
+int model_trim(const struct model *p, double V_mps, double altitude_m, double x[NX], struct err *e);
 
 /* Below this speed the flight-path angle blends into level forward flight. */
 #define MODEL_GAMMA_HOLD_MPS 0.1

@@ -18,8 +18,7 @@ static int trim_power(const struct flight *fl, const double x[NX], double wi[2],
     double z[FZ] = {0};
     memcpy(z, x, sizeof(double) * NX);
     for (int k = 0; k < 2; k++) {
-        if (rotor_inflow(&fl->rp, x[group_ct[k]], x[X_U], x[X_W], &wi[k], e))
-            return -1;
+        if (rotor_inflow(&fl->rp, x[group_ct[k]], x[X_U], x[X_W], &wi[k], e)) return -1;
         z[group_wi[k]] = wi[k];
     }
     *P = flight_power(fl, z);
@@ -42,13 +41,15 @@ static int set_vehicle(struct flight *fl, const struct vehicle *v, const struct 
     m->x_front_m = v->x_front_m;
     m->x_rear_m = v->x_rear_m;
     m->v_smooth_mps = 1e-3;
-    fl->rp = (struct rotor_params){.R_m = v->R_m, .omega_radps = v->omega_radps,
-                                   .rho_kgpm3 = a->rho_kgpm3, .solidity = v->solidity,
-                                   .cd0 = v->cd0, .k_induced = v->k_induced,
+    fl->rp = (struct rotor_params){.R_m = v->R_m,
+                                   .omega_radps = v->omega_radps,
+                                   .rho_kgpm3 = a->rho_kgpm3,
+                                   .solidity = v->solidity,
+                                   .cd0 = v->cd0,
+                                   .k_induced = v->k_induced,
                                    .lift_slope_prad = v->lift_slope_prad,
                                    .twist_rad = v->twist_rad};
-    if (rotor_params_check(&fl->rp, e))
-        return -1;
+    if (rotor_params_check(&fl->rp, e)) return -1;
     fl->vt_mps = v->omega_radps * v->R_m;
     fl->kP_W = m->kT_N * fl->vt_mps;
     fl->power_available_W = v->power_available_W;
@@ -74,12 +75,14 @@ static int set_trims(struct flight *fl, const struct mission *mis, double hover[
     for (int k = 0; k < 2; k++) {
         double ct = fmax(tr[k][X_CTF], tr[k][X_CTR]);
         if (ct > fl->ct_max)
-            return err_set(e, "%s trim at %g m/s needs C_T = %.5g, beyond ct_max = %g of the "
-                              "vehicle",
+            return err_set(e,
+                           "%s trim at %g m/s needs C_T = %.5g, beyond ct_max = %g of the "
+                           "vehicle",
                            what[k], k ? mis->cruise_speed_mps : 0.0, ct, fl->ct_max);
         if (pw[k] > fl->power_available_W)
-            return err_set(e, "%s trim at %g m/s needs %.4g kW, beyond the power available "
-                              "(%.4g kW): the mission cannot be flown",
+            return err_set(e,
+                           "%s trim at %g m/s needs %.4g kW, beyond the power available "
+                           "(%.4g kW): the mission cannot be flown",
                            what[k], k ? mis->cruise_speed_mps : 0.0, pw[k] / 1e3,
                            fl->power_available_W / 1e3);
         if (fabs(tr[k][X_TH]) > mis->pitch_max_rad)
@@ -106,10 +109,11 @@ static void set_bounds(struct flight *fl, const struct mission *mis)
      * make the constraints degenerate at hover (dh/dt has no gradient in the
      * free variables there) */
     double hb = ALTITUDE_BAND_M;
-    double lo[NX] = {-um, -um, -mis->q_max_radps, -inf, mis->altitude_m - hb,
-                     -mis->pitch_max_rad, 0, 0};
-    double hi[NX] = {um, um, mis->q_max_radps, inf, mis->altitude_m + hb, mis->pitch_max_rad,
-                     fl->ct_max, fl->ct_max};
+    double lo[NX] = {-um, -um, -mis->q_max_radps, -inf, mis->altitude_m - hb, -mis->pitch_max_rad,
+                     0,   0};
+    double hi[NX] = {
+        um,         um,        mis->q_max_radps, inf, mis->altitude_m + hb, mis->pitch_max_rad,
+        fl->ct_max, fl->ct_max};
     memcpy(fl->x_lo, lo, sizeof lo);
     memcpy(fl->x_hi, hi, sizeof hi);
     double vh = fl->vt_mps * sqrt(fl->ct_max / 2);
@@ -148,8 +152,9 @@ static void set_scales(struct flight *fl, const struct mission *mis, const doubl
     fl->g_scale[G_GLAUERT_F] = fl->g_scale[G_GLAUERT_R] = ct_h;
     fl->g_scale[G_POWER] = 1;
     double V = fmax(mis->cruise_speed_mps, 1);
-    double xs[NX] = {V, V, mis->q_max_radps, V * 10, fmax(fabs(mis->altitude_m), 10),
-                     mis->pitch_max_rad, ct_h, ct_h};
+    double xs[NX] = {
+        V,    V,   mis->q_max_radps, V * 10, fmax(fabs(mis->altitude_m), 10), mis->pitch_max_rad,
+        ct_h, ct_h};
     memcpy(fl->x_scale, xs, sizeof xs);
     double us[FU] = {mis->ct_rate_max_ps, mis->ct_rate_max_ps, wi_h[0], wi_h[0]};
     memcpy(fl->u_scale, us, sizeof us);
@@ -167,18 +172,14 @@ int flight_setup(struct flight *fl, const struct vehicle *v, const struct missio
     fl->mis = *mis;
     fl->map = map;
     struct atmos_state a;
-    if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &a, e))
-        return -1;
+    if (atmos_isa(mis->altitude_m, mis->temperature_offset_K, &a, e)) return -1;
     fl->c_mps = a.c_mps;
     fl->T_K = a.T_K;
-    if (set_vehicle(fl, v, &a, e))
-        return -1;
+    if (set_vehicle(fl, v, &a, e)) return -1;
     fl->rate_weight = mis->rate_weight;
     double hover[NX], cruise[NX], wi_h[2];
-    if (set_trims(fl, mis, hover, cruise, wi_h, e))
-        return -1;
+    if (set_trims(fl, mis, hover, cruise, wi_h, e)) return -1;
     set_bounds(fl, mis);
     set_scales(fl, mis, hover, wi_h);
     return 0;
 }
-

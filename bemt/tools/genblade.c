@@ -38,7 +38,9 @@ static const struct opt_prog prog = {
     "[options] TABLE OUT.stl",
     "Generate a blade STL from a blade/1 table of NACA 4-digit sections.",
     specs,
-    0, NULL, 0,
+    0,
+    NULL,
+    0,
 };
 
 /* The rows of the table, each with its section's coordinates. */
@@ -58,10 +60,9 @@ static int station(const char *file, const struct bladetab_row *w, int npts, dou
         return err_set(e, "%s:%ld: airfoil: %s (only NACA 4-digit sections are generated)", file,
                        w->line, why.msg);
     if (fabs(w->tc - ct) > 1e-6)
-        return err_set(e, "%s:%ld: tc %g does not match airfoil '%s' (thickness %g)", file,
-                       w->line, w->tc, w->airfoil, ct);
-    if (!(w->r_m > 0))
-        return err_set(e, "%s:%ld: r_m and chord_m must be positive", file, w->line);
+        return err_set(e, "%s:%ld: tc %g does not match airfoil '%s' (thickness %g)", file, w->line,
+                       w->tc, w->airfoil, ct);
+    if (!(w->r_m > 0)) return err_set(e, "%s:%ld: r_m and chord_m must be positive", file, w->line);
     if (naca4_coords(w->airfoil, npts, xy, xy + npts, e))
         return err_prefix(e, "%s:%ld", file, w->line);
     *st = (struct loft_station){w->r_m, w->chord_m, w->twist_deg * M_PI / 180, xy, xy + npts};
@@ -73,8 +74,7 @@ static int read_table(const char *path, int npts, struct table *tb, struct err *
     memset(tb, 0, sizeof *tb);
     struct bladetab_row *rows;
     int n;
-    if (bladetab_read(path, &rows, &n, e))
-        return -1;
+    if (bladetab_read(path, &rows, &n, e)) return -1;
     tb->st = err_xrealloc(NULL, (size_t)n * sizeof *tb->st);
     tb->coords = err_xrealloc(NULL, (size_t)n * 2 * npts * sizeof *tb->coords);
     int st = 0;

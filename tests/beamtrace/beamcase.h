@@ -45,8 +45,7 @@ static inline struct profile *case_profile(int n, const double *z, const double 
 {
     char path[] = "/tmp/beamcase-XXXXXX";
     int fd = mkstemp(path);
-    if (fd < 0)
-        return NULL;
+    if (fd < 0) return NULL;
     FILE *f = fdopen(fd, "w");
     fprintf(f, "z_m,T_K,wind_x_mps,wind_y_mps,rh_pct\n");
     for (int i = 0; i < n; i++)
@@ -54,8 +53,7 @@ static inline struct profile *case_profile(int n, const double *z, const double 
     fclose(f);
     struct err e;
     struct profile *p = profile_read(path, &e);
-    if (!p)
-        printf("# profile: %s\n", e.msg);
+    if (!p) printf("# profile: %s\n", e.msg);
     unlink(path);
     return p;
 }
@@ -81,15 +79,13 @@ static inline struct scene *case_scene(const char *text)
 {
     char path[] = "/tmp/beamcase-XXXXXX";
     int fd = mkstemp(path);
-    if (fd < 0)
-        return NULL;
+    if (fd < 0) return NULL;
     FILE *f = fdopen(fd, "w");
     fputs(text, f);
     fclose(f);
     struct err e;
     struct scene *s = scene_load(path, &e);
-    if (!s)
-        printf("# scene: %s\n", e.msg);
+    if (!s) printf("# scene: %s\n", e.msg);
     unlink(path);
     return s;
 }
@@ -97,7 +93,7 @@ static inline struct scene *case_scene(const char *text)
 struct case_run {
     double dtheta_deg, step_m, floor_dB, f_Hz, Rs;
     int reflections, incoherent;
-    double V, gamma, heading;  /* flight (rad), 0 for a still source */
+    double V, gamma, heading; /* flight (rad), 0 for a still source */
 };
 
 static inline struct case_run case_defaults(void)
@@ -110,16 +106,19 @@ static inline struct case_run case_defaults(void)
  * (or mean square, incoherent) of each in out. */
 static inline int case_field(const struct scene *sc, const struct profile *atm,
                              const struct sphere_grid *g, vec3 src, const vec3 *p, int n,
-                             const struct case_run *c, double complex *out,
-                             struct field_stats *st)
+                             const struct case_run *c, double complex *out, struct field_stats *st)
 {
     const struct sphere_grid *grids[1] = {g};
     double f = c->f_Hz;
     struct field_source fs = {src, c->heading, c->gamma, c->V, c->Rs, 1, grids, &f};
-    struct field_opts o = {c->dtheta_deg * M_PI / 180, fmin(1.0, c->Rs),
+    struct field_opts o = {c->dtheta_deg * M_PI / 180,
+                           fmin(1.0, c->Rs),
                            c->step_m,
-                           c->reflections, c->incoherent, 20e-6 * pow(10, c->floor_dB / 20),
-                           NULL, NULL};
+                           c->reflections,
+                           c->incoherent,
+                           20e-6 * pow(10, c->floor_dB / 20),
+                           NULL,
+                           NULL};
     struct field_stats st0;
     struct err e;
     if (field_compute(sc, atm, p, n, &fs, &o, out, st ? st : &st0, &e)) {

@@ -23,8 +23,7 @@ int main(void)
     struct scene *bld = case_scene("ground_z_m = 0\nground_material = rigid\n"
                                    "building_material = rigid\nbox_m = 100 -40 130 40 20\n");
     CHECK(open_ && bld, "the scenes load");
-    if (!open_ || !bld)
-        return check_done();
+    if (!open_ || !bld) return check_done();
     double one = 1;
     struct sphere_grid omni;
     case_sphere(&omni, 5, case_omni, &one);
@@ -43,8 +42,7 @@ int main(void)
     for (double z = 2; z < 18 && nw < 4; z += 0.5) {
         double y = -9 + 4.5 * nw, R1 = sqrt(1e4 + y * y + (z - 10) * (z - 10));
         double R2 = sqrt(1e4 + y * y + (z + 10) * (z + 10));
-        if (cabs(1 + R1 / R2 * cexp(I * k * (R2 - R1))) > 1.3)
-            pw[nw++] = v3(100, y, z);
+        if (cabs(1 + R1 / R2 * cexp(I * k * (R2 - R1))) > 1.3) pw[nw++] = v3(100, y, z);
     }
     for (int i = 0; i < NB; i++)
         pb[i] = v3(145 + 5 * (i % 6), i < 6 ? -5 : 5, 1.5);
@@ -61,7 +59,9 @@ int main(void)
     for (int i = 0; i < NB; i++)
         shadow = fmin(shadow, case_spl(b0[i], 0) - (cabs(b1[i]) > 0 ? case_spl(b1[i], 0) : -300));
     char what[200];
-    snprintf(what, sizeof what, "2 kHz: the shadow behind the building is deeper than 15 dB (at least %.1f dB)", shadow);
+    snprintf(what, sizeof what,
+             "2 kHz: the shadow behind the building is deeper than 15 dB (at least %.1f dB)",
+             shadow);
     CHECK(shadow > 15, what);
     double gain = mean_dB(f1, NF) - mean_dB(f0, NF);
     snprintf(what, sizeof what,
@@ -72,9 +72,10 @@ int main(void)
     double worst = 0;
     for (int i = 0; i < nw; i++)
         worst = fmax(worst, fabs(case_spl(w1[i], 0) - case_spl(w0[i], 0) - 20 * log10(2)));
-    snprintf(what, sizeof what,
-             "%d receivers on the facade: +6.02 dB re the open ground within 0.5 dB (worst %.3f dB)",
-             nw, worst);
+    snprintf(
+        what, sizeof what,
+        "%d receivers on the facade: +6.02 dB re the open ground within 0.5 dB (worst %.3f dB)", nw,
+        worst);
     CHECK(worst < 0.5 && nw == 4, what);
     /* threads, with reflections on the building */
     double d = case_threads(bld, air, &omni, src, pf, NF, &c);

@@ -10,8 +10,7 @@
 /* The on-axis phasor of a beam launched at the origin along +x with tube
  * vectors w e_y, w e_z converging to foci at Fy and Fz (0: no focus), at
  * receivers x[0..n). */
-static void focused(const double *x, int n, double Fy, double Fz, double f_Hz,
-                    double complex *out)
+static void focused(const double *x, int n, double Fy, double Fz, double f_Hz, double complex *out)
 {
     struct profile *air = profile_uniform(293.15, 101325, 0);
     struct medium m;
@@ -33,9 +32,12 @@ static void focused(const double *x, int n, double Fy, double Fz, double f_Hz,
     env.max_path_m = 1000, env.step_m = 7, env.floor_Pa = 0;
     const double w = 0.5;
     double complex a0 = 1;
-    struct beam_start b = {{v3(0, 0, 0), v3(1 / m.c, 0, 0), {v3(0, w, 0), v3(0, 0, w)},
-                            {v3(0, Fy ? -w / (m.c * Fy) : 0, 0), v3(0, 0, Fz ? -w / (m.c * Fz) : 0)}},
-                           &a0};
+    struct beam_start b = {
+        {v3(0, 0, 0),
+         v3(1 / m.c, 0, 0),
+         {v3(0, w, 0), v3(0, 0, w)},
+         {v3(0, Fy ? -w / (m.c * Fy) : 0, 0), v3(0, 0, Fz ? -w / (m.c * Fz) : 0)}},
+        &a0};
     struct contrib c;
     contrib_init(&c, 1);
     struct beam_stats st = {0, 0, 0, 0};
@@ -63,9 +65,12 @@ int main(void)
     double dphi_point = carg(point[1] / point[0] * cexp(-I * k * (x[1] - x[0])));
     CHECK_NEAR(dphi_line, -M_PI / 2, 1e-6, "past a line focus the phase is pi/2 behind (rad)");
     CHECK_NEAR(fabs(dphi_point), M_PI, 1e-6, "past a point focus the phase is pi behind (rad)");
-    double ratio_line = cabs(line[1] / line[0]), want_line = sqrt(fabs(1 - x[0] / 80) / fabs(1 - x[1] / 80));
-    double ratio_point = cabs(point[1] / point[0]), want_point = fabs(1 - x[0] / 80) / fabs(1 - x[1] / 80);
-    CHECK_NEAR(ratio_line, want_line, 1e-9, "the amplitude follows the line-focused tube, |J|^(-1/2)");
+    double ratio_line = cabs(line[1] / line[0]),
+           want_line = sqrt(fabs(1 - x[0] / 80) / fabs(1 - x[1] / 80));
+    double ratio_point = cabs(point[1] / point[0]),
+           want_point = fabs(1 - x[0] / 80) / fabs(1 - x[1] / 80);
+    CHECK_NEAR(ratio_line, want_line, 1e-9,
+               "the amplitude follows the line-focused tube, |J|^(-1/2)");
     CHECK_NEAR(ratio_point, want_point, 1e-9, "and the point-focused one");
     return check_done();
 }

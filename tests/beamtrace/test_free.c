@@ -54,8 +54,7 @@ int main(void)
                     double exact = 20 * log10(pd / dist[i] / 20e-6) - alpha * dist[i];
                     worst_abs = fmax(worst_abs, fabs(L - exact));
                     for (int j = i + 1; j < NDIST; j++) {
-                        if (dist[j] != 2 * dist[i])
-                            continue;
+                        if (dist[j] != 2 * dist[i]) continue;
                         double drop = L - case_spl(out[k * NDIST + j], 0) - alpha * dist[i];
                         worst = fmax(worst, fabs(drop - 20 * log10(2)));
                     }
@@ -83,8 +82,8 @@ int main(void)
         case_field(NULL, air, &dir, src, p, 4 * NDIST, &c, out2, NULL);
         for (int k = 0; k < 4; k++)
             for (int i = 0; i < NDIST; i++) {
-                double exact = 20 * log10(directional_abs(dirs[k]) / dist[i] / 20e-6) -
-                               alpha * dist[i];
+                double exact =
+                    20 * log10(directional_abs(dirs[k]) / dist[i] / 20e-6) - alpha * dist[i];
                 e2 = fmax(e2, fabs(case_spl(out[k * NDIST + i], 0) - exact));
                 e1 = fmax(e1, fabs(case_spl(out2[k * NDIST + i], 0) - exact));
             }
@@ -111,7 +110,8 @@ int main(void)
         struct case_run c = case_defaults();
         double d = case_threads(NULL, air, &dir, src, p, 4 * NDIST, &c);
         char what[120];
-        snprintf(what, sizeof what, "1 and 2 threads: the same levels (largest difference %.3g dB)", d);
+        snprintf(what, sizeof what, "1 and 2 threads: the same levels (largest difference %.3g dB)",
+                 d);
         CHECK(d <= 1e-9, what);
     }
     free(omni.p);

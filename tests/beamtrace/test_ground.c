@@ -13,8 +13,7 @@
  * Simpson's rule; the lower half-plane by w(z) = 2 e^(-z^2) - w(-z). */
 static double complex faddeeva(double complex z)
 {
-    if (cimag(z) < 0 && (cabs(z) > 6 || cimag(z) < -2))
-        return 2 * cexp(-z * z) - faddeeva(-z);
+    if (cimag(z) < 0 && (cabs(z) > 6 || cimag(z) < -2)) return 2 * cexp(-z * z) - faddeeva(-z);
     if (cabs(z) > 6) {
         double complex f = z;
         for (int n = 60; n >= 1; n--)
@@ -53,10 +52,10 @@ static double excess_dB(double complex p, double R1)
 }
 
 struct imp_result {
-    double worst_pw;           /* vs the plane-wave two-ray field, away from nulls */
-    double worst_pw_all;       /* the same everywhere */
-    double worst_steep;        /* vs Weyl-van der Pol where |w| > 3, away from nulls */
-    double most;               /* the largest departure from Weyl-van der Pol */
+    double worst_pw;     /* vs the plane-wave two-ray field, away from nulls */
+    double worst_pw_all; /* the same everywhere */
+    double worst_steep;  /* vs Weyl-van der Pol where |w| > 3, away from nulls */
+    double most;         /* the largest departure from Weyl-van der Pol */
 };
 
 /* Receivers at distances d[0..n) (along a direction of azimuth turned by
@@ -90,10 +89,8 @@ static struct imp_result impedance_case(const struct scene *sc, const struct pro
                "plane-wave two-ray %7.2f dB, Weyl-van der Pol %7.2f dB, |w| %.2f\n",
                sigma / 1000, f, hs, hr, d[i], got, pw, sw, cabs(w));
         r.worst_pw_all = fmax(r.worst_pw_all, fabs(got - pw));
-        if (pw > -6)
-            r.worst_pw = fmax(r.worst_pw, fabs(got - pw));
-        if (cabs(w) > 3 && sw > -6)
-            r.worst_steep = fmax(r.worst_steep, fabs(got - sw));
+        if (pw > -6) r.worst_pw = fmax(r.worst_pw, fabs(got - pw));
+        if (cabs(w) > 3 && sw > -6) r.worst_steep = fmax(r.worst_steep, fabs(got - sw));
         r.most = fmax(r.most, fabs(got - sw));
     }
     return r;
@@ -106,16 +103,17 @@ int main(void)
     CHECK_NEAR(creal(faddeeva(I)), 0.427583576155807, 1e-9, "w(i) = e erfc(1)");
     CHECK_NEAR(cimag(faddeeva(1)), 0.607157705841394, 1e-9, "Im w(1) = 2 D(1)/sqrt(pi)");
     {
-        double complex a = faddeeva((6 + 1e-9) * cexp(I * 0.3)), b = faddeeva((6 - 1e-9) * cexp(I * 0.3));
-        CHECK(cabs(a - b) < 1e-6 * cabs(a), "w is continuous where the continued fraction takes over");
+        double complex a = faddeeva((6 + 1e-9) * cexp(I * 0.3)),
+                       b = faddeeva((6 - 1e-9) * cexp(I * 0.3));
+        CHECK(cabs(a - b) < 1e-6 * cabs(a),
+              "w is continuous where the continued fraction takes over");
     }
     const double T = 293.15, pa = 101325, rh = 70, c0 = atmos_sound_speed(T);
     struct profile *air = profile_uniform(T, pa, rh);
     struct scene *rigid = case_scene("ground_z_m = 0\nground_material = rigid\n");
     struct scene *grass = case_scene("ground_z_m = 0\nground_material = db 200000\n");
     CHECK(rigid && grass, "the ground scenes load");
-    if (!rigid || !grass)
-        return check_done();
+    if (!rigid || !grass) return check_done();
     double one = 1.0;
     struct sphere_grid omni;
     case_sphere(&omni, 5, case_omni, &one);
@@ -149,7 +147,8 @@ int main(void)
      * §5.9 gives 2.40, 5.86, 5.98, 6.02, 6.02 dB (hs 5 m, hr 1 m, 100 Hz,
      * c = 343 m/s); here c is that of 20 C air */
     {
-        static const double d[5] = {10, 50, 100, 500, 1000}, pub[5] = {2.40, 5.86, 5.98, 6.02, 6.02};
+        static const double d[5] = {10, 50, 100, 500, 1000},
+                            pub[5] = {2.40, 5.86, 5.98, 6.02, 6.02};
         double k = 2 * M_PI * 100 / c0, worst = 0, worst_pub = 0;
         vec3 p[5], src = v3(0, 0, 5);
         for (int i = 0; i < 5; i++)
@@ -160,7 +159,8 @@ int main(void)
         for (int i = 0; i < 5; i++) {
             double R1 = hypot(d[i], 4), alpha = atmos_absorption_dBpm(100, T, pa, rh);
             double got = case_spl(g[i], 0) - 20 * log10(1 / 20e-6) + alpha * R1 + 20 * log10(R1);
-            double exact = excess_dB(cexp(I * k * R1) / R1 + cexp(I * k * hypot(d[i], 6)) / hypot(d[i], 6), R1);
+            double exact = excess_dB(
+                cexp(I * k * R1) / R1 + cexp(I * k * hypot(d[i], 6)) / hypot(d[i], 6), R1);
             worst = fmax(worst, fabs(got - exact));
             worst_pub = fmax(worst_pub, fabs(exact - pub[i]));
         }
@@ -189,8 +189,7 @@ int main(void)
         for (int i = 0; i < N; i++) {
             double d = p[i].x, R1 = hypot(d, 8), R2 = hypot(d, 12);
             double exact = excess_dB(cexp(I * k * R1) / R1 + cexp(I * k * R2) / R2, R1);
-            if (exact < -6)
-                continue;
+            if (exact < -6) continue;
             used++;
             double got = case_spl(g[i], 0) - 20 * log10(1 / 20e-6) + alpha * R1 + 20 * log10(R1);
             worst = fmax(worst, fabs(got - exact));
@@ -279,7 +278,8 @@ int main(void)
         struct case_run c = case_defaults();
         double dmax = case_threads(grass, air, &omni, src, p, N, &c);
         char what[120];
-        snprintf(what, sizeof what, "1 and 2 threads over impedance ground: the same levels (%.3g dB)", dmax);
+        snprintf(what, sizeof what,
+                 "1 and 2 threads over impedance ground: the same levels (%.3g dB)", dmax);
         CHECK(dmax <= 1e-9, what);
     }
     free(omni.p);

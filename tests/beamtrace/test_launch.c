@@ -51,15 +51,19 @@ int main(void)
             for (int j = 0; j < g.nlon; j += 5) {
                 vec3 d = frame_sphere_dir(g.lat0 + i * g.dlat, g.lon0 + j * g.dlon);
                 at_node = fmax(at_node, cabs(sphere_grid_at(&g, d) - smooth(d, NULL)));
-                vec3 e = frame_sphere_dir(g.lat0 + (i + 0.37) * g.dlat, g.lon0 + (j + 0.61) * g.dlon);
-                between = fmax(between, cabs(sphere_grid_at(&g, e) - smooth(e, NULL)) / cabs(smooth(e, NULL)));
+                vec3 e =
+                    frame_sphere_dir(g.lat0 + (i + 0.37) * g.dlat, g.lon0 + (j + 0.61) * g.dlon);
+                between = fmax(between, cabs(sphere_grid_at(&g, e) - smooth(e, NULL)) /
+                                            cabs(smooth(e, NULL)));
             }
         CHECK(at_node < 1e-12, "the interpolated sphere passes through its nodes");
         char what[120];
-        snprintf(what, sizeof what, "between nodes (5 deg grid) within 1e-3 of a smooth field (%.2g)", between);
+        snprintf(what, sizeof what,
+                 "between nodes (5 deg grid) within 1e-3 of a smooth field (%.2g)", between);
         CHECK(between < 1e-3, what);
         vec3 pole = v3(0, 0, -1);
-        CHECK(cabs(sphere_grid_at(&g, pole) - smooth(pole, NULL)) < 1e-12, "straight down is the pole node");
+        CHECK(cabs(sphere_grid_at(&g, pole) - smooth(pole, NULL)) < 1e-12,
+              "straight down is the pole node");
         free(g.p);
     }
     /* the retarded geometry against docs/physics.md §4.2:
@@ -92,8 +96,9 @@ int main(void)
         struct moving mv = {2 * M_PI * c.f_Hz / atmos_sound_speed(T), M, c.gamma, c.Rs};
         struct sphere_grid g;
         case_sphere(&g, 5, moving_sphere, &mv);
-        vec3 src = v3(0, 0, 200), dirs[4] = {v3(0, 0, -1), v3_unit(v3(1, 0.2, -1)),
-                                           v3_unit(v3(-1, 0.1, -0.5)), v3_unit(v3(0.4, 0.3, -0.2))};
+        vec3 src = v3(0, 0, 200),
+             dirs[4] = {v3(0, 0, -1), v3_unit(v3(1, 0.2, -1)), v3_unit(v3(-1, 0.1, -0.5)),
+                        v3_unit(v3(0.4, 0.3, -0.2))};
         vec3 p[4];
         for (int k = 0; k < 4; k++)
             p[k] = v3_add(src, v3_scale(dirs[k], 400));

@@ -78,8 +78,7 @@ int main(void)
             struct profile *p = case_linear_c(c0, g);
             for (int b = 0; b < 3; b++) {
                 double ts = elev[b] * M_PI / 180, xi = cos(ts) / (c0 + g * hs);
-                if (xi * c0 >= 1)
-                    continue;
+                if (xi * c0 >= 1) continue;
                 double tg = -acos(xi * c0);
                 double xe = (sin(ts) - sin(tg)) / (xi * g);
                 double te = (atanh(sin(ts)) - atanh(sin(tg))) / g;
@@ -94,13 +93,15 @@ int main(void)
             }
             profile_free(p);
         }
-        CHECK(wx < 1e-3, "linear gradient: ray landing points on the exact circular arcs within 1 mm");
+        CHECK(wx < 1e-3,
+              "linear gradient: ray landing points on the exact circular arcs within 1 mm");
         CHECK(wt < 1e-6, "linear gradient: travel times of the circular arcs within 1 us");
     }
     /* the tube vectors against finite differences of neighbouring rays in a
      * sheared, curved wind and temperature profile */
     {
-        static const double z[6] = {0, 50, 120, 250, 400, 700}, T[6] = {295, 294, 293.5, 292, 291.5, 290};
+        static const double z[6] = {0, 50, 120, 250, 400, 700},
+                            T[6] = {295, 294, 293.5, 292, 291.5, 290};
         static const double wx[6] = {0, 3, 5, 6, 8, 9}, wy[6] = {0, -1, -2, -2, -1, 1};
         struct profile *p = write_profile(6, z, T, wx, wy);
         vec3 x0 = v3(0, 0, 650);
@@ -109,7 +110,12 @@ int main(void)
         const double e0 = -0.3, a0 = 0.5, eps = 1e-6;
         struct ray r[5];
         for (int k = 0; k < 5; k++) {
-            double e = e0 + (k == 1 ? eps : k == 2 ? -eps : 0), az = a0 + (k == 3 ? eps : k == 4 ? -eps : 0);
+            double e = e0 + (k == 1   ? eps
+                             : k == 2 ? -eps
+                                      : 0),
+                   az = a0 + (k == 3   ? eps
+                              : k == 4 ? -eps
+                                       : 0);
             vec3 d = v3(cos(e) * cos(az), cos(e) * sin(az), sin(e));
             memset(&r[k], 0, sizeof r[k]);
             r[k].x = x0, r[k].s = ray_slowness_for_direction(&m0, d);
@@ -130,7 +136,8 @@ int main(void)
         }
         printf("# dynamic ray tracing: relative difference to finite differences %.3g, s.dx %.3g\n",
                worst, inv);
-        CHECK(worst < 1e-6, "tube vectors = finite differences of neighbouring rays (wind shear, 1e-6)");
+        CHECK(worst < 1e-6,
+              "tube vectors = finite differences of neighbouring rays (wind shear, 1e-6)");
         CHECK(inv < 1e-8 + s_dx0, "the tube stays on the wavefront: s.dx = 0 within 1e-8");
         struct medium m;
         profile_at(p, r[0].x.z, &m);
@@ -152,9 +159,11 @@ int main(void)
         CHECK(v3_norm(v3_sub(t0, t1)) < 1e-15 && v3_dot(ray_velocity(&m, sr), N) > 0,
               "and keeps the tangential slowness, leaving the surface");
         vec3 s_still = v3_scale(d, 1 / m.c);
-        vec3 sq = ray_reflect_slowness(&(struct medium){m.c, 0, 0, 0, 0, 0, 0, 0, 0, m.rho}, s_still, N);
+        vec3 sq =
+            ray_reflect_slowness(&(struct medium){m.c, 0, 0, 0, 0, 0, 0, 0, 0, m.rho}, s_still, N);
         vec3 mirror = v3_sub(s_still, v3_scale(N, 2 * v3_dot(s_still, N)));
-        CHECK(v3_norm(v3_sub(sq, mirror)) < 1e-12 * v3_norm(s_still), "still air: the reflection is the mirror image");
+        CHECK(v3_norm(v3_sub(sq, mirror)) < 1e-12 * v3_norm(s_still),
+              "still air: the reflection is the mirror image");
         profile_free(p);
     }
     /* absorption table against lib/atmos */

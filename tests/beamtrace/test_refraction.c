@@ -10,8 +10,7 @@ int main(void)
     struct profile *up = case_linear_c(c0, g), *still = case_linear_c(c0, 0);
     struct scene *rigid = case_scene("ground_z_m = 0\nground_material = rigid\n");
     CHECK(up && still && rigid, "profiles and scene load");
-    if (!up || !still || !rigid)
-        return check_done();
+    if (!up || !still || !rigid) return check_done();
     double one = 1;
     struct sphere_grid omni;
     case_sphere(&omni, 5, case_omni, &one);
@@ -32,17 +31,17 @@ int main(void)
     for (int i = 0; i < N; i++) {
         double rel = case_spl(a[i], 0) - case_spl(b[i], 0);
         printf("# x / x_g %.2f: %.2f dB re still air\n", x[i] / xg, rel);
-        if (x[i] <= 0.6 * xg)
-            lit = fmax(lit, fabs(rel));
-        if (x[i] >= 2 * xg)
-            deep = fmin(deep, -rel);
-        if (isnan(edge) && rel < -6)
-            edge = x[i] / xg;
+        if (x[i] <= 0.6 * xg) lit = fmax(lit, fabs(rel));
+        if (x[i] >= 2 * xg) deep = fmin(deep, -rel);
+        if (isnan(edge) && rel < -6) edge = x[i] / xg;
     }
     char what[200];
-    snprintf(what, sizeof what, "x_g = %.0f m: up to 0.6 x_g the level is within 1.5 dB of still air (%.2f dB)", xg, lit);
+    snprintf(what, sizeof what,
+             "x_g = %.0f m: up to 0.6 x_g the level is within 1.5 dB of still air (%.2f dB)", xg,
+             lit);
     CHECK(lit < 1.5, what);
-    snprintf(what, sizeof what, "the level falls 6 dB below still air between x_g and 1.5 x_g (at %.2f x_g)", edge);
+    snprintf(what, sizeof what,
+             "the level falls 6 dB below still air between x_g and 1.5 x_g (at %.2f x_g)", edge);
     CHECK(edge >= 1 && edge <= 1.5, what);
     snprintf(what, sizeof what, "beyond 2 x_g the shadow is more than 20 dB deep (%.1f dB)", deep);
     CHECK(deep > 20, what);

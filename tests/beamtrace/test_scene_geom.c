@@ -64,8 +64,10 @@ static void compare(const struct scene *s, int n, unsigned long long seed, struc
             int k = (int)(rnd(&st) * s->tr.nt);
             double u = rnd(&st), v = rnd(&st);
             if (u + v > 1) u = 1 - u, v = 1 - v;
-            const double *a = s->tr.v[s->tr.t[k][0]], *b = s->tr.v[s->tr.t[k][1]], *cc = s->tr.v[s->tr.t[k][2]];
-            o = v3(a[0] + u * (b[0] - a[0]) + v * (cc[0] - a[0]), a[1] + u * (b[1] - a[1]) + v * (cc[1] - a[1]),
+            const double *a = s->tr.v[s->tr.t[k][0]], *b = s->tr.v[s->tr.t[k][1]],
+                         *cc = s->tr.v[s->tr.t[k][2]];
+            o = v3(a[0] + u * (b[0] - a[0]) + v * (cc[0] - a[0]),
+                   a[1] + u * (b[1] - a[1]) + v * (cc[1] - a[1]),
                    a[2] + u * (b[2] - a[2]) + v * (cc[2] - a[2]));
             vec3 nn = tris_normal(&s->tr, k);
             if (v3_dot(d, nn) < 0) d = v3_sub(d, v3_scale(nn, 2 * v3_dot(d, nn)));
@@ -87,7 +89,8 @@ static void compare(const struct scene *s, int n, unsigned long long seed, struc
         c->hits += bh;
         if (eh != bh) {
             if (c->rays - c->same_hit < 4)
-                printf("#   ray %d: Embree %d (t %.17g), brute %d (t %.17g)\n", r, eh, eh ? h.t : 0, bh, tb);
+                printf("#   ray %d: Embree %d (t %.17g), brute %d (t %.17g)\n", r, eh, eh ? h.t : 0,
+                       bh, tb);
             continue;
         }
         c->same_hit++;
@@ -100,7 +103,8 @@ static void compare(const struct scene *s, int n, unsigned long long seed, struc
         vec3 nb = kb >= 0 ? tris_normal(&s->tr, kb) : v3(0, 0, 1);
         /* the same surface: the same distance, and the same plane (a tie at a
          * shared edge may pick the other triangle, of the same plane) */
-        if (dt <= 1e-9 * (1 + tb) && (v3_norm(v3_sub(h.n, nb)) < 1e-12 || dt == 0)) c->same_t++;
+        if (dt <= 1e-9 * (1 + tb) && (v3_norm(v3_sub(h.n, nb)) < 1e-12 || dt == 0))
+            c->same_t++;
         else if (c->rays - c->same_t < 4)
             printf("#   ray %d: t %.17g vs %.17g, n (%g %g %g) vs (%g %g %g)\n", r, h.t, tb, h.n.x,
                    h.n.y, h.n.z, nb.x, nb.y, nb.z);
@@ -114,7 +118,9 @@ static struct scene *city(int dem, int nb, struct err *e)
     p += sprintf(p, "name = \"test city\"\n");
     if (dem) {
         char *g = malloc(1 << 16), *q = g;
-        q += sprintf(q, "ncols 9\nnrows 7\nxllcorner -240\nyllcorner -180\ncellsize 60\nNODATA_value -9999\n");
+        q += sprintf(
+            q,
+            "ncols 9\nnrows 7\nxllcorner -240\nyllcorner -180\ncellsize 60\nNODATA_value -9999\n");
         for (int r = 0; r < 7; r++) {
             for (int c = 0; c < 9; c++)
                 q += sprintf(q, " %.3f", 3 * sin(0.7 * c) + 2 * cos(1.1 * r) + 0.25 * c);
@@ -151,7 +157,7 @@ static struct scene *city(int dem, int nb, struct err *e)
     }
     q += sprintf(q, "v -100 100 52\nv -100 100 %g\n", z0);
     for (int k = 0; k < 8; k++) {
-        int a = 2 * k + 1, b = 2 * ((k + 1) % 8) + 1; /* 1-based: bottom a, top a+1 */
+        int a = 2 * k + 1, b = 2 * ((k + 1) % 8) + 1;           /* 1-based: bottom a, top a+1 */
         q += sprintf(q, "f %d %d %d %d\n", a, a + 1, b + 1, b); /* inwards */
         q += sprintf(q, "f %d %d 17\n", b + 1, a + 1);
         q += sprintf(q, "f %d/1 %d/1 -1\n", a, b);
@@ -175,9 +181,10 @@ static void intersections(int dem)
     printf("# %d triangles, %d buildings\n", scene_triangles(s), scene_buildings(s));
     struct cmp c;
     compare(s, 6000, dem ? 99 : 7, &c);
-    printf("# %d rays (%d from surfaces), %d hits; worst |dt| %.3g m\n", c.rays, c.self_starts, c.hits,
-           c.worst_dt);
-    CHECK(c.same_hit == c.rays && c.rays > 5000, "Embree and brute force agree on hit or miss on every ray");
+    printf("# %d rays (%d from surfaces), %d hits; worst |dt| %.3g m\n", c.rays, c.self_starts,
+           c.hits, c.worst_dt);
+    CHECK(c.same_hit == c.rays && c.rays > 5000,
+          "Embree and brute force agree on hit or miss on every ray");
     CHECK(c.same_t == c.rays, "and on the distance (to 1e-9 relative) and the surface hit");
     /* the same from two threads, ray by ray */
     int n = 4000, diff = 0;
@@ -207,8 +214,10 @@ static void intersections(int dem)
     for (int k = 0; k < s->tr.nt; k++) {
         int b = s->tr.bld[k];
         vec3 nn = tris_normal(&s->tr, k);
-        const double *a = s->tr.v[s->tr.t[k][0]], *bb = s->tr.v[s->tr.t[k][1]], *cc = s->tr.v[s->tr.t[k][2]];
-        vec3 m = v3((a[0] + bb[0] + cc[0]) / 3, (a[1] + bb[1] + cc[1]) / 3, (a[2] + bb[2] + cc[2]) / 3);
+        const double *a = s->tr.v[s->tr.t[k][0]], *bb = s->tr.v[s->tr.t[k][1]],
+                     *cc = s->tr.v[s->tr.t[k][2]];
+        vec3 m =
+            v3((a[0] + bb[0] + cc[0]) / 3, (a[1] + bb[1] + cc[1]) / 3, (a[2] + bb[2] + cc[2]) / 3);
         if (b < 0) {
             bad_out += nn.z <= 0;
             continue;
@@ -220,7 +229,8 @@ static void intersections(int dem)
         bad_in += !scene_inside_building(s, b, in);
     }
     printf("# %d building triangles tested\n", tested);
-    CHECK(bad_out == 0, "every normal points to the air (terrain up; 1 mm out of a building is outside it)");
+    CHECK(bad_out == 0,
+          "every normal points to the air (terrain up; 1 mm out of a building is outside it)");
     CHECK(bad_in == 0, "1 mm against a building's normal is inside it");
     scene_free(s);
 }
@@ -230,7 +240,8 @@ static void terrain(void)
     struct err e;
     put("t.asc", "ncols 4\nnrows 3\nxllcenter 100\nyllcenter 200\ncellsize 10\n"
                  "1 2 3 4\n5 6 7 8\n9 10 11.5 12\n");
-    struct scene *s = scene_load(put("t.scene", "ground_dem = t.asc\nground_material = miki 20000\n"), &e);
+    struct scene *s =
+        scene_load(put("t.scene", "ground_dem = t.asc\nground_material = miki 20000\n"), &e);
     CHECK(s != NULL, "a 4 x 3 grid (xllcenter) loads");
     if (!s) {
         printf("# %s\n", e.msg);
@@ -296,7 +307,8 @@ static void terrain(void)
     }
     printf("# range %.6f .. %.6f, sampled %.6f .. %.6f\n", lo, hi, slo, shi);
     /* 4000 steps an edge of ~5 m at slopes < 10: 0.013 m between samples */
-    CHECK(slo >= lo - 1e-12 && shi <= hi + 1e-12, "no sample under the footprint is outside the range found");
+    CHECK(slo >= lo - 1e-12 && shi <= hi + 1e-12,
+          "no sample under the footprint is outside the range found");
     CHECK(slo - lo < 0.02 && hi - shi < 0.02, "and the samples come within 0.02 m of both ends");
     free(g.z);
 }
@@ -304,8 +316,8 @@ static void terrain(void)
 static void footprints(void)
 {
     /* a concave comb, its area by the shoelace formula against the triangles' */
-    double p[][2] = {{0, 0}, {50, 0}, {50, 30}, {40, 30}, {40, 10}, {30, 10}, {30, 30}, {20, 30},
-                     {20, 10}, {10, 10}, {10, 30}, {0, 30}};
+    double p[][2] = {{0, 0},   {50, 0},  {50, 30}, {40, 30}, {40, 10}, {30, 10},
+                     {30, 30}, {20, 30}, {20, 10}, {10, 10}, {10, 30}, {0, 30}};
     int n = 12;
     char why[200];
     CHECK(shape_check(p, &n, why, sizeof why) == 0 && n == 12, "a comb is a simple polygon");
@@ -333,9 +345,10 @@ static void footprints(void)
         star[k][0] = 1e5 + r * cos(a); /* far from the origin, as map coordinates are */
         star[k][1] = -4e5 + r * sin(a);
     }
-    CHECK(shape_check(star, &n, why, sizeof why) == 0, "a clockwise star far from the origin is simple");
+    CHECK(shape_check(star, &n, why, sizeof why) == 0,
+          "a clockwise star far from the origin is simple");
     CHECK(shape_area((const double(*)[2])star, n) > 0, "and is turned counter-clockwise");
-    int (*st)[3] = malloc(80 * sizeof *st);
+    int(*st)[3] = malloc(80 * sizeof *st);
     nt = shape_triangulate((const double(*)[2])star, n, st);
     sum = 0;
     for (int k = 0; k < nt; k++) {
@@ -355,7 +368,8 @@ static void footprints(void)
     free(st);
     double bow[4][2] = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};
     n = 4;
-    CHECK(shape_check(bow, &n, why, sizeof why) < 0 && strstr(why, "self-intersecting footprint: edge 1-2 meets edge 3-4"),
+    CHECK(shape_check(bow, &n, why, sizeof why) < 0 &&
+              strstr(why, "self-intersecting footprint: edge 1-2 meets edge 3-4"),
           "a bow tie is self-intersecting");
     printf("# %s\n", why);
     double touch[5][2] = {{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}};
@@ -364,18 +378,22 @@ static void footprints(void)
           "a corner touching another edge is refused");
     double ring[5][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 0}};
     n = 5;
-    CHECK(shape_check(ring, &n, why, sizeof why) == 0 && n == 4, "a closed ring drops its repeated last corner");
+    CHECK(shape_check(ring, &n, why, sizeof why) == 0 && n == 4,
+          "a closed ring drops its repeated last corner");
     double fold[4][2] = {{0, 0}, {10, 0}, {5, 0}, {5, 5}};
     n = 4;
     CHECK(shape_check(fold, &n, why, sizeof why) < 0, "an edge folding back is refused");
     double line[3][2] = {{0, 0}, {1, 1}, {2, 2}};
     n = 3;
-    CHECK(shape_check(line, &n, why, sizeof why) < 0 && strstr(why, "folds back"), "three corners in a line fold back");
+    CHECK(shape_check(line, &n, why, sizeof why) < 0 && strstr(why, "folds back"),
+          "three corners in a line fold back");
     double sq[4][2] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
-    CHECK(poly_contains((const double(*)[2])sq, 4, 4, 2) && poly_contains((const double(*)[2])sq, 4, 0, 0) &&
+    CHECK(poly_contains((const double(*)[2])sq, 4, 4, 2) &&
+              poly_contains((const double(*)[2])sq, 4, 0, 0) &&
               !poly_contains((const double(*)[2])sq, 4, 4.0000001, 2),
           "contains: edges and corners are inside, just past them is not");
-    CHECK(!poly_inside((const double(*)[2])sq, 4, 4, 2, 1e-6) && poly_inside((const double(*)[2])sq, 4, 3.99, 2, 1e-6),
+    CHECK(!poly_inside((const double(*)[2])sq, 4, 4, 2, 1e-6) &&
+              poly_inside((const double(*)[2])sq, 4, 3.99, 2, 1e-6),
           "strictly inside: not on an edge");
 }
 
@@ -383,7 +401,8 @@ static void meshes(void)
 {
     struct err e;
     /* the unit cube, wound outwards, in ASCII STL, as 12 triangles */
-    static const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    static const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     char stl[8192], *p = stl;
     p += sprintf(p, "solid cube\n");
     for (int f = 0; f < 6; f++)
@@ -391,23 +410,26 @@ static void meshes(void)
             int c[3] = {q[f][0], q[f][1 + h], q[f][2 + h]};
             p += sprintf(p, "facet normal 0 0 0\nouter loop\n");
             for (int k = 0; k < 3; k++)
-                p += sprintf(p, "vertex %d %d %d\n", 10 + 4 * (c[k] & 1), 20 + 4 * (c[k] >> 1 & 1), 8 * (c[k] >> 2 & 1));
+                p += sprintf(p, "vertex %d %d %d\n", 10 + 4 * (c[k] & 1), 20 + 4 * (c[k] >> 1 & 1),
+                             8 * (c[k] >> 2 & 1));
             p += sprintf(p, "endloop\nendfacet\n");
         }
     sprintf(p, "endsolid cube\n");
     put("cube.stl", stl);
     struct scene *s = scene_load(put("m.scene", "mesh = cube.stl 0.5\n"), &e);
-    CHECK(s && scene_triangles(s) == 12 && scene_buildings(s) == 1, "an STL cube, scaled by 0.5: 12 triangles");
+    CHECK(s && scene_triangles(s) == 12 && scene_buildings(s) == 1,
+          "an STL cube, scaled by 0.5: 12 triangles");
     if (s) {
         struct scene_hit h;
-        CHECK(scene_intersect(s, v3(6, 11, 10), v3(0, 0, -1), INFINITY, &h) && h.t == 6 && h.kind == SURF_ROOF &&
-                  h.n.z == 1,
+        CHECK(scene_intersect(s, v3(6, 11, 10), v3(0, 0, -1), INFINITY, &h) && h.t == 6 &&
+                  h.kind == SURF_ROOF && h.n.z == 1,
               "its top at z = 4 is a roof, facing up");
-        CHECK(scene_intersect(s, v3(0, 11, 2), v3(1, 0, 0), INFINITY, &h) && h.t == 5 && h.kind == SURF_FACADE &&
-                  h.n.x == -1,
+        CHECK(scene_intersect(s, v3(0, 11, 2), v3(1, 0, 0), INFINITY, &h) && h.t == 5 &&
+                  h.kind == SURF_FACADE && h.n.x == -1,
               "its side at x = 5 is a facade facing -x");
         CHECK(h.mat->model == MAT_RIGID, "buildings default to rigid");
-        CHECK(scene_inside_building(s, 0, v3(6, 11, 2)) && !scene_inside_building(s, 0, v3(8, 11, 2)),
+        CHECK(scene_inside_building(s, 0, v3(6, 11, 2)) &&
+                  !scene_inside_building(s, 0, v3(8, 11, 2)),
               "inside: by the parity of crossings");
     }
     scene_free(s);

@@ -22,8 +22,7 @@ struct rows {
  * phase that turns with longitude; the poles one value each. */
 static double complex level(double lat, double lon)
 {
-    if (fabs(lat) == 90)
-        return lat > 0 ? 0.02 : 0.05 - 0.01 * I;
+    if (fabs(lat) == 90) return lat > 0 ? 0.02 : 0.05 - 0.01 * I;
     double r = M_PI / 180;
     return (0.05 * fabs(sin(lat * r)) + 0.02 * (1 + cos(lat * r) * sin(lon * r))) *
            cexp(I * lon * r);
@@ -37,8 +36,7 @@ static void rows(struct rows *r, int single_poles)
     for (int i = NLAT - 1; i >= 0; i--)
         for (int j = 0; j < NLON; j++) {
             double lat = -90 + STEP * i, lon = STEP * j;
-            if (single_poles && fabs(lat) == 90 && j > 0)
-                continue;
+            if (single_poles && fabs(lat) == 90 && j > 0) continue;
             r->lat[r->n] = lat, r->lon[r->n] = lon, r->p[r->n] = level(lat, lon);
             r->n++;
         }
@@ -60,7 +58,8 @@ static void test_single_pole(void)
             ok &= ga.p[i * NLON + j] == level(-90 + STEP * i, STEP * j);
     CHECK(ok, "rows in any order land on their nodes");
     if (!CHECK(sphere_rows_grid(&g1, one.lat, one.lon, one.p, one.n, &f) == 0,
-               "a sphere whose poles are one row each is a sphere (it was 'a hole at lat -90, lon 10')"))
+               "a sphere whose poles are one row each is a sphere (it was 'a hole at lat -90, lon "
+               "10')"))
         return;
     CHECK(g1.nlat == ga.nlat && g1.nlon == ga.nlon && g1.lat0 == ga.lat0 && g1.dlat == ga.dlat &&
               g1.lon0 == ga.lon0 && g1.dlon == ga.dlon &&

@@ -36,21 +36,24 @@ static void test_sums(void)
     const long long m[4] = {1, 2, 1, 1};
     const int phase[4] = {1, 1, 1, 1}, none[4] = {0, 0, 0, 0};
     const double complex out[8] = {1, 0.5, I, -1, /* receiver 0 */
-                                   2, 0, 2, 2};   /* receiver 1 */
+                                   2, 0,   2, 2}; /* receiver 1 */
     struct field_harmonic *h;
     int nh = field_harmonics(m, phase, 4, 0, &h);
     double complex P;
     CHECK_NEAR(field_sum(out, 4, 0, &h[0], 0, &P), 1, 1e-15, "1 + i - 1: rms 1");
     CHECK(P == I, "and the phasor i");
-    CHECK_NEAR(field_sum(out, 4, 1, &h[0], 0, &P), 6, 1e-15, "three in phase: 3 times the rms (+9.5 dB)");
+    CHECK_NEAR(field_sum(out, 4, 1, &h[0], 0, &P), 6, 1e-15,
+               "three in phase: 3 times the rms (+9.5 dB)");
     CHECK_NEAR(field_sum(out, 4, 0, &h[1], 0, &P), 0.5, 1e-15, "a harmonic of one source: its own");
     field_harmonics_free(h, nh);
     nh = field_harmonics(m, none, 4, 0, &h);
-    CHECK_NEAR(field_sum(out, 4, 0, &h[0], 0, &P), sqrt(3), 1e-15, "energies: 1 + 1 + 1, rms sqrt 3");
+    CHECK_NEAR(field_sum(out, 4, 0, &h[0], 0, &P), sqrt(3), 1e-15,
+               "energies: 1 + 1 + 1, rms sqrt 3");
     field_harmonics_free(h, nh);
     const double complex ms[8] = {4, 1, 5, 0, 0, 0, 0, 0}; /* mean squares */
     nh = field_harmonics(m, phase, 4, 1, &h);
-    CHECK_NEAR(field_sum(ms, 4, 0, &h[0], 1, &P), 3, 1e-15, "incoherent: mean squares 4 + 5, rms 3");
+    CHECK_NEAR(field_sum(ms, 4, 0, &h[0], 1, &P), 3, 1e-15,
+               "incoherent: mean squares 4 + 5, rms 3");
     field_harmonics_free(h, nh);
     CHECK(field_hits(ms, 2, 4) == 1 && field_hits(out, 2, 4) == 2, "the receivers a beam reached");
 }

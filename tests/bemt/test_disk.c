@@ -30,8 +30,14 @@ static struct disk make_disk(int B, double R, double hub, double chord, double (
     return (struct disk){B, R, hub, NS, st, 0, 0};
 }
 
-static double ideal_twist(double x) { return 8 * M_PI / 180 / x; }
-static double linear_twist(double x) { return (14 - 8 * x) * M_PI / 180; }
+static double ideal_twist(double x)
+{
+    return 8 * M_PI / 180 / x;
+}
+static double linear_twist(double x)
+{
+    return (14 - 8 * x) * M_PI / 180;
+}
 
 static struct disk_flow hover_flow(double omega)
 {
@@ -50,13 +56,14 @@ static void test_ideal_twist(void)
     double CT = L.thrust_N / (rho * A * vt * vt), CP = L.power_W / (rho * A * vt * vt * vt);
     double FM = pow(CT, 1.5) / sqrt(2) / CP;
     char what[160];
-    snprintf(what, sizeof what, "ideal twist: C_T %.6f (0.007496), C_P %.7f (0.0004688), FM %.4f > 0.97",
-             CT, CP, FM);
+    snprintf(what, sizeof what,
+             "ideal twist: C_T %.6f (0.007496), C_P %.7f (0.0004688), FM %.4f > 0.97", CT, CP, FM);
     CHECK(fabs(CT - 0.007496) < 2e-4 && fabs(CP - 0.0004688) < 2e-5 && FM > 0.97, what);
     /* inflow lambda = Vy (1 - a') tan(phi) / (Omega R), nearly uniform */
     double lmin = 1, lmax = 0;
     for (int i = 0; i < NS; i++) {
-        struct element el = {st[i].r_m, st[i].chord_m, st[i].twist_rad, 0.05, 1, 4, 0, 0, thin, NULL};
+        struct element el = {st[i].r_m, st[i].chord_m, st[i].twist_rad, 0.05, 1, 4, 0, 0,
+                             thin,      NULL};
         struct flow fl = {0, 100 * st[i].r_m, rho, 1.81e-5, 340.3};
         struct element_result o;
         element_solve(&el, &fl, &o);
@@ -66,9 +73,11 @@ static void test_ideal_twist(void)
             lmax = fmax(lmax, lam);
         }
     }
-    snprintf(what, sizeof what, "ideal twist: lambda in [%.4f, %.4f] (sqrt(C_T/2) = %.4f), spread < 8 %%",
-             lmin, lmax, sqrt(CT / 2));
-    CHECK((lmax - lmin) / sqrt(CT / 2) < 0.08 && lmin < sqrt(CT / 2) && lmax > sqrt(CT / 2) * 0.98, what);
+    snprintf(what, sizeof what,
+             "ideal twist: lambda in [%.4f, %.4f] (sqrt(C_T/2) = %.4f), spread < 8 %%", lmin, lmax,
+             sqrt(CT / 2));
+    CHECK((lmax - lmin) / sqrt(CT / 2) < 0.08 && lmin < sqrt(CT / 2) && lmax > sqrt(CT / 2) * 0.98,
+          what);
     disk_loads_free(&L);
 }
 
@@ -95,14 +104,15 @@ static void test_leishman(void)
         cp += 4 * lam * lam * lam * x * dx;
     }
     char what[160];
-    snprintf(what, sizeof what, "linear twist, hover: C_T %.6f vs Leishman %.6f (%.2f %%), C_P %.7f vs %.7f (%.2f %%)",
+    snprintf(what, sizeof what,
+             "linear twist, hover: C_T %.6f vs Leishman %.6f (%.2f %%), C_P %.7f vs %.7f (%.2f %%)",
              CT, ct, 100 * (CT / ct - 1), CP, cp, 100 * (CP / cp - 1));
     /* small-angle and swirl differences: within 2 % and 3 % */
     CHECK(fabs(CT / ct - 1) < 0.02 && fabs(CP / cp - 1) < 0.03, what);
     /* momentum theory: ideal power T v_h below the rotor's, FM < 1 */
     double P_ideal = pow(L.thrust_N, 1.5) / sqrt(2 * rho * M_PI * R * R);
-    snprintf(what, sizeof what, "momentum: ideal power %.1f W <= BEMT %.1f W (FM %.3f)", P_ideal, L.power_W,
-             P_ideal / L.power_W);
+    snprintf(what, sizeof what, "momentum: ideal power %.1f W <= BEMT %.1f W (FM %.3f)", P_ideal,
+             L.power_W, P_ideal / L.power_W);
     CHECK(P_ideal <= L.power_W && P_ideal / L.power_W > 0.85, what);
     disk_loads_free(&L);
 }
@@ -121,11 +131,14 @@ static void test_continuity(void)
     element_solve(&el, &fg, &g);
     element_solve(&el, &fc, &c);
     char what[160];
-    snprintf(what, sizeof what, "hover and general branches agree at Vx = 1e-4 Vy: fx %.6f vs %.6f, fphi %.6f vs %.6f",
+    snprintf(what, sizeof what,
+             "hover and general branches agree at Vx = 1e-4 Vy: fx %.6f vs %.6f, fphi %.6f vs %.6f",
              h.fx_Npm, g.fx_Npm, h.fphi_Npm, g.fphi_Npm);
     CHECK(h.found && g.found && fabs(h.fx_Npm / g.fx_Npm - 1) < 1e-3 &&
-              fabs(h.fphi_Npm / g.fphi_Npm - 1) < 1e-3, what);
-    snprintf(what, sizeof what, "a small climb (0.5 m/s) lowers the thrust a little: %.4f < %.4f", c.fx_Npm, g.fx_Npm);
+              fabs(h.fphi_Npm / g.fphi_Npm - 1) < 1e-3,
+          what);
+    snprintf(what, sizeof what, "a small climb (0.5 m/s) lowers the thrust a little: %.4f < %.4f",
+             c.fx_Npm, g.fx_Npm);
     CHECK(c.fx_Npm < g.fx_Npm && c.fx_Npm > 0.95 * g.fx_Npm, what);
     /* the residual is zero at the root */
     struct element_result o;
@@ -158,17 +171,18 @@ static void test_two_methods(void)
         double worst = 0;
         int compared = 0;
         for (int i = 0; i < NS; i++) {
-            struct element el = {st[i].r_m, st[i].chord_m, st[i].twist_rad, d.r_hub_m, d.R_m, 3, 0, 0, thin, &cd0};
+            struct element el = {
+                st[i].r_m, st[i].chord_m, st[i].twist_rad, d.r_hub_m, d.R_m, 3, 0, 0, thin, &cd0};
             struct flow fl = {Vs[k], 70 * st[i].r_m, 1.225, 1.81e-5, 340.3};
             struct element_result o;
             element_solve(&el, &fl, &o);
-            if (o.a < 0 || fx_psi[i] <= 0)
-                continue;
+            if (o.a < 0 || fx_psi[i] <= 0) continue;
             worst = fmax(worst, fabs(fx_psi[i] / o.fx_Npm - 1));
             compared++;
         }
         char what[160];
-        snprintf(what, sizeof what, "climb %g m/s: annulus and Ning residual agree to %.1e at %d thrusting stations",
+        snprintf(what, sizeof what,
+                 "climb %g m/s: annulus and Ning residual agree to %.1e at %d thrusting stations",
                  Vs[k], worst, compared);
         CHECK(worst < 1e-6 && compared > NS / 2, what);
     }
@@ -180,13 +194,15 @@ static void test_two_methods(void)
     f.alpha_disk_rad = M_PI / 2;
     disk_solve(&d, &f, &L, &e);
     char what[128];
-    snprintf(what, sizeof what, "descent 3 m/s: thrust %.1f N > hover %.1f N, every station solved", L.thrust_N, Th);
+    snprintf(what, sizeof what, "descent 3 m/s: thrust %.1f N > hover %.1f N, every station solved",
+             L.thrust_N, Th);
     CHECK(L.thrust_N > Th && L.unsolved == 0, what);
     /* continuity across V -> 0 in edgewise flow */
     f.alpha_disk_rad = 0;
     f.V_mps = 1e-3;
     disk_solve(&d, &f, &L, &e);
-    snprintf(what, sizeof what, "V = 1 mm/s edgewise: thrust %.6f N vs hover %.6f N", L.thrust_N, Th);
+    snprintf(what, sizeof what, "V = 1 mm/s edgewise: thrust %.6f N vs hover %.6f N", L.thrust_N,
+             Th);
     CHECK(L.npsi == 36 && fabs(L.thrust_N / Th - 1) < 1e-4, what);
     disk_loads_free(&L);
 }
@@ -205,8 +221,7 @@ static void test_harmonics(void)
     CHECK(L.npsi == 1, "hover: one azimuth");
     double worst = 0;
     for (int i = 0; i < NS * 18; i++)
-        if (i % 18)
-            worst = fmax(worst, hypot(L.fx_re[i], L.fx_im[i]));
+        if (i % 18) worst = fmax(worst, hypot(L.fx_re[i], L.fx_im[i]));
     CHECK(worst == 0, "hover: no harmonics");
     f.V_mps = 20;
     f.alpha_disk_rad = M_PI / 2;
@@ -224,7 +239,8 @@ static void test_harmonics(void)
         f1[k] = hypot(L.fx_re[s * 18 + 1], L.fx_im[s * 18 + 1]);
     }
     char what[160];
-    snprintf(what, sizeof what, "edgewise: |F_1| at 0.75 R grows with V: %.2f, %.2f, %.2f N/m", f1[0], f1[1], f1[2]);
+    snprintf(what, sizeof what, "edgewise: |F_1| at 0.75 R grows with V: %.2f, %.2f, %.2f N/m",
+             f1[0], f1[1], f1[2]);
     CHECK(f1[0] < f1[1] && f1[1] < f1[2] && f1[0] > 0, what);
     /* the convention: F(psi_j) = F_0 + 2 Re sum_k F_k e^(-i k psi_j) (+ the Nyquist term) */
     double fx_psi[NS * 36] = {0};
@@ -241,13 +257,15 @@ static void test_harmonics(void)
             rec += 2 * (L.fx_re[s * 18 + k] * cos(k * psi) + L.fx_im[s * 18 + k] * sin(k * psi));
         err = fmax(err, fabs(rec - fx_psi[s * 36 + j]));
     }
-    snprintf(what, sizeof what, "F(psi_j) = F_0 + 2 Re sum F_k e^(-i k psi_j) + Nyquist: rebuilt to %.2g N/m", err);
+    snprintf(what, sizeof what,
+             "F(psi_j) = F_0 + 2 Re sum F_k e^(-i k psi_j) + Nyquist: rebuilt to %.2g N/m", err);
     CHECK(err < 1e-9 * fabs(L.fx_re[s * 18]), what);
     /* spin -1 advances at psi = 0: F_1 changes sign */
     double re1 = L.fx_re[s * 18 + 1];
     f.spin = -1;
     disk_solve(&d, &f, &L, &e);
-    CHECK(fabs(L.fx_re[s * 18 + 1] + re1) < 1e-9 * fabs(re1), "spin -1 mirrors the load: Re F_1 changes sign");
+    CHECK(fabs(L.fx_re[s * 18 + 1] + re1) < 1e-9 * fabs(re1),
+          "spin -1 mirrors the load: Re F_1 changes sign");
     disk_loads_free(&L);
 }
 
@@ -264,7 +282,8 @@ static void test_trim_and_errors(void)
     f.alpha_disk_rad = -5 * M_PI / 180;
     CHECK(disk_trim(&d, &f, 1200, &L, &e) == 0, "trim to 1200 N in cruise");
     char what[128];
-    snprintf(what, sizeof what, "trimmed thrust %.9g N at collective %.4f deg", L.thrust_N, f.collective_rad * 180 / M_PI);
+    snprintf(what, sizeof what, "trimmed thrust %.9g N at collective %.4f deg", L.thrust_N,
+             f.collective_rad * 180 / M_PI);
     CHECK(fabs(L.thrust_N - 1200) < 1e-6, what);
     CHECK(disk_trim(&d, &f, 1e7, &L, &e) < 0, "an impossible thrust is refused");
     f.omega_radps = 0;

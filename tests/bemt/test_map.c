@@ -47,7 +47,8 @@ static void test_off_thrust(void)
     p[40].thrust_N = 0.5; /* ct = 0: off by 0.5 N of the 1 N floor */
     size_t off = map_off_thrust(&g, p, kT, &worst, &iw);
     CHECK(off == 3, "off thrust: three points off by more than 1e-6");
-    CHECK(iw == 40 && fabs(worst - 0.5) < 1e-12, "off thrust: the worst, relative to 1 N at ct = 0");
+    CHECK(iw == 40 && fabs(worst - 0.5) < 1e-12,
+          "off thrust: the worst, relative to 1 N at ct = 0");
     free(p);
 }
 

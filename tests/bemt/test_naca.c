@@ -32,12 +32,12 @@ int main(void)
     double tmax = 0, xt = 0, sym = 0;
     for (int i = 0; i < N / 2; i++) {
         double th = y[i] - y[N - 1 - i];
-        if (th > tmax)
-            tmax = th, xt = x[i];
+        if (th > tmax) tmax = th, xt = x[i];
         sym = fmax(sym, fabs(y[i] + y[N - 1 - i]));
     }
     char what[96];
-    snprintf(what, sizeof what, "0012: largest thickness %.5f (0.12, closed-TE form) at x %.3f", tmax, xt);
+    snprintf(what, sizeof what, "0012: largest thickness %.5f (0.12, closed-TE form) at x %.3f",
+             tmax, xt);
     CHECK(fabs(tmax - 0.12) < 2e-4 && fabs(xt - 0.30) < 0.02, what);
     CHECK(sym < 1e-15, "0012 is symmetric");
     CHECK(signed_area(x, y, N) > 0, "counter-clockwise (XFOIL order)");
@@ -48,8 +48,7 @@ int main(void)
     /* camber at x = p = 0.4 is m = 0.04: find the upper point nearest 0.4 */
     int iu = 0;
     for (int i = 0; i < N / 2; i++)
-        if (fabs(x[i] - 0.4) < fabs(x[iu] - 0.4))
-            iu = i;
+        if (fabs(x[i] - 0.4) < fabs(x[iu] - 0.4)) iu = i;
     double yc = 0.5 * (y[iu] + y[N - 1 - iu]);
     snprintf(what, sizeof what, "4412: camber %.4f at x = 0.4 (0.04)", yc);
     CHECK(fabs(yc - 0.04) < 1e-3, what);

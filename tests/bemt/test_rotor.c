@@ -40,8 +40,7 @@ static void test_jobs(void)
         /* the Reynolds numbers the shape's stations see, 45 m/s either way */
         double lo = INFINITY, hi = 0;
         for (int i = 0; i < NST; i++) {
-            if (b.st[i].shape != k)
-                continue;
+            if (b.st[i].shape != k) continue;
             double vr = omega * b.st[i].r_m;
             lo = fmin(lo, rho * fmax(vr - 45, 0.3 * vr) * 0.1 / mu);
             hi = fmax(hi, rho * hypot(vr + 45, 45) * 0.1 / mu);
@@ -51,11 +50,13 @@ static void test_jobs(void)
         int n = first[k + 1] - first[k];
         for (int q = 0; q < n; q++) {
             double e4 = 4 * log10(j[q].re); /* a whole number: four a decade */
-            grid &= fabs(e4 - round(e4)) < 1e-9 && (q == 0 || fabs(e4 - 4 * log10(j[q - 1].re) - 1) < 1e-9);
+            grid &= fabs(e4 - round(e4)) < 1e-9 &&
+                    (q == 0 || fabs(e4 - 4 * log10(j[q - 1].re) - 1) < 1e-9);
             double M = j[q].re * mu / (rho * 0.1) / c;
             double want = M > 0.3 ? round(fmin(M, 0.7) * 100) / 100 : 0;
             mach &= j[q].mach == want;
-            names &= j[q].name == b.shape[k].name && j[q].x == b.shape[k].x && j[q].n == b.shape[k].n;
+            names &=
+                j[q].name == b.shape[k].name && j[q].x == b.shape[k].x && j[q].n == b.shape[k].n;
         }
         covers &= j[0].re <= lo * (1 + 1e-12) && j[n - 1].re >= hi * (1 - 1e-12);
         tight &= j[0].re > lo / pow(10, 0.25) && j[n - 1].re < hi * pow(10, 0.25);
@@ -73,7 +74,8 @@ static void test_sets_and_nearest(void)
 {
     struct blade b;
     make_blade(&b);
-    struct xfoil_job jobs[4] = {{.re = 1e5}, {.re = 2e5, .failed = 1}, {.re = 3e5}, {.re = 4e5, .failed = 1}};
+    struct xfoil_job jobs[4] = {
+        {.re = 1e5}, {.re = 2e5, .failed = 1}, {.re = 3e5}, {.re = 4e5, .failed = 1}};
     for (int q = 0; q < 4; q++) {
         polar_alloc(&jobs[q].polar, 1);
         jobs[q].polar.re = jobs[q].re;
@@ -84,7 +86,8 @@ static void test_sets_and_nearest(void)
     CHECK(sets[0].n == 2 && sets[0].p[0].re == 1e5 && sets[0].p[1].re == 3e5 &&
               strcmp(sets[0].name, "root") == 0,
           "sets: the jobs that did not fail, in order, named after their shape");
-    CHECK(sets[1].n == 0 && strcmp(sets[1].name, "tip") == 0, "sets: a shape whose jobs all failed is empty");
+    CHECK(sets[1].n == 0 && strcmp(sets[1].name, "tip") == 0,
+          "sets: a shape whose jobs all failed is empty");
     CHECK(rotor_nearest_shape(&b, sets, 1) == 0, "nearest: the tip takes the root's polars");
     struct polar_set none[2] = {0};
     CHECK(rotor_nearest_shape(&b, none, 0) == -1, "nearest: -1 when no shape has polars");
@@ -143,7 +146,8 @@ static void test_aero(void)
         st_ok &= ra.stations[i].r_m == b.st[i].r_m && ra.stations[i].chord_m == b.st[i].chord_m &&
                  ra.stations[i].airfoil_ctx == &ra.tabs[b.st[i].shape];
     CHECK(st_ok, "aero: each station takes its shape's table");
-    CHECK(sets[0].p[0].alpha_rad[0] <= -M_PI + 1e-9 && sets[0].p[0].alpha_rad[sets[0].p[0].n - 1] >= M_PI - 1e-9,
+    CHECK(sets[0].p[0].alpha_rad[0] <= -M_PI + 1e-9 &&
+              sets[0].p[0].alpha_rad[sets[0].p[0].n - 1] >= M_PI - 1e-9,
           "aero: the polars extended to +-180 deg");
     double cl, cd;
     airtab_eval(ra.stations[0].airfoil_ctx, 5 * M_PI / 180, 1e5, 0, &cl, &cd);

@@ -42,8 +42,9 @@ static void make_rows(struct rotor_row *rows, int k)
         memset(j, 0, sizeof *j);
         disk_loads_alloc(&j->L, NS, k);
         j->collective0_rad = 0;
-        j->f = (struct disk_flow){120, 1.2, 1.8e-5, 340, 2.0 * i, (i - 6) * M_PI / 180 * 5 / 6,
-                                  i % 2 ? 1 : -1, 0, 24, 0, k};
+        j->f = (struct disk_flow){
+            120, 1.2, 1.8e-5, 340, 2.0 * i, (i - 6) * M_PI / 180 * 5 / 6, i % 2 ? 1 : -1,
+            0,   24,  0,      k};
         j->T_req_N = 500 + 20 * i;
     }
 }
@@ -128,7 +129,8 @@ static void test_threads(void)
     CHECK(calls == 1, "threads: the caller's work meanwhile runs once, done on return");
     int same = 1;
     for (int i = 0; i < NROW; i++)
-        same &= one[i].f.collective_rad == two[i].f.collective_rad && same_loads(&one[i].L, &two[i].L);
+        same &=
+            one[i].f.collective_rad == two[i].f.collective_rad && same_loads(&one[i].L, &two[i].L);
     CHECK(same, "threads: one thread and three give the same bits");
     for (int i = 0; i < NROW; i++)
         disk_loads_free(&one[i].L), disk_loads_free(&two[i].L);
@@ -146,8 +148,7 @@ static void test_failure(void)
     rows_solve(rows, NROW, &d, 1, NULL, NULL);
     int others = 1;
     for (int i = 0; i < NROW; i++)
-        if (i != 4)
-            others &= !rows[i].failed;
+        if (i != 4) others &= !rows[i].failed;
     CHECK(rows[4].failed && strstr(rows[4].why, "cannot be trimmed") &&
               strstr(rows[4].why, "beyond the rotor's capability"),
           "failure: an impossible thrust is kept in its row, with why");

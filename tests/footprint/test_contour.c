@@ -58,7 +58,8 @@ static void test_disc(void)
     CHECK_NEAR(a1, M_PI * 30.3 * 30.3, 1.5, "disc of R = 30.3 m on a 1 m grid: area pi R^2");
     CHECK_NEAR(a2, M_PI * 30.3 * 30.3, 1.5 * 0.25, "on a 0.5 m grid");
     char what[120];
-    snprintf(what, sizeof what, "second order: errors %.3g and %.3g m2, halving h divides by %.2f", e1, e2, e1 / e2);
+    snprintf(what, sizeof what, "second order: errors %.3g and %.3g m2, halving h divides by %.2f",
+             e1, e2, e1 / e2);
     CHECK(e1 / e2 > 3 && e1 / e2 < 5, what);
 }
 
@@ -78,7 +79,8 @@ static void test_annulus(void)
               "the outer ring counter-clockwise, the hole clockwise");
         int owner[2];
         contour_owners(&rings, owner);
-        CHECK(owner[outer] == outer && owner[1 - outer] == outer, "the hole belongs to the outer ring");
+        CHECK(owner[outer] == outer && owner[1 - outer] == outer,
+              "the hole belongs to the outer ring");
         CHECK(rings.p[0].closed && rings.p[1].closed, "rings are closed");
     }
     CHECK_NEAR(contour_region_area(&g, L), want, 0.01 * want, "its area, pi (R2^2 - R1^2), to 1 %");

@@ -34,8 +34,8 @@ static ssize_t read_text(void *ctx, char *buf, size_t n)
  * would write them. */
 static char *header(void)
 {
-    static const char *cols[] = {"wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface",
-                                 "spl_dB"};
+    static const char *cols[] = {"wp",   "t_s",  "m",       "f_Hz",  "rx_m",
+                                 "ry_m", "rz_m", "surface", "spl_dB"};
     char *buf = NULL;
     size_t len = 0;
     FILE *fp = open_memstream(&buf, &len);
@@ -47,10 +47,8 @@ static char *header(void)
     rec_w_end(w, &e);
     fclose(fp);
     char *declared = strstr(buf, "#   trailer: true\n"), *end = strstr(buf, "# end: 0 rows\n");
-    if (end)
-        *end = '\0';
-    if (declared)
-        memmove(declared, declared + 18, strlen(declared + 18) + 1);
+    if (end) *end = '\0';
+    if (declared) memmove(declared, declared + 18, strlen(declared + 18) + 1);
     return buf;
 }
 
@@ -76,10 +74,8 @@ static int load(const char *rows, const struct ground_opts *o, struct ground *g,
     memset(g, 0, sizeof *g);
     struct rec_reader *r = rec_open_fn(read_text, &t, "mem.ecsv", "ground/1", 0, e);
     int rc = r ? ground_read(r, o, g, e) : -1;
-    if (!rc)
-        rc = ground_finish(g, o, e);
-    if (r)
-        rec_close(r);
+    if (!rc) rc = ground_finish(g, o, e);
+    if (r) rec_close(r);
     free(s);
     return rc;
 }
@@ -127,8 +123,7 @@ static void test_weighting(void)
                        "1,2,1,100,5,5,0,ground,90\n1,2,10,1000,5,5,0,ground,50\n";
     int rc = load(rows, &all, &g, &e);
     CHECK(rc == 0, "two waypoints, harmonics at 100 Hz and 1 kHz");
-    if (rc)
-        return;
+    if (rc) return;
     double la[2], l[2];
     la[0] = 10 * log10(pow(10, (80 + iec_a(100)) / 10) + pow(10, (60 + iec_a(1000)) / 10));
     la[1] = 10 * log10(pow(10, (90 + iec_a(100)) / 10) + pow(10, (50 + iec_a(1000)) / 10));
@@ -160,8 +155,7 @@ static void test_selection(void)
     int rc = load(rows, &o, &g, &e);
     CHECK(rc == 0 && g.nwp == 1 && g.rx.n == 1 && g.wp[0].nh == 1,
           "--wp 3 -H 2 --surface roof keep one waypoint, harmonic and receiver");
-    if (!rc)
-        CHECK_NEAR(10 * log10(g.wp[0].E[0]), 51, 1e-12, "... and its level");
+    if (!rc) CHECK_NEAR(10 * log10(g.wp[0].E[0]), 51, 1e-12, "... and its level");
     ground_free(&g);
     o = (struct ground_opts){NULL, 0, 1, 7, 0xf, 0};
     CHECK(load(rows, &o, &g, &e) < 0 && strstr(e.msg, "--wp 7: no such waypoint"),
@@ -184,16 +178,17 @@ static void bad(const char *rows, const struct ground_opts *o, const char *want,
 static void test_bad(void)
 {
     char want[64];
-    snprintf(want, sizeof want, "mem.ecsv:%d: column 9 'spl_dB': the level is nan", header_lines() + 2);
+    snprintf(want, sizeof want, "mem.ecsv:%d: column 9 'spl_dB': the level is nan",
+             header_lines() + 2);
     bad("0,0,1,100,0,0,0,ground,70\n0,0,1,100,1,0,0,ground,nan\n", &all, want,
         "a nan level, with its file, line and column");
     bad("", &all, "no rows: an empty stream", "an empty stream");
     bad("0,0,1,100,0,0,0,ground,70\n0,0,1,100,0,0,0,ground,70\n", &all, "a second row",
         "a row twice");
-    bad("0,0,1,100,0,0,0,ground,70\n0,0,2,200,0,0,0,ground,70\n1,1,1,100,0,0,0,ground,70\n",
-        &all, "waypoint 1 has no harmonic 2", "mixed harmonics: one waypoint lacks one");
-    bad("0,0,1,100,0,0,0,ground,70\n0,0,1,100,1,0,0,ground,70\n1,1,1,100,0,0,0,ground,70\n",
-        &all, "has no level at waypoint 1", "a receiver missing at a waypoint");
+    bad("0,0,1,100,0,0,0,ground,70\n0,0,2,200,0,0,0,ground,70\n1,1,1,100,0,0,0,ground,70\n", &all,
+        "waypoint 1 has no harmonic 2", "mixed harmonics: one waypoint lacks one");
+    bad("0,0,1,100,0,0,0,ground,70\n0,0,1,100,1,0,0,ground,70\n1,1,1,100,0,0,0,ground,70\n", &all,
+        "has no level at waypoint 1", "a receiver missing at a waypoint");
     bad("0,0,1,100,0,0,0,ground,70\n0,0.5,1,100,1,0,0,ground,70\n", &all,
         "waypoint 0 is at t = 0.5 s here", "two times for one waypoint");
     bad("0,0,1,100,0,0,0,ground,70\n0,0,1,101,1,0,0,ground,70\n", &all, "are two runs mixed",
@@ -202,7 +197,8 @@ static void test_bad(void)
         "two waypoints at one time");
     bad("0,0,1,100,0,0,0,lawn,70\n", &all, "unknown surface 'lawn'", "an unknown surface");
     bad("0,0,1,0,0,0,0,ground,70\n", &all, "must be positive", "a frequency of 0 Hz");
-    bad("0,0,1,100,0,0,0,ground,inf\n", &all, "column 9 'spl_dB': outside [-inf, 300]: 'inf'", "a level of +inf");
+    bad("0,0,1,100,0,0,0,ground,inf\n", &all, "column 9 'spl_dB': outside [-inf, 300]: 'inf'",
+        "a level of +inf");
     long long h5[1] = {5};
     struct ground_opts o = {h5, 1, 0, 0, 0xf, 0};
     bad("0,0,1,100,0,0,0,ground,70\n", &o, "no rows left", "-H of a harmonic not in the stream");

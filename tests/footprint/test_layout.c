@@ -92,8 +92,7 @@ static void test_scattered(void)
     for (int i = 0; i < rx.n; i++) {
         long ci = lround((rx.x[i] - L.x0) / L.dx), cj = lround((rx.y[i] - L.y0) / L.dy);
         own &= L.cell[cj * L.nx + ci] == i;
-        if (rx.x[i] < 25 || rx.x[i] > 165 || rx.y[i] < 25 || rx.y[i] > 165)
-            continue;
+        if (rx.x[i] < 25 || rx.x[i] > 165 || rx.y[i] < 25 || rx.y[i] > 165) continue;
         sum += L.area[i];
         n++;
     }
@@ -142,8 +141,7 @@ static void test_roofs(void)
         int i = L.cell[c];
         double x = L.x0 + (c % L.nx) * L.dx, y = L.y0 + (c / L.nx) * L.dy;
         int in = x > 40 && x < 60 && y > 40 && y < 60;
-        if (i >= 0)
-            right &= in == (rx.surf[i] == SURF_ROOF);
+        if (i >= 0) right &= in == (rx.surf[i] == SURF_ROOF);
     }
     for (int i = 0; i < rx.n; i++)
         roof_area += rx.surf[i] == SURF_ROOF ? L.area[i] : 0;

@@ -74,8 +74,7 @@ static void test_max(void)
     CHECK_NEAR(metric_value(MET_LAMAX, E, EA, dt, 4, 4), 20, 1e-12,
                "LAmax = the largest A-weighted L_A,n");
     double silent[2] = {0, 0};
-    CHECK(isinf(metric_max_dB(silent, 2)) && metric_max_dB(silent, 2) < 0,
-          "no sound at all: -inf");
+    CHECK(isinf(metric_max_dB(silent, 2)) && metric_max_dB(silent, 2) < 0, "no sound at all: -inf");
     double withnan[3] = {1, NAN, 1e9};
     CHECK(isnan(metric_max_dB(withnan, 3)), "a nan level makes Lmax nan (not ignored)");
     CHECK(isnan(metric_sel_dB(withnan, dt, 3)), "a nan level makes SEL nan");

@@ -32,15 +32,16 @@ int main(void)
                path, sizeof path) == 0,
           "a box and a clockwise closed polygon load");
     CHECK(s.n == 2 && s.b[0].n == 4 && s.b[0].height_m == 30 && s.b[0].line == 1, "the box");
-    CHECK(s.b[1].n == 4 && polygon_area(s.b[1].x, s.b[1].y, 4) == 100 && s.b[1].line == 2,
-          "the polygon turned counter-clockwise, its repeated corner dropped (as beamtrace has it)");
+    CHECK(
+        s.b[1].n == 4 && polygon_area(s.b[1].x, s.b[1].y, 4) == 100 && s.b[1].line == 2,
+        "the polygon turned counter-clockwise, its repeated corner dropped (as beamtrace has it)");
     outline_free(&s);
     /* refused, as beamtrace refuses them (until this footprint drew the bow
      * tie and took a box of no height with a message of its own) */
     CHECK(load("polygon_m = 10  0 0  10 10  10 0  0 10\n", &s, &e, path, sizeof path) < 0,
           "a self-intersecting polygon is refused");
-    snprintf(want, sizeof want, "%s:1: polygon_m: self-intersecting footprint: edge 1-2 meets edge 3-4",
-             path);
+    snprintf(want, sizeof want,
+             "%s:1: polygon_m: self-intersecting footprint: edge 1-2 meets edge 3-4", path);
     CHECK_STR(e.msg, want, "with beamtrace's message");
     CHECK(load("box_m = 0 0 10 10 5\nbox_m = 0 0 10 10 -3\n", &s, &e, path, sizeof path) < 0,
           "a box of negative height is refused");

@@ -30,8 +30,7 @@ static double off(struct plot_rgb a, struct plot_rgb b)
 
 int main(void)
 {
-    if (!mkdtemp(dir))
-        return 1;
+    if (!mkdtemp(dir)) return 1;
     /* a ramp L = 40 + x / 10 on 60 x 30 nodes of 10 m, and a block of no data */
     enum { NX = 60, NY = 30 };
     static double v[NX * NY];
@@ -44,8 +43,9 @@ int main(void)
     snprintf(svg, sizeof svg, "%s/map.svg", dir);
     struct plot_range r = {40, 100};
     double levels[1] = {70};
-    struct render_in in = {png, 800, 500, &g, PLOT_CMAP_SEQUENTIAL, r, "a ramp", "L [dB]", NULL,
-                           NULL, NULL, -1, levels, 1, NULL, 0};
+    struct render_in in = {
+        png,    800, 500,  &g, PLOT_CMAP_SEQUENTIAL, r, "a ramp", "L [dB]", NULL, NULL, NULL, -1,
+        levels, 1,   NULL, 0};
     struct err e;
     CHECK(render_map(&in, &e) == 0, "a map to PNG");
     struct image im;
@@ -54,7 +54,8 @@ int main(void)
     struct render_page pg;
     render_page(&in, &pg);
     const struct plot_axes *a = &pg.axes;
-    CHECK_NEAR(a->width / a->height, 2.0, 0.01, "equal scales: the 600 x 300 m map is twice as wide as tall");
+    CHECK_NEAR(a->width / a->height, 2.0, 0.01,
+               "equal scales: the 600 x 300 m map is twice as wide as tall");
     /* non-blank: the map area is coloured, many colours */
     int white = 0, total = 0, distinct = 0;
     double last = -1;
@@ -63,8 +64,7 @@ int main(void)
             struct plot_rgb c = pixel(&im, x, y);
             white += c.r > 0.99 && c.g > 0.99 && c.b > 0.99;
             total++;
-            if (fabs(c.g - last) > 1e-9)
-                distinct++, last = c.g;
+            if (fabs(c.g - last) > 1e-9) distinct++, last = c.g;
         }
     CHECK(white < total / 100, "the map is not blank: under 1 % white pixels");
     CHECK(distinct > 50, "the map holds the ramp's many colours");
@@ -73,8 +73,7 @@ int main(void)
     for (int i = 12; i < NX; i += 7) {
         double px, py;
         plot_axes_page(a, i * 10.0 + 2, 200 + 2, &px, &py); /* off the 70 dB contour */
-        if (i == 30)
-            continue;
+        if (i == 30) continue;
         worst = fmax(worst, off(pixel(&im, px, py),
                                 plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, plot_range_t(r, 40 + i))));
     }

@@ -36,18 +36,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     argv[argc++] = "-q";
     argv[argc++] = "--dtheta=10";
     switch (data[0] & 3) {
-    case 0:
-        argv[argc++] = receivers;
-        break;
-    case 1:
-        argv[argc++] = town;
-        break;
-    case 2:
-        argv[argc++] = town, argv[argc++] = receivers;
-        break;
-    case 3:
-        argv[argc++] = fp, argv[argc++] = receivers;
-        break;
+    case 0: argv[argc++] = receivers; break;
+    case 1: argv[argc++] = town; break;
+    case 2: argv[argc++] = town, argv[argc++] = receivers; break;
+    case 3: argv[argc++] = fp, argv[argc++] = receivers; break;
     }
     if (data[0] & 4) argv[argc++] = "--incoherent";
     if (data[0] & 8) argv[argc++] = atmosphere;

@@ -22,10 +22,8 @@ static ssize_t read_mem(void *ctx, char *buf, size_t n)
 {
     struct mem *m = ctx;
     size_t k = m->len - m->pos;
-    if (k > m->chunk)
-        k = m->chunk;
-    if (k > n)
-        k = n;
+    if (k > m->chunk) k = m->chunk;
+    if (k > n) k = n;
     memcpy(buf, m->p + m->pos, k);
     m->pos += k;
     return (ssize_t)k;
@@ -35,15 +33,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    if (size < 1)
-        return 0;
+    if (size < 1) return 0;
     static const char *schemas[] = {NULL, "ground/1", "loads/1", "waypoints/1"};
     struct mem m = {data + 1, size - 1, 0, 1 + (data[0] & 0x1f) * 37};
     struct err e;
-    struct rec_reader *r = rec_open_fn(read_mem, &m, "fuzz", schemas[(data[0] >> 5) & 3],
-                                       REC_CHECK_DECLARED, &e);
-    if (!r)
-        return 0;
+    struct rec_reader *r =
+        rec_open_fn(read_mem, &m, "fuzz", schemas[(data[0] >> 5) & 3], REC_CHECK_DECLARED, &e);
+    if (!r) return 0;
     int n = rec_ncols(r);
     int *h = calloc((size_t)n + 1, sizeof *h);
     for (int i = 0; i < n; i++) {
@@ -51,8 +47,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         enum rec_type t = strncmp(c->datatype, "float", 5) == 0 ? REC_FLOAT64
                           : strncmp(c->datatype, "int", 3) == 0 ? REC_INT64
                                                                 : REC_STRING;
-        if (rec_bind(r, c->name, c->unit, t, REC_NAN_OK, &h[i], &e) < 0)
-            h[i] = -1;
+        if (rec_bind(r, c->name, c->unit, t, REC_NAN_OK, &h[i], &e) < 0) h[i] = -1;
     }
     char *out = NULL;
     size_t outlen = 0;
@@ -63,8 +58,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rec_w_begin(w, &e) == 0) {
         while (rec_next(r, &e) > 0) {
             rec_w_copy_input(w, r);
-            if (rec_w_row(w, &e) < 0)
-                break;
+            if (rec_w_row(w, &e) < 0) break;
         }
     }
     rec_w_end(w, &e);

@@ -32,14 +32,12 @@ int main(int argc, char **argv)
         char **names = NULL;
         int n = 0;
         for (struct dirent *de; (de = readdir(d));) {
-            if (de->d_name[0] == '.')
-                continue;
+            if (de->d_name[0] == '.') continue;
             names = err_xrealloc(names, (size_t)(n + 1) * sizeof *names);
             names[n++] = strdup(de->d_name);
         }
         closedir(d);
-        if (n > 0)
-            qsort(names, (size_t)n, sizeof *names, cmp);
+        if (n > 0) qsort(names, (size_t)n, sizeof *names, cmp);
         for (int i = 0; i < n; i++) {
             char path[4096];
             snprintf(path, sizeof path, "%s/%s", argv[a], names[i]);
@@ -51,11 +49,9 @@ int main(int argc, char **argv)
             uint8_t *buf = NULL;
             size_t len = 0, cap = 0;
             for (;;) {
-                if (len == cap)
-                    buf = err_xrealloc(buf, cap = cap ? 2 * cap : 4096);
+                if (len == cap) buf = err_xrealloc(buf, cap = cap ? 2 * cap : 4096);
                 size_t k = fread(buf + len, 1, cap - len, f);
-                if (k == 0)
-                    break;
+                if (k == 0) break;
                 len += k;
             }
             fclose(f);

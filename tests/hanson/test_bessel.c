@@ -73,7 +73,8 @@ static void test_many(void)
     for (int s = 0; s < NS; s++) {
         bessel_j_all(NMAX, x[s], one);
         for (int n = LO; n <= NMAX; n++)
-            worst = fmax(worst, fabs(J[(n - LO) * NS + s] - one[n]) / (1e-13 + 1e-11 * fabs(one[n])));
+            worst =
+                fmax(worst, fabs(J[(n - LO) * NS + s] - one[n]) / (1e-13 + 1e-11 * fabs(one[n])));
     }
     char what[160];
     snprintf(what, sizeof what,

@@ -88,8 +88,7 @@ static void test_files(void)
     snprintf(path, sizeof path, "%s/vtolnoise-shape-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     int fd = mkstemp(path);
     CHECK(fd >= 0, "temporary file");
-    if (fd < 0)
-        return;
+    if (fd < 0) return;
     FILE *f = fdopen(fd, "w");
     fprintf(f, "x_c,f\n0,2\n1,2\n");
     fclose(f);
@@ -136,9 +135,16 @@ static void test_kernel_with_tables(void)
         fx[s][1] = 60 * z * (0.6 - 0.8 * I), fp[s][1] = 6 * z * (0.3 + 0.4 * I);
         st[s] = (struct hanson_station){z, 0.8 / 12, 0.12 * (1.2 - z), 0.12, fx[s], fp[s]};
     }
-    struct hanson_rotor r = {.B = 3, .R_m = 0.75, .omega_radps = 240, .c0_mps = 340,
-                             .rho0_kgpm3 = 1.225, .M = 0.12, .cos_alpha = -0.5, .K = 1,
-                             .n = 12, .st = st};
+    struct hanson_rotor r = {.B = 3,
+                             .R_m = 0.75,
+                             .omega_radps = 240,
+                             .c0_mps = 340,
+                             .rho0_kgpm3 = 1.225,
+                             .M = 0.12,
+                             .cos_alpha = -0.5,
+                             .K = 1,
+                             .n = 12,
+                             .st = st};
     struct hanson_rotor rt = r;
     rt.thickness = &V, rt.loading = &L;
     double worst = 0;

@@ -18,8 +18,16 @@ enum { NS = 12, K = 2 };
 
 static void make_rotor(struct rotor_block *b, const char *name, int spin, double hx, double hy)
 {
-    *b = (struct rotor_block){.line = 10, .B = 3, .spin = spin, .n = NS, .K = K, .R = 1,
-                              .omega = 150, .hx = hx, .hy = hy, .hz = -0.5};
+    *b = (struct rotor_block){.line = 10,
+                              .B = 3,
+                              .spin = spin,
+                              .n = NS,
+                              .K = K,
+                              .R = 1,
+                              .omega = 150,
+                              .hx = hx,
+                              .hy = hy,
+                              .hz = -0.5};
     snprintf(b->name, sizeof b->name, "%s", name);
     b->r = malloc(sizeof(double) * NS), b->dr = malloc(sizeof(double) * NS);
     b->chord = malloc(sizeof(double) * NS), b->tc = malloc(sizeof(double) * NS);
@@ -57,15 +65,23 @@ static void direct(const struct waypoint *wp, const struct rotor_block *b, vec3 
     struct flight_state fs = {wp->pitch * M_PI / 180, wp->gamma * M_PI / 180, wp->V, wp->c};
     struct hanson_station st[NS];
     for (int s = 0; s < NS; s++)
-        st[s] = (struct hanson_station){b->r[s] / b->R,          b->dr[s] / b->R,
-                                        b->chord[s] / (2 * b->R), b->tc[s],
-                                        b->fx + s * LOADS_NK,      b->fphi + s * LOADS_NK};
+        st[s] =
+            (struct hanson_station){b->r[s] / b->R, b->dr[s] / b->R,      b->chord[s] / (2 * b->R),
+                                    b->tc[s],       b->fx + s * LOADS_NK, b->fphi + s * LOADS_NK};
     struct hanson_observer o;
     double ca;
     observe(&fs, hub_in_heading(fs.pitch_rad, b->hx, b->hy, b->hz), b->spin, mic, &o, &ca);
-    struct hanson_rotor hr = {.B = b->B, .R_m = b->R, .omega_radps = b->omega, .c0_mps = wp->c,
-                              .rho0_kgpm3 = wp->rho, .M = wp->V / wp->c, .cos_alpha = ca, .K = b->K,
-                              .conj_loads = b->spin < 0, .n = b->n, .st = st};
+    struct hanson_rotor hr = {.B = b->B,
+                              .R_m = b->R,
+                              .omega_radps = b->omega,
+                              .c0_mps = wp->c,
+                              .rho0_kgpm3 = wp->rho,
+                              .M = wp->V / wp->c,
+                              .cos_alpha = ca,
+                              .K = b->K,
+                              .conj_loads = b->spin < 0,
+                              .n = b->n,
+                              .st = st};
     double complex CL[8], CV[8];
     hanson_harmonics(&hr, &o, nm, m, CL, CV);
     for (int i = 0; i < nm; i++)
@@ -120,8 +136,7 @@ static void test_amplitudes(struct waypoint *wp)
 static void test_hub(struct waypoint *wp)
 {
     struct err e;
-    vec3 hub = hub_in_heading(wp->pitch * M_PI / 180, wp->rot[1].hx, wp->rot[1].hy,
-                              wp->rot[1].hz);
+    vec3 hub = hub_in_heading(wp->pitch * M_PI / 180, wp->rot[1].hx, wp->rot[1].hy, wp->rot[1].hz);
     vec3 mic[2] = {v3(30, 0, 0), hub};
     double lat[2] = {0}, lon[2] = {0}, rad[2] = {30, 1};
     struct observers ob = {2, mic, lat, lon, rad};
@@ -142,9 +157,10 @@ static void test_checks(struct waypoint *wp)
                              "m B + K must stay below 4096"),
           "m B + K = 4097: refused, the rotor's line named");
     wp->rot[1].have[4 * LOADS_NK + 2] = 0;
-    CHECK(hanson_check(wp, 2, m, &e) == -1 &&
-              !strcmp(e.msg, "w.ecsv: waypoint 7, rotor 'rear', station 4 lacks harmonic 2 (K = 2)"),
-          "a station without a harmonic: refused");
+    CHECK(
+        hanson_check(wp, 2, m, &e) == -1 &&
+            !strcmp(e.msg, "w.ecsv: waypoint 7, rotor 'rear', station 4 lacks harmonic 2 (K = 2)"),
+        "a station without a harmonic: refused");
     wp->rot[1].have[4 * LOADS_NK + 2] = 1;
     double w = hanson_work(3, K, NS, 2, m);
     CHECK(hanson_waypoint_work(wp, 2, m) == 2 * w, "the work: the rotors' kernel terms added");
@@ -156,8 +172,17 @@ int main(void)
     struct rotor_block rot[2];
     make_rotor(&rot[0], "front", 1, 1.5, 1);
     make_rotor(&rot[1], "rear", -1, -1.5, -1);
-    struct waypoint wp = {.file = "w.ecsv", .wp = 7, .line = 3, .pitch = 8, .gamma = -3, .V = 25,
-                          .rho = 1.2, .c = 340, .nrot = 2, .cap = 2, .rot = rot};
+    struct waypoint wp = {.file = "w.ecsv",
+                          .wp = 7,
+                          .line = 3,
+                          .pitch = 8,
+                          .gamma = -3,
+                          .V = 25,
+                          .rho = 1.2,
+                          .c = 340,
+                          .nrot = 2,
+                          .cap = 2,
+                          .rot = rot};
     test_amplitudes(&wp);
     test_hub(&wp);
     test_checks(&wp);

@@ -22,8 +22,7 @@ static int entries(void)
     int n = 0;
     for (const struct dirent *de; d && (de = readdir(d));)
         n += strcmp(de->d_name, ".") != 0 && strcmp(de->d_name, "..") != 0;
-    if (d)
-        closedir(d);
+    if (d) closedir(d);
     return n;
 }
 
@@ -32,15 +31,13 @@ static void slurp(const char *path, char *buf, size_t size)
     FILE *fp = fopen(path, "rb");
     size_t n = fp ? fread(buf, 1, size - 1, fp) : 0;
     buf[n] = '\0';
-    if (fp)
-        fclose(fp);
+    if (fp) fclose(fp);
 }
 
 static int put(const char *path, const char *text, struct err *e)
 {
     struct afile af;
-    if (afile_open(&af, path, e))
-        return -1;
+    if (afile_open(&af, path, e)) return -1;
     fputs(text, af.fp);
     return afile_close(&af, e);
 }

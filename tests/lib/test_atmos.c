@@ -252,8 +252,7 @@ static void test_absorption(void)
                         const double h = atmos_humidity_molar(Ts[i], ps[k], rhs[j]);
                         const double a = atmos_absorption_dBpm(fs[l], Ts[i], ps[k], rhs[j]);
                         const double b = absorption_relaxation_dBpm(fs[l], Ts[i], ps[k], h);
-                        if (rel(a, b) > worst)
-                            worst = rel(a, b);
+                        if (rel(a, b) > worst) worst = rel(a, b);
                     }
         CHECK_NEAR(worst, 0.0, 1e-3, "ISO 9613-1 vs relaxation form (worst relative)");
     }

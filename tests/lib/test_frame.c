@@ -150,8 +150,7 @@ static void test_sphere(void)
     check_vec(frame_sphere_dir(deg(-90), deg(37)), v3(0, 0, -1), "lat -90: straight down");
     check_vec(frame_sphere_dir(deg(90), 0), v3(0, 0, 1), "lat 90: straight up");
     check_vec(frame_sphere_dir(deg(30), deg(-45)),
-              v3(cos(deg(30)) * cos(deg(45)), -cos(deg(30)) * sin(deg(45)), 0.5),
-              "lat 30 lon -45");
+              v3(cos(deg(30)) * cos(deg(45)), -cos(deg(30)) * sin(deg(45)), 0.5), "lat 30 lon -45");
 
     /* Round trip over a grid including the poles and lon = +-180. */
     int bad_dir = 0, bad_lat = 0, bad_lon = 0, bad_range = 0;
@@ -161,17 +160,13 @@ static void test_sphere(void)
             const vec3 d = frame_sphere_dir(la, lo);
             double la2, lo2;
             frame_dir_latlon(d, &la2, &lo2);
-            if (v3_norm(v3_sub(frame_sphere_dir(la2, lo2), d)) > TOL)
-                bad_dir++;
-            if (fabs(la2 - la) > TOL)
-                bad_lat++;
-            if (!(lo2 > -PI && lo2 <= PI))
-                bad_range++;
+            if (v3_norm(v3_sub(frame_sphere_dir(la2, lo2), d)) > TOL) bad_dir++;
+            if (fabs(la2 - la) > TOL) bad_lat++;
+            if (!(lo2 > -PI && lo2 <= PI)) bad_range++;
             /* lon is undefined on the poles; elsewhere compare modulo 2 pi. */
             if (abs(ila) != 90) {
                 double dlo = remainder(lo2 - lo, 2 * PI);
-                if (fabs(dlo) > TOL)
-                    bad_lon++;
+                if (fabs(dlo) > TOL) bad_lon++;
             }
         }
     CHECK(bad_dir == 0, "latlon round trip: directions");

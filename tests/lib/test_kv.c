@@ -20,8 +20,7 @@ static const char *write_tmp(const char *dir, const char *name, const char *text
 int main(void)
 {
     char dir[] = "/tmp/test_kv.XXXXXX";
-    if (!mkdtemp(dir))
-        return 1;
+    if (!mkdtemp(dir)) return 1;
     struct err e;
     const char *scene = "# a scene\n"
                         "name = \"two boxes\"   # with a comment\n"

@@ -50,8 +50,7 @@ static void test_parse(void)
     CHECK(parses("nan", NAN) && parses("NaN", NAN), "nan in any case");
     CHECK(parses("inf", INFINITY) && parses("-inf", -INFINITY) && parses("Infinity", INFINITY),
           "inf, -inf, Infinity");
-    CHECK(parses("123456789012345678901234567890", 1.2345678901234568e29),
-          "more than 19 digits");
+    CHECK(parses("123456789012345678901234567890", 1.2345678901234568e29), "more than 19 digits");
     CHECK(parses("0.000000000000000000000000000001", 1e-30), "many leading zeros");
     CHECK(status_of("") == NUM_EMPTY, "empty field");
     CHECK(status_of(" 1") == NUM_SYNTAX, "leading space");
@@ -147,12 +146,10 @@ static void test_format(void)
         uint64_t bits = next_u64();
         double x;
         memcpy(&x, &bits, sizeof x);
-        if (x != x)
-            continue;
+        if (x != x) continue;
         int n = num_format_double(x, buf);
         double back;
-        if (num_parse_double(buf, (size_t)n, &back) != NUM_OK || back != x ||
-            n >= NUM_BUFSIZE) {
+        if (num_parse_double(buf, (size_t)n, &back) != NUM_OK || back != x || n >= NUM_BUFSIZE) {
             roundtrip = 0;
             CHECK(0, buf);
         }
@@ -201,7 +198,6 @@ static void test_list(void)
     CHECK(num_parse_int_list("", v, 32) == -1, "empty list");
 }
 
-
 /* The shortest of %.15g, %.16g, %.17g that reads back, by printf alone: the
  * reference num_format_double must reproduce byte for byte. */
 static int format_reference(double x, char *buf)
@@ -209,8 +205,7 @@ static int format_reference(double x, char *buf)
     int n = 0;
     for (int p = 15; p <= 17; p++) {
         n = snprintf(buf, NUM_BUFSIZE, "%.*g", p, x);
-        if (p == 17 || strtod(buf, NULL) == x)
-            break;
+        if (p == 17 || strtod(buf, NULL) == x) break;
     }
     return n;
 }
@@ -228,8 +223,7 @@ static void test_format_against_printf(void)
         if (i % 4 == 0) {
             unsigned long long bits = st;
             memcpy(&x, &bits, sizeof x);
-            if (!isfinite(x) || x == 0)
-                continue;
+            if (!isfinite(x) || x == 0) continue;
         } else if (i % 4 == 1) {
             x = (double)(st % 100000000) / pow(10, (double)(st % 13)) * (st & 1 ? -1 : 1);
         } else if (i % 4 == 2) {
@@ -237,13 +231,11 @@ static void test_format_against_printf(void)
         } else {
             x = pow(10, (double)((int)(st % 40) - 20)) * (1 + (double)(st % 1000) / 1000);
         }
-        if (x == 0)
-            continue;
+        if (x == 0) continue;
         num_format_double(x, a);
         format_reference(x, b);
         total++;
-        if (strcmp(a, b) != 0 && bad++ < 5)
-            printf("# %.17g: %s, printf %s\n", x, a, b);
+        if (strcmp(a, b) != 0 && bad++ < 5) printf("# %.17g: %s, printf %s\n", x, a, b);
     }
     char what[96];
     snprintf(what, sizeof what, "num_format_double = the printf reference on %d values", total);

@@ -29,8 +29,8 @@ int main(void)
           "whole WxH");
     CHECK(opt_parse_size("1e3", 100, 20000, OPT_SIZE_WHOLE | OPT_SIZE_W_ALONE, &w, &h) < 0,
           "a whole number is digits");
-    CHECK(opt_parse_size("99999999999999999999", 100, 20000, OPT_SIZE_WHOLE | OPT_SIZE_W_ALONE,
-                         &w, &h) < 0,
+    CHECK(opt_parse_size("99999999999999999999", 100, 20000, OPT_SIZE_WHOLE | OPT_SIZE_W_ALONE, &w,
+                         &h) < 0,
           "a whole number out of range");
     return check_done();
 }

@@ -52,18 +52,23 @@ static void test_sequential(void)
     double worst = 0;
     for (size_t i = 0; i < sizeof viridis_check / sizeof viridis_check[0]; i++) {
         struct plot_rgb c = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, viridis_check[i][0] / 255);
-        worst = fmax(worst, fmax(fabs(c.r - viridis_check[i][1]),
-                                 fmax(fabs(c.g - viridis_check[i][2]), fabs(c.b - viridis_check[i][3]))));
+        worst = fmax(worst,
+                     fmax(fabs(c.r - viridis_check[i][1]),
+                          fmax(fabs(c.g - viridis_check[i][2]), fabs(c.b - viridis_check[i][3]))));
     }
     CHECK_NEAR(worst, 0, 0.003, "viridis fit within 0.003 of 16 published entries off its knots");
     struct plot_rgb c0 = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 0),
                     c1 = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 1);
-    CHECK(fabs(c0.r - 0.267004) < 1e-9 && fabs(c0.b - 0.329415) < 1e-9, "t = 0 is viridis' first entry");
-    CHECK(fabs(c1.r - 0.993248) < 1e-9 && fabs(c1.g - 0.906157) < 1e-9, "t = 1 is viridis' last entry");
-    struct plot_rgb below = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, -3), above = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 7);
+    CHECK(fabs(c0.r - 0.267004) < 1e-9 && fabs(c0.b - 0.329415) < 1e-9,
+          "t = 0 is viridis' first entry");
+    CHECK(fabs(c1.r - 0.993248) < 1e-9 && fabs(c1.g - 0.906157) < 1e-9,
+          "t = 1 is viridis' last entry");
+    struct plot_rgb below = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, -3),
+                    above = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 7);
     CHECK(below.r == c0.r && above.g == c1.g, "t outside [0, 1] is clamped");
     struct plot_rgb nd = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, NAN);
-    CHECK(nd.r == plot_nodata.r && nd.g == plot_nodata.g && nd.b == plot_nodata.b, "NaN is the no-data colour");
+    CHECK(nd.r == plot_nodata.r && nd.g == plot_nodata.g && nd.b == plot_nodata.b,
+          "NaN is the no-data colour");
 
     /* perceptual order: viridis was designed with lightness J' linear in
      * CAM02-UCS; in CIELAB its L* is linear in t to about 1.3 units.  Check
@@ -76,14 +81,14 @@ static void test_sequential(void)
     for (int k = 0; k <= 64; k++) {
         double lab[3];
         rgb_to_lab(plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, k / 64.0), lab);
-        if (!(lab[0] > prevL))
-            rising = 0;
+        if (!(lab[0] > prevL)) rising = 0;
         prevL = lab[0];
         worstL = fmax(worstL, fabs(lab[0] - (lab0[0] + (lab1[0] - lab0[0]) * k / 64.0)));
     }
     CHECK(rising, "the sequential map's CIELAB lightness rises strictly (65 samples)");
     char what[120];
-    snprintf(what, sizeof what, "its lightness is linear in t within 2 L* (off by %.2f at most)", worstL);
+    snprintf(what, sizeof what, "its lightness is linear in t within 2 L* (off by %.2f at most)",
+             worstL);
     CHECK(worstL < 2, what);
     double l0[3], l1[3];
     rgb_to_lab(c0, l0);
@@ -99,10 +104,8 @@ static void test_diverging(void)
         double a[3], b[3];
         rgb_to_lab(plot_cmap_rgb(PLOT_CMAP_DIVERGING, 0.5 + k / 64.0), a);
         rgb_to_lab(plot_cmap_rgb(PLOT_CMAP_DIVERGING, 0.5 - k / 64.0), b);
-        if (fabs(a[0] - b[0]) > 0.5)
-            symmetric = 0;
-        if (!(a[0] < prev + 1e-9))
-            monotone = 0;
+        if (fabs(a[0] - b[0]) > 0.5) symmetric = 0;
+        if (!(a[0] < prev + 1e-9)) monotone = 0;
         prev = a[0];
     }
     CHECK(symmetric, "diverging map: lightness at 1/2 +- s equal within 0.5 L*");
@@ -121,11 +124,14 @@ static void test_ticks_ranges(void)
 {
     struct plot_ticks t;
     plot_ticks_nice(0, 97, 6, &t);
-    CHECK(t.n == 5 && t.step == 20 && t.v[0] == 0 && t.v[4] == 80, "nice ticks of [0, 97]: 0, 20 .. 80");
+    CHECK(t.n == 5 && t.step == 20 && t.v[0] == 0 && t.v[4] == 80,
+          "nice ticks of [0, 97]: 0, 20 .. 80");
     plot_ticks_nice(-3.7, 12.2, 8, &t);
-    CHECK(t.n == 8 && t.step == 2 && t.v[0] == -2 && t.v[7] == 12, "nice ticks of [-3.7, 12.2]: -2, 0 .. 12");
+    CHECK(t.n == 8 && t.step == 2 && t.v[0] == -2 && t.v[7] == 12,
+          "nice ticks of [-3.7, 12.2]: -2, 0 .. 12");
     plot_ticks_step(-180, 180, 30, &t);
-    CHECK(t.n == 13 && t.v[0] == -180 && t.v[6] == 0 && t.v[12] == 180, "ticks every 30 of [-180, 180]");
+    CHECK(t.n == 13 && t.v[0] == -180 && t.v[6] == 0 && t.v[12] == 180,
+          "ticks every 30 of [-180, 180]");
     plot_ticks_nice(0.1, 0.35, 5, &t);
     CHECK(t.step == 0.05 && t.n == 6, "nice ticks of [0.1, 0.35]: step 0.05");
     char buf[32];
@@ -145,20 +151,25 @@ static void test_ticks_ranges(void)
     CHECK(plot_range_auto(v, 5, 20, &r) == 0 && r.lo == 55 && r.hi == 80,
           "with at most 20 dB below the maximum: [55, 80]");
     double c[] = {63, 63};
-    CHECK(plot_range_auto(c, 2, 0, &r) == 0 && r.lo == 62 && r.hi == 64, "a constant field: [v - 1, v + 1]");
+    CHECK(plot_range_auto(c, 2, 0, &r) == 0 && r.lo == 62 && r.hi == 64,
+          "a constant field: [v - 1, v + 1]");
     double none[] = {NAN, INFINITY};
     CHECK(plot_range_auto(none, 2, 0, &r) == -1, "no finite value: no range");
     double d[] = {-1.2, 3.7, NAN};
-    CHECK(plot_range_symmetric(d, 3, &r) == 0 && r.lo == -4 && r.hi == 4, "symmetric range of -1.2, 3.7: [-4, 4]");
+    CHECK(plot_range_symmetric(d, 3, &r) == 0 && r.lo == -4 && r.hi == 4,
+          "symmetric range of -1.2, 3.7: [-4, 4]");
     double z[] = {0, 0};
-    CHECK(plot_range_symmetric(z, 2, &r) == 0 && r.lo == -1 && r.hi == 1, "symmetric range of zeros: [-1, 1]");
+    CHECK(plot_range_symmetric(z, 2, &r) == 0 && r.lo == -1 && r.hi == 1,
+          "symmetric range of zeros: [-1, 1]");
     struct err e;
-    CHECK(plot_range_parse("-10.5:80", &r, &e) == 0 && r.lo == -10.5 && r.hi == 80, "parse -10.5:80");
+    CHECK(plot_range_parse("-10.5:80", &r, &e) == 0 && r.lo == -10.5 && r.hi == 80,
+          "parse -10.5:80");
     CHECK(plot_range_parse("80:40", &r, &e) == -1 && strstr(e.msg, "LO < HI"), "80:40 is refused");
     CHECK(plot_range_parse("40", &r, &e) == -1 && strstr(e.msg, "LO:HI"), "40 is not a range");
     CHECK(plot_range_parse("nan:3", &r, &e) == -1, "nan:3 is refused");
     CHECK(plot_range_parse("1:2x", &r, &e) == -1, "1:2x is refused");
-    CHECK_NEAR(plot_range_t((struct plot_range){40, 80}, 50), 0.25, 1e-15, "50 is at 1/4 of [40, 80]");
+    CHECK_NEAR(plot_range_t((struct plot_range){40, 80}, 50), 0.25, 1e-15,
+               "50 is at 1/4 of [40, 80]");
 }
 
 /* The colour of pixel (x, y) of an RGB24 image. */
@@ -189,12 +200,12 @@ static void test_figure(const char *dir)
      * of [0, 4] x [0, 2] at (40, 20) of size 320 x 120 */
     struct plot *p = plot_open(png, 400, 200, &e);
     CHECK(p != NULL, "plot_open a PNG");
-    if (!p)
-        return;
+    if (!p) return;
     struct plot_axes a = {40, 20, 320, 120, 0, 4, 0, 2};
     struct plot_range r = {0, 10};
     double v[8] = {0, 2.5, 5, 10, NAN, 7.5, 12, -3};
-    CHECK(plot_raster(p, &a, v, 4, 2, 0.5, 1, 0.5, 1, PLOT_CMAP_SEQUENTIAL, r, &e) == 0, "plot_raster");
+    CHECK(plot_raster(p, &a, v, 4, 2, 0.5, 1, 0.5, 1, PLOT_CMAP_SEQUENTIAL, r, &e) == 0,
+          "plot_raster");
     /* a grid larger than the axes is clipped to it */
     double big[1] = {5};
     plot_raster(p, &a, big, 1, 1, 2, 10, 1, 10, PLOT_CMAP_DIVERGING, r, &e);
@@ -210,20 +221,17 @@ static void test_figure(const char *dir)
     const struct image *img = &im;
     int loaded = image_load(png, &im) == 0;
     CHECK(loaded && im.w == 400 && im.h == 200, "the PNG reads back, 400 x 200");
-    if (!loaded)
-        return;
+    if (!loaded) return;
     /* cell (i, j) has its centre at page (80 i + 80, 140 - 60 j - 30) */
     int ok = 1;
     for (int j = 0; j < 2; j++)
         for (int i = 0; i < 4; i++) {
             int x = 80 * i + 80, y = 110 - 60 * j;
-            if (j == 1 && i == 0)
-                continue; /* NaN, checked below */
-            if (j == 1)
-                y = 65; /* the red line crosses the top row at y = 50 */
-            struct plot_rgb want = plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, plot_range_t(r, v[j * 4 + i]));
-            if (!same_colour(pixel_at(img, x, y), want))
-                ok = 0;
+            if (j == 1 && i == 0) continue; /* NaN, checked below */
+            if (j == 1) y = 65;             /* the red line crosses the top row at y = 50 */
+            struct plot_rgb want =
+                plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, plot_range_t(r, v[j * 4 + i]));
+            if (!same_colour(pixel_at(img, x, y), want)) ok = 0;
         }
     CHECK(ok, "every cell has the colour of its value, clamped outside the range");
     CHECK(same_colour(pixel_at(img, 80, 65), plot_nodata), "the NaN cell is no-data grey");
@@ -239,8 +247,10 @@ static void test_figure(const char *dir)
     for (int k = 1; k < 10; k++) {
         double val = k;
         int y = (int)(140 - val * 12);
-        if (!same_colour(pixel_at(img, 375, y), plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, (val - 0.5 / 12) / 10)) &&
-            !same_colour(pixel_at(img, 375, y), plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, (val + 0.5 / 12) / 10)))
+        if (!same_colour(pixel_at(img, 375, y),
+                         plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, (val - 0.5 / 12) / 10)) &&
+            !same_colour(pixel_at(img, 375, y),
+                         plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, (val + 0.5 / 12) / 10)))
             bar = 0;
     }
     CHECK(bar, "the colour bar shows value v at the height of v in its range");
@@ -248,8 +258,7 @@ static void test_figure(const char *dir)
     for (int y = 0; y < 18; y++)
         for (int x = 150; x < 250; x++) {
             struct plot_rgb c = pixel_at(img, x, y);
-            if (c.r + c.g + c.b < 1.5)
-                dark++;
+            if (c.r + c.g + c.b < 1.5) dark++;
         }
     CHECK(dark > 20, "the title is drawn (dark pixels above the axes)");
     image_free(&im);
@@ -266,22 +275,18 @@ static void test_figure(const char *dir)
         char head[4096] = "";
         size_t n = fp ? fread(head, 1, sizeof head - 1, fp) : 0;
         head[n] = 0;
-        if (fp)
-            fclose(fp);
+        if (fp) fclose(fp);
         CHECK(strstr(head, "<svg") != NULL, "the SVG file holds an <svg> element");
     }
     /* a discarded figure leaves the file at its path as it was, or none */
     p = plot_open(png, 100, 100, &e);
-    if (p)
-        plot_discard(p);
+    if (p) plot_discard(p);
     loaded = image_load(png, &im) == 0;
     CHECK(loaded && im.w == 400 && im.h == 200, "plot_discard leaves the old file as it was");
-    if (loaded)
-        image_free(&im);
+    if (loaded) image_free(&im);
     unlink(png);
     p = plot_open(png, 100, 100, &e);
-    if (p)
-        plot_discard(p);
+    if (p) plot_discard(p);
     CHECK(access(png, F_OK) != 0, "plot_discard leaves no file");
     unlink(svg);
 }

@@ -18,8 +18,7 @@ static long read_as(const char *s, const char *schema, struct err *e)
 {
     struct src src = {s, strlen(s), 0, SIZE_MAX};
     struct rec_reader *r = rec_open_fn(read_src, &src, "t.csv", schema, 0, e);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     long rows = 0;
     int st;
     while ((st = rec_next(r, e)) > 0)
@@ -31,9 +30,9 @@ static long read_as(const char *s, const char *schema, struct err *e)
 static const char *wp_names = "wp,t_s,x_m,y_m,z_m,heading_deg,pitch_deg,gamma_deg,V_mps,"
                               "alpha_disk_deg,rho_kgpm3,c_mps,rotor,blades,R_m,hub_x_m,hub_y_m,"
                               "hub_z_m,spin,omega_radps,ct,w_in_mps,collective_deg,power_W";
-static const char *wp_row[] = {"0",   "2.5", "0",  "0",    "-100", "0",   "2",  "0",
-                               "30",  "-3",  "1.2", "340", "fl",   "3",   "1.92", "2.39",
-                               "1.5", "-1",  "1",  "70",   "0.01", "5",   "12", "50000"};
+static const char *wp_row[] = {"0",   "2.5", "0",   "0",   "-100", "0", "2",    "0",
+                               "30",  "-3",  "1.2", "340", "fl",   "3", "1.92", "2.39",
+                               "1.5", "-1",  "1",   "70",  "0.01", "5", "12",   "50000"};
 enum { WP_NCOL = sizeof wp_row / sizeof *wp_row };
 
 /* A plain-CSV waypoints/1 stream of one row with column `col` (0-based) set
@@ -51,8 +50,7 @@ static void wp_case(int col, const char *v, const char *want, const char *what)
     long rows = read_as(text, "waypoints/1", &e);
     int ok = want ? rows < 0 && strstr(e.msg, want) != NULL : rows == 1;
     CHECK(ok, what);
-    if (!ok)
-        printf("#   got: %s\n", rows < 0 ? e.msg : "(read)");
+    if (!ok) printf("#   got: %s\n", rows < 0 ? e.msg : "(read)");
 }
 
 static void test_rows(void)
@@ -172,20 +170,17 @@ static void test_keys(void)
     kv = vehicle_with("hub_radius_m = 1.92\n", &e);
     CHECK(!kv && strstr(e.msg, ":1: key 'hub_radius_m': 1.92 is outside [0, R_m) (R_m = 1.92)"),
           "a key against another key set further down: hub_radius_m = R_m refused at its line");
-    if (kv)
-        kv_free(kv);
+    if (kv) kv_free(kv);
     kv = vehicle_with("hub_radius_m = 0.3\n", &e);
     CHECK(kv != NULL, "hub_radius_m below R_m reads");
     kv_free(kv);
     kv = vehicle_with("spin = 1 -1 2 1\n", &e);
     CHECK(!kv && strstr(e.msg, ":1: key 'spin': value 3, 2, is outside {-1, 1}"),
           "a value of a many-valued key: its place in the list");
-    if (kv)
-        kv_free(kv);
+    if (kv) kv_free(kv);
     kv = vehicle_with("mass_kg = inf\n", &e);
     CHECK(!kv && strstr(e.msg, "key 'mass_kg': inf is outside (0, 1e6]"), "an infinite mass");
-    if (kv)
-        kv_free(kv);
+    if (kv) kv_free(kv);
 }
 
 /* Every column of the waypoint block has one range in every stream that
@@ -199,7 +194,8 @@ static void test_agreement(void)
         int same = wp && s, n = 0;
         for (int i = 0; same && i < wp->nfields; i++) {
             const struct schema_field *a = &wp->fields[i], *b = schema_field_find(s, a->name);
-            const char *ta = a->range ? a->range->text : "", *tb = b && b->range ? b->range->text : "";
+            const char *ta = a->range ? a->range->text : "",
+                       *tb = b && b->range ? b->range->text : "";
             if (!b || strcmp(ta, tb) != 0) {
                 printf("# %s: %s '%s' in waypoints/1, '%s' in %s\n", others[k], a->name, ta, tb,
                        others[k]);

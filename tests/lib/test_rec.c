@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static struct rec_reader *open_str(struct src *src, const char *s, size_t chunk,
-                                   const char *schema, struct err *e)
+static struct rec_reader *open_str(struct src *src, const char *s, size_t chunk, const char *schema,
+                                   struct err *e)
 {
     *src = (struct src){s, strlen(s), 0, chunk};
     return rec_open_fn(read_src, src, "test", schema, 0, e);
@@ -115,8 +115,7 @@ static void test_forms(void)
     r = open_str(&src, omap, 1000, NULL, &e);
     CHECK(r && strcmp(rec_schema(r), "none/1") == 0 && rec_nhistory(r) == 2,
           "the !!omap form of meta");
-    if (r)
-        CHECK_STR(rec_col(r, 0)->description, "x, in m", "a quoted description");
+    if (r) CHECK_STR(rec_col(r, 0)->description, "x, in m", "a quoted description");
     rec_close(r);
 
     /* binding errors */
@@ -174,8 +173,7 @@ static void test_reorder(void)
             ok = 0;
             break;
         }
-        if (s1 <= 0)
-            break;
+        if (s1 <= 0) break;
         ok = rec_num(ra, hx[0]) == rec_num(rb, hx[1]) && rec_num(ra, hy[0]) == rec_num(rb, hy[1]);
     }
     CHECK(ok, "columns in another order give the same values");
@@ -257,8 +255,8 @@ static ssize_t read_gen(void *ctx, char *buf, size_t n)
                 g->len = (size_t)snprintf(g->line, sizeof g->line, "a_m,b,c\n");
                 g->header_done = 1;
             } else if (g->made < g->rows) {
-                g->len = (size_t)snprintf(g->line, sizeof g->line, "%ld,%.17g,name%ld\n",
-                                          g->made, g->made * 0.1, g->made % 7);
+                g->len = (size_t)snprintf(g->line, sizeof g->line, "%ld,%.17g,name%ld\n", g->made,
+                                          g->made * 0.1, g->made % 7);
                 g->made++;
             } else {
                 break;
@@ -281,8 +279,7 @@ static size_t heap_after(long rows)
     while (rec_next(r, &e) > 0) {
         if (g.made % 1000 == 0) {
             struct mallinfo2 mi = mallinfo2();
-            if (mi.uordblks > peak)
-                peak = mi.uordblks;
+            if (mi.uordblks > peak) peak = mi.uordblks;
         }
     }
     rec_close(r);
@@ -304,8 +301,7 @@ static long read_rows(const char *s, size_t chunk, struct err *e)
 {
     struct src src;
     struct rec_reader *r = open_str(&src, s, chunk, NULL, e);
-    if (!r)
-        return -1;
+    if (!r) return -1;
     long rows = 0;
     int st;
     while ((st = rec_next(r, e)) > 0)
@@ -320,8 +316,7 @@ static void check_refused(const char *s, const char *want, const char *what)
     struct err e1, e2;
     long n1 = read_rows(s, 100000, &e1), n2 = read_rows(s, 1, &e2);
     CHECK(n1 < 0 && n2 < 0 && strstr(e1.msg, want) && strcmp(e1.msg, e2.msg) == 0, what);
-    if (n1 >= 0 || !strstr(e1.msg, want))
-        printf("#   got: %s\n", n1 < 0 ? e1.msg : "(read)");
+    if (n1 >= 0 || !strstr(e1.msg, want)) printf("#   got: %s\n", n1 < 0 ? e1.msg : "(read)");
 }
 
 static void check_read(const char *s, long rows, const char *what)
@@ -329,8 +324,7 @@ static void check_read(const char *s, long rows, const char *what)
     struct err e1, e2;
     long n1 = read_rows(s, 100000, &e1), n2 = read_rows(s, 1, &e2);
     CHECK(n1 == rows && n2 == rows, what);
-    if (n1 < 0)
-        printf("#   got: %s\n", e1.msg);
+    if (n1 < 0) printf("#   got: %s\n", e1.msg);
 }
 
 /* The writer's "# end: N rows" line, and the reader's check of it
@@ -368,11 +362,13 @@ static void test_trailer(void)
         cut[n] = '\0';
         refused += read_rows(cut, 7, &e) < 0;
     }
-    CHECK(tried > 0 && refused == tried, "the stream cut at any byte after its names row is refused");
+    CHECK(tried > 0 && refused == tried,
+          "the stream cut at any byte after its names row is refused");
     memcpy(cut, out, outlen - 14);
     cut[outlen - 14] = '\0';
-    check_refused(cut, "test:14: the stream ends without its '# end: N rows' line: the stage that "
-                       "wrote it did not finish",
+    check_refused(cut,
+                  "test:14: the stream ends without its '# end: N rows' line: the stage that "
+                  "wrote it did not finish",
                   "no end line: refused with the file and line");
     free(cut);
 
@@ -389,7 +385,8 @@ static void test_trailer(void)
         rec_w_end(w, &e);
         fclose(fp);
         CHECK(strcmp(plain, mode == REC_HEADER_NAMES ? "x_m\n1\n" : "1\n") == 0,
-              mode == REC_HEADER_NAMES ? "--header=names: no trailer" : "--header=none: no trailer");
+              mode == REC_HEADER_NAMES ? "--header=names: no trailer"
+                                       : "--header=none: no trailer");
         free(plain);
     }
 
@@ -421,13 +418,14 @@ static void test_trailer(void)
     check_refused(s, "test:11: the stream's end line says 3 rows but has 2", "too many rows said");
     snprintf(s, sizeof s, "%s# end: 1 rows\n", head);
     check_refused(s, "test:11: the stream's end line says 1 rows but has 2", "too few rows said");
-    const char *garbled[] = {"# end: two rows\n", "# end: 2 row\n", "# end: 2 rows x\n",
-                             "# end: -2 rows\n", "# end:\n", "# end: 99999999999999999999 rows\n"};
+    const char *garbled[] = {"# end: two rows\n", "# end: 2 row\n",
+                             "# end: 2 rows x\n", "# end: -2 rows\n",
+                             "# end:\n",          "# end: 99999999999999999999 rows\n"};
     for (size_t i = 0; i < sizeof garbled / sizeof *garbled; i++) {
         snprintf(s, sizeof s, "%s%s", head, garbled[i]);
         char what[80];
-        snprintf(what, sizeof what, "a garbled end line is refused: %.*s", (int)strlen(garbled[i]) - 1,
-                 garbled[i]);
+        snprintf(what, sizeof what, "a garbled end line is refused: %.*s",
+                 (int)strlen(garbled[i]) - 1, garbled[i]);
         check_refused(s, "test:11: garbled end line", what);
     }
     snprintf(s, sizeof s, "%s# end: 2 rows\n3\n", head);
@@ -488,8 +486,7 @@ static void test_nul(void)
             char what[160];
             snprintf(what, sizeof what, "%s (read %zu bytes at a time)", cases[k].what, chunk);
             CHECK(ok, what);
-            if (!ok)
-                printf("#   got: %s\n", e.msg);
+            if (!ok) printf("#   got: %s\n", e.msg);
             rec_close(r);
         }
     }
@@ -552,7 +549,8 @@ static void test_header_lines(void)
          "test:5: malformed column entry", "a column entry without its datatype"},
         {HEAD "# meta:\n#   schema: x\n#    ! odd\na\n1\n", "test:8: cannot read this meta line",
          "a meta line that is neither entry nor item"},
-        {HEAD "# meta:\n#   9x: 1\na\n1\n", "test:7: cannot read this meta line", "a meta key that is no key"},
+        {HEAD "# meta:\n#   9x: 1\na\n1\n", "test:7: cannot read this meta line",
+         "a meta key that is no key"},
         {HEAD "# meta:\n#   trailer: 'true\na\n1\n", "test:7: malformed meta value",
          "an unterminated quote in meta.trailer"},
         {HEAD "# meta:\n#   history: [a, 'b c'\na\n1\n", "test:7: malformed meta value",
@@ -574,8 +572,8 @@ static void test_header_lines(void)
                2, "a flow history, a flow value and an item list under another key");
     struct src src;
     struct err e;
-    struct rec_reader *r = open_str(&src, HEAD "# meta:\n#   history: [a, 'b c', \"d\"]\na\n1\n",
-                                    1000, NULL, &e);
+    struct rec_reader *r =
+        open_str(&src, HEAD "# meta:\n#   history: [a, 'b c', \"d\"]\na\n1\n", 1000, NULL, &e);
     CHECK(r && rec_nhistory(r) == 3 && strcmp(rec_history(r, 1), "b c") == 0 &&
               strcmp(rec_history(r, 2), "d") == 0,
           "meta.history as a flow sequence: three lines, unquoted");

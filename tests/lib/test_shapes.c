@@ -32,7 +32,7 @@ static int refused(const char *key, const char *text, const char *want)
     struct kv *kv = scene(text);
     struct shape s;
     struct err e;
-    int rc = !kv ? 0
+    int rc = !kv                         ? 0
              : strcmp(key, "box_m") == 0 ? shape_read_box(kv, 0, &s, &e)
                                          : shape_read_polygon(kv, 0, &s, &e);
     char msg[700];

@@ -59,8 +59,7 @@ static void test_places(void)
     CHECK(ok, "every direction is the row of its latitude and longitude");
     free(at);
     for (size_t k = 0; k < r.n; k++)
-        if (r.lon[k] > 180)
-            r.lon[k] -= 360;
+        if (r.lon[k] > 180) r.lon[k] -= 360;
     CHECK(build(&r, 0, &g, &at, &f) == 0 && g.nlon == 12 && r.lon[at[1 * 12 + 9]] == -90,
           "longitudes as -180..180: lon -90 is lon 270");
     free(at);
@@ -131,8 +130,7 @@ static void test_faults(void)
           "a pole row between the grid's longitudes is off the grid");
     grid(&r, 10, 0, 36, 0);
     for (size_t k = 0; k < r.n; k++)
-        if (r.lat[k] == 0)
-            r.lat[k] = 5;
+        if (r.lat[k] == 0) r.lat[k] = 5;
     CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LAT_UNEVEN, "uneven latitudes");
     r.n = 0;
     for (int i = 0; i < 26; i++)
@@ -144,7 +142,8 @@ static void test_faults(void)
     for (int i = 0; i < 18; i++)
         for (int j = 0; j < 36; j++)
             add(&r, -85 + 10.0 * i, 10.0 * j);
-    CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LAT_RANGE && f.lo == -85 && f.hi == 85,
+    CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LAT_RANGE && f.lo == -85 &&
+              f.hi == 85,
           "cell centres -85 .. 85 are not a sphere/1 grid: it holds the poles");
     grid(&r, 10, 5, 36, 0);
     CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LON_RANGE && f.lo == 5,
@@ -174,9 +173,10 @@ static void test_partial(void)
     for (int i = 0; i < 10; i++)
         for (int j = 0; j < 36; j++)
             add(&r, -90 + 10.0 * i, 10.0 * j);
-    CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LAT_RANGE, "a hemisphere is not a sphere");
-    CHECK(build(&r, 1, &g, &at, &f) == 0 && g.nlat == 19 && g.nlon == 36 &&
-              at[0] == 0 && at[9 * 36 + 35] == r.n - 1 && at[10 * 36] == SPHGRID_NONE &&
+    CHECK(build(&r, 0, &g, &at, &f) == -1 && f.fault == SPHGRID_LAT_RANGE,
+          "a hemisphere is not a sphere");
+    CHECK(build(&r, 1, &g, &at, &f) == 0 && g.nlat == 19 && g.nlon == 36 && at[0] == 0 &&
+              at[9 * 36 + 35] == r.n - 1 && at[10 * 36] == SPHGRID_NONE &&
               at[19 * 36 - 1] == SPHGRID_NONE,
           "partial: a hemisphere, the directions above it given by no row");
     free(at);

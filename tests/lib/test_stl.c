@@ -57,7 +57,7 @@ static void small_sphere(struct stl_mesh *m)
             v[2] = c[2] + r * sin(lat);
         }
     int t = 0;
-#define RING(a, b) (2 + ((a) - 1) * NLON + ((b) % NLON))
+#define RING(a, b) (2 + ((a)-1) * NLON + ((b) % NLON))
     for (int b = 0; b < NLON; b++) {
         int *s = m->t[t++], *n = m->t[t++];
         s[0] = 0, s[1] = RING(1, b + 1), s[2] = RING(1, b);
@@ -86,7 +86,8 @@ static void geometry(void)
             u[j] = b[j] - a[j], w[j] = c[j] - a[j], d[j] = a[j] - o;
         }
         want += (d[0] * (u[1] * w[2] - u[2] * w[1]) - d[1] * (u[0] * w[2] - u[2] * w[0]) +
-                 d[2] * (u[0] * w[1] - u[1] * w[0])) / 6;
+                 d[2] * (u[0] * w[1] - u[1] * w[0])) /
+                6;
     }
     CHECK_NEAR(vol, want, 1e-15, "signed volume: the same about the origin as about the centre");
     CHECK(vol > 0 && vol < 4.0 / 3 * M_PI * 0.027, "outward winding: 0 < volume < the sphere's");

@@ -80,8 +80,7 @@ static void test_groups(void)
     CHECK(events("7,1,2,3\n", NULL, ev, sizeof ev, &e) == 0 &&
               strcmp(ev, "B7@2 E7>0 0 nwp=1 2") == 0,
           "one row: a waypoint that begins and ends");
-    CHECK(events("", NULL, ev, sizeof ev, &e) == 0 &&
-              strcmp(ev, "0 nwp=0 0") == 0,
+    CHECK(events("", NULL, ev, sizeof ev, &e) == 0 && strcmp(ev, "0 nwp=0 0") == 0,
           "no rows: no waypoint, 0 at once");
     CHECK(events("5,1,2,3\n5,1,2,3\n2,1,2,3\n9,1,2,3\n", NULL, ev, sizeof ev, &e) == 0 &&
               strcmp(ev, "B5@2 r E5>4 B2@4 E2>5 B9@5 E9>0 0 nwp=3 2") == 0,
@@ -126,8 +125,7 @@ static void test_differs(void)
               "w.csv:5: waypoint 2: column x_m = 10.5 here, 10 on the first row of the waypoint "
               "(line 4): one source position a waypoint",
               "... the why added to the message");
-    CHECK(events("0,0.1,2,3\n0,0.30000000000000004,2,3\n", NULL, ev, sizeof ev,
-                 &e) == -1 &&
+    CHECK(events("0,0.1,2,3\n0,0.30000000000000004,2,3\n", NULL, ev, sizeof ev, &e) == -1 &&
               strstr(e.msg, "column t_s = 0.30000000000000004 here, 0.1 on the first row"),
           "values shown to the digit that differs (round-trip)");
     CHECK(events("0,1,2,3\n0,1,2,3,4\n", NULL, ev, sizeof ev, &e) == -1 &&

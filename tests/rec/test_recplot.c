@@ -32,9 +32,9 @@ static const char *build = "build";
 /* Okabe and Ito, "Color Universal Design" (2008): blue, vermillion, bluish
  * green, reddish purple, the first four colours rec plot gives lines. */
 static const struct plot_rgb blue = {0x00 / 255.0, 0x72 / 255.0, 0xB2 / 255.0},
-                        vermillion = {0xD5 / 255.0, 0x5E / 255.0, 0x00 / 255.0},
-                        green = {0x00 / 255.0, 0x9E / 255.0, 0x73 / 255.0},
-                        purple = {0xCC / 255.0, 0x79 / 255.0, 0xA7 / 255.0};
+                             vermillion = {0xD5 / 255.0, 0x5E / 255.0, 0x00 / 255.0},
+                             green = {0x00 / 255.0, 0x9E / 255.0, 0x73 / 255.0},
+                             purple = {0xCC / 255.0, 0x79 / 255.0, 0xA7 / 255.0};
 
 /* A frame found in the picture: its pixel rows and columns. */
 struct box {
@@ -93,16 +93,14 @@ static int find_frames(const struct image *im, struct box *b, int max)
         for (int i = 0; i < im->w; i++)
             n += dark(pixel(im, i, j));
         if (n >= 0.4 * im->w) {
-            if (j != prev + 1 && nrows < 64)
-                rows[nrows++] = j;
+            if (j != prev + 1 && nrows < 64) rows[nrows++] = j;
             prev = j;
         }
     }
     int nb = 0;
     for (int k = 0; k + 1 < nrows && nb < max; k += 2)
         b[nb++] = (struct box){rows[k], rows[k + 1], -1, -1};
-    if (nrows % 2 || nb == 0)
-        return -1;
+    if (nrows % 2 || nb == 0) return -1;
     for (int i = 0; i < im->w; i++) {
         int n = 0;
         for (int j = b[0].top; j <= b[0].bottom; j++)
@@ -156,17 +154,18 @@ static int coloured(const struct image *im, int i0, int i1, int j0, int j1)
 
 static void test_trajectory(void)
 {
-    if (run("%s/bin/trajopt -q data/vehicles/quad1.vehicle -m data/missions/approach.mission > %s/wp.ecsv",
+    if (run("%s/bin/trajopt -q data/vehicles/quad1.vehicle -m data/missions/approach.mission > "
+            "%s/wp.ecsv",
             build, dir) != 0) {
         CHECK(0, "trajopt writes the approach's waypoints");
         return;
     }
-    CHECK(run("%s/bin/rec plot -x t_s -y V_mps -y ct --by rotor --markers --size 640x480 -o %s/two.png %s/wp.ecsv",
+    CHECK(run("%s/bin/rec plot -x t_s -y V_mps -y ct --by rotor --markers --size 640x480 -o "
+              "%s/two.png %s/wp.ecsv",
               build, dir, dir) == 0,
           "rec plot: speed and thrust coefficients by rotor from trajopt's waypoints");
     struct image im = {0};
-    if (!CHECK(load("two.png", &im) == 0, "cairo reads the PNG back"))
-        return;
+    if (!CHECK(load("two.png", &im) == 0, "cairo reads the PNG back")) return;
     CHECK(im.w == 640 && im.h == 480, "the page is --size 640x480");
     struct box b[8];
     int nb = find_frames(&im, b, 8);
@@ -193,7 +192,8 @@ static void test_trajectory(void)
     double worst = 0;
     for (int k = 0; k < 4; k++)
         worst = fmax(worst, closest(&im, four[k], b[1].right + 1, im.w, b[1].top, b[1].bottom));
-    CHECK(worst <= 2 / 255.0, "the legend shows the four rotors in the palette's first four colours");
+    CHECK(worst <= 2 / 255.0,
+          "the legend shows the four rotors in the palette's first four colours");
 
     /* V(t = 0) = 36 m/s (the mission's start); V runs from 0 to 36 m/s, whose
      * range, widened to multiples of 5 m/s (a nice step of about 36/8), is
@@ -204,22 +204,27 @@ static void test_trajectory(void)
     CHECK(hit > 0 && hit == near, "the speed line starts at 36 m/s on a 0 to 40 m/s axis (3 px)");
     unload(&im);
 
-    CHECK(run("%s/bin/rec plot -x t_s -y V_mps -y pitch_deg -y ct_front,ct_rear -o %s/three.png %s/wp.ecsv 2>/dev/null",
+    CHECK(run("%s/bin/rec plot -x t_s -y V_mps -y pitch_deg -y ct_front,ct_rear -o %s/three.png "
+              "%s/wp.ecsv 2>/dev/null",
               build, dir, dir) == 1,
           "a waypoints stream has no ct_front (states/1 has): exit 1");
-    CHECK(run("%s/bin/trajopt -q --states data/vehicles/quad1.vehicle -m data/missions/approach.mission > %s/st.ecsv",
+    CHECK(run("%s/bin/trajopt -q --states data/vehicles/quad1.vehicle -m "
+              "data/missions/approach.mission > %s/st.ecsv",
               build, dir) == 0 &&
-              run("%s/bin/rec plot -x t_s -y V_mps -y pitch_deg -y ct_front,ct_rear -o %s/three.png %s/st.ecsv",
+              run("%s/bin/rec plot -x t_s -y V_mps -y pitch_deg -y ct_front,ct_rear -o "
+                  "%s/three.png %s/st.ecsv",
                   build, dir, dir) == 0 &&
               load("three.png", &im) == 0,
           "rec plot of trajopt --states, three panels");
     if (im.s) {
         nb = find_frames(&im, b, 8);
         CHECK(nb == 3, "three -y give three panels");
-        CHECK(im.w == 800 && im.h == 100 + 180 * 3, "the default page: 800 wide, 100 + 180 a panel");
+        CHECK(im.w == 800 && im.h == 100 + 180 * 3,
+              "the default page: 800 wide, 100 + 180 a panel");
         if (nb == 3) {
             w = b[2].right - b[2].left;
-            CHECK(count(&im, blue, INSIDE(b[2])) > w / 2 && count(&im, vermillion, INSIDE(b[2])) > w / 2,
+            CHECK(count(&im, blue, INSIDE(b[2])) > w / 2 &&
+                      count(&im, vermillion, INSIDE(b[2])) > w / 2,
                   "ct_front and ct_rear: two lines in two colours in the third panel");
             CHECK(closest(&im, blue, b[2].right + 1, im.w, b[2].top, b[2].bottom) < 0.15 &&
                       closest(&im, blue, b[0].right + 1, im.w, b[0].top, b[0].bottom) > 0.3,
@@ -248,7 +253,8 @@ static void test_table(void)
     write_table("gap.csv", "x,y\n0,1\n1,2\n2,nan\n3,4\n4,5\n");
     struct image im = {0};
     struct box b[4];
-    CHECK(run("%s/bin/rec plot -x x -y y --size 400x300 -o %s/gap.png %s/gap.csv", build, dir, dir) == 0 &&
+    CHECK(run("%s/bin/rec plot -x x -y y --size 400x300 -o %s/gap.png %s/gap.csv", build, dir,
+              dir) == 0 &&
               load("gap.png", &im) == 0 && find_frames(&im, b, 4) == 1,
           "rec plot of a plain CSV table, one panel");
     if (im.s && b[0].right > 0) {
@@ -270,21 +276,24 @@ static void test_table(void)
 
     /* every other point NaN: no two neighbours, no line at all */
     write_table("dots.csv", "x,y\n0,1\n1,nan\n2,3\n3,nan\n4,5\n");
-    CHECK(run("%s/bin/rec plot -x x -y y --size 400x300 -o %s/dots.png %s/dots.csv", build, dir, dir) == 0 &&
+    CHECK(run("%s/bin/rec plot -x x -y y --size 400x300 -o %s/dots.png %s/dots.csv", build, dir,
+              dir) == 0 &&
               load("dots.png", &im) == 0 && find_frames(&im, b, 4) == 1,
           "rec plot of isolated points");
     if (im.s && b[0].right > 0) {
         CHECK(coloured(&im, INSIDE(b[0])) == 0, "isolated points without --markers draw nothing");
         unload(&im);
     }
-    CHECK(run("%s/bin/rec plot --markers -x x -y y --size 400x300 -o %s/dots.png %s/dots.csv", build, dir, dir) == 0 &&
+    CHECK(run("%s/bin/rec plot --markers -x x -y y --size 400x300 -o %s/dots.png %s/dots.csv",
+              build, dir, dir) == 0 &&
               load("dots.png", &im) == 0 && find_frames(&im, b, 4) == 1,
           "rec plot --markers of isolated points");
     if (im.s && b[0].right > 0) {
         int cx = (b[0].left + b[0].right) / 2, cy = (b[0].top + b[0].bottom) / 2;
         CHECK(closest(&im, blue, cx - 1, cx + 2, cy - 1, cy + 2) <= 2 / 255.0,
               "--markers: a dot of the line's colour at (2, 3), the panel's centre");
-        int all = coloured(&im, b[0].left - 5, b[0].right + 6, b[0].top - 5, b[0].bottom + 6), there = coloured(&im, cx - 8, cx + 9, cy - 8, cy + 9);
+        int all = coloured(&im, b[0].left - 5, b[0].right + 6, b[0].top - 5, b[0].bottom + 6),
+            there = coloured(&im, cx - 8, cx + 9, cy - 8, cy + 9);
         CHECK(there > 0 && all > 0 && there < all, "and dots elsewhere (at the panel's corners)");
         unload(&im);
     }
@@ -292,10 +301,8 @@ static void test_table(void)
 
 int main(void)
 {
-    if (getenv("BUILD") && *getenv("BUILD"))
-        build = getenv("BUILD");
-    if (!mkdtemp(dir))
-        return 1;
+    if (getenv("BUILD") && *getenv("BUILD")) build = getenv("BUILD");
+    if (!mkdtemp(dir)) return 1;
     test_trajectory();
     test_table();
     run("rm -rf %s", dir);

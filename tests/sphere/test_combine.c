@@ -37,12 +37,15 @@ static void test_sums(void)
     const struct sph *two[2] = {&a, &a};
     double spread;
     CHECK(sum_spheres(&s, two, 2, 0, "all", &e) == 0, "incoherent sum");
-    CHECK_NEAR(level_change(&a, &s, &spread), 10 * log10(2.0), 1e-9, "two equal spheres: +3.0103 dB");
+    CHECK_NEAR(level_change(&a, &s, &spread), 10 * log10(2.0), 1e-9,
+               "two equal spheres: +3.0103 dB");
     CHECK_NEAR(spread, 0, 1e-9, "... everywhere");
-    CHECK(s.pre == NULL && strcmp(s.source, "all") == 0, "an incoherent sum has no phase; its name is given");
+    CHECK(s.pre == NULL && strcmp(s.source, "all") == 0,
+          "an incoherent sum has no phase; its name is given");
     sph_free(&s);
     CHECK(sum_spheres(&s, two, 2, 1, "coherent", &e) == 0, "coherent sum");
-    CHECK_NEAR(level_change(&a, &s, &spread), 20 * log10(2.0), 1e-9, "a sphere with itself: +6.0206 dB");
+    CHECK_NEAR(level_change(&a, &s, &spread), 20 * log10(2.0), 1e-9,
+               "a sphere with itself: +6.0206 dB");
     CHECK_NEAR(spread, 0, 1e-9, "... everywhere");
     CHECK(s.pre && fabs(s.pre[100] - 2 * a.pre[100]) < 1e-15, "and its phasor is twice the phasor");
     sph_free(&s);
@@ -98,7 +101,8 @@ static void test_diff(void)
     CHECK(zero && isnan(d.delta[0]), "a sphere less itself: 0 dB (nan where both are silent)");
     sph_free(&d);
     diff_spheres(&d, &a, &b, V_SPL, &e);
-    CHECK_NEAR(d.delta[500], sph_spl(&a, 500) - db_from_prms(1), 1e-12, "the difference is L_a - L_b");
+    CHECK_NEAR(d.delta[500], sph_spl(&a, 500) - db_from_prms(1), 1e-12,
+               "the difference is L_a - L_b");
     CHECK(isinf(d.delta[1]) && d.delta[1] > 0, "+inf over a silent direction of b");
     CHECK(d.p[500] == a.p[500], "the difference keeps a's levels");
     sph_free(&d);
@@ -116,8 +120,10 @@ static void test_weighting(void)
     synth(&h3, 10, 100.27, 46.08, omni, NULL);
     h3.m = 3;
     CHECK(weight_sphere(&h1, &e) == 0 && weight_sphere(&h3, &e) == 0, "weight_sphere");
-    CHECK_NEAR(h1.spla[40] - sph_spl(&h1, 40), weight_a_dB(33.42), 1e-12, "spla = spl + A(33.42 Hz)");
-    CHECK_NEAR(h3.spla[7] - sph_spl(&h3, 7), -19.1, 0.05, "A(100.27 Hz), -19.1 dB as IEC at 100 Hz, is applied");
+    CHECK_NEAR(h1.spla[40] - sph_spl(&h1, 40), weight_a_dB(33.42), 1e-12,
+               "spla = spl + A(33.42 Hz)");
+    CHECK_NEAR(h3.spla[7] - sph_spl(&h3, 7), -19.1, 0.05,
+               "A(100.27 Hz), -19.1 dB as IEC at 100 Hz, is applied");
     const struct sph *hs[2] = {&h1, &h3};
     CHECK(overall_spheres(&o, hs, 2, &e) == 0, "overall_spheres");
     CHECK(o.m == 0 && o.f_Hz == 0, "an overall sphere has m = 0, f = 0");
@@ -131,7 +137,8 @@ static void test_weighting(void)
           "an overall sphere does not reduce again");
     CHECK(weight_sphere(&o, &e) == 0, "an overall sphere keeps its own A-weighted level");
     const struct sph *dup[2] = {&h1, &h1};
-    CHECK(overall_spheres(&again, dup, 2, &e) == -1 && strstr(e.msg, "twice"), "a harmonic counted twice is an error");
+    CHECK(overall_spheres(&again, dup, 2, &e) == -1 && strstr(e.msg, "twice"),
+          "a harmonic counted twice is an error");
     sph_free(&o);
     sph_free(&h1);
     sph_free(&h3);

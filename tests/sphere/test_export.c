@@ -18,12 +18,15 @@ static double left_lobe(double lat, double lon)
 static void test_bands(void)
 {
     CHECK(band_index(1000, 1) == 0 && band_index(1000, 0) == 0, "1 kHz is band 0");
-    CHECK(band_index(33.42, 1) == -15 && strcmp(band_nominal(-15), "31.5") == 0, "33.4 Hz is in the 31.5 Hz third");
+    CHECK(band_index(33.42, 1) == -15 && strcmp(band_nominal(-15), "31.5") == 0,
+          "33.4 Hz is in the 31.5 Hz third");
     CHECK(band_index(66.84, 0) == -4, "66.8 Hz is in the 63 Hz octave");
-    CHECK(band_index(1000 * pow(10, 0.05), 1) == 0 && band_index(1000 * pow(10, 0.05) * 1.0001, 1) == 1,
+    CHECK(band_index(1000 * pow(10, 0.05), 1) == 0 &&
+              band_index(1000 * pow(10, 0.05) * 1.0001, 1) == 1,
           "the upper edge 1122 Hz belongs to the 1 kHz third, just above it to 1.25 kHz");
     CHECK(band_index(8000, 0) == 3 && band_index(16000, 0) == 4, "8 kHz is octave 3");
-    CHECK(band_nominal(14) == NULL && strcmp(band_nominal(13), "20000") == 0, "thirds end at 20 kHz");
+    CHECK(band_nominal(14) == NULL && strcmp(band_nominal(13), "20000") == 0,
+          "thirds end at 20 kHz");
 }
 
 /* The value of column col in the row whose THETA and PHI are given. */
@@ -31,13 +34,11 @@ static double nm_value(FILE *fp, double theta, double phi, int col)
 {
     char line[512];
     rewind(fp);
-    if (!fgets(line, sizeof line, fp))
-        return NAN;
+    if (!fgets(line, sizeof line, fp)) return NAN;
     while (fgets(line, sizeof line, fp)) {
         double v[8] = {0};
         int n = sscanf(line, "%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4]);
-        if (n > col && v[1] == theta && v[2] == phi)
-            return v[col];
+        if (n > col && v[1] == theta && v[2] == phi) return v[col];
     }
     return NAN;
 }
@@ -63,7 +64,8 @@ static void test_noisemodelling(void)
     while (fgets(line, sizeof line, fp))
         rows++;
     CHECK(rows == 37 * 72, "one row per direction of the 5 deg grid");
-    CHECK_NEAR(nm_value(fp, 90, 0, 3), 10 * log10(3.0), 0.02, "the dipole's top: +4.77 dB (its DI) re the mean");
+    CHECK_NEAR(nm_value(fp, 90, 0, 3), 10 * log10(3.0), 0.02,
+               "the dipole's top: +4.77 dB (its DI) re the mean");
     CHECK_NEAR(nm_value(fp, -90, 135, 3), 10 * log10(3.0), 0.02, "its bottom likewise");
     CHECK(nm_value(fp, 0, 0, 3) <= -200 + 1e-9, "its silent equator: -200 dB (no sound)");
     CHECK_NEAR(nm_value(fp, 0, 0, 0), 7, 0, "DIR_ID as asked");
@@ -119,7 +121,11 @@ static void test_hemisphere(void)
             continue;
         }
         if (!header) {
-            header = strcmp(line, "wp,t_s,V_mps,alpha_disk_deg,radius_m,theta_deg,phi_deg,L1000_dB,L2000_dB\n") == 0;
+            header =
+                strcmp(
+                    line,
+                    "wp,t_s,V_mps,alpha_disk_deg,radius_m,theta_deg,phi_deg,L1000_dB,L2000_dB\n") ==
+                0;
             continue;
         }
         double v[9];
@@ -128,12 +134,9 @@ static void test_hemisphere(void)
             continue;
         rows++;
         alpha = v[3];
-        if (v[5] == 90 && v[6] == 0)
-            down = v[7];
-        if (v[5] == 90 && v[6] == 90)
-            right = v[7];
-        if (v[5] == 0 && v[6] == 0)
-            nose = v[7];
+        if (v[5] == 90 && v[6] == 0) down = v[7];
+        if (v[5] == 90 && v[6] == 90) right = v[7];
+        if (v[5] == 0 && v[6] == 0) nose = v[7];
     }
     fclose(fp);
     CHECK(header && comments >= 8, "comment lines, then the header row");

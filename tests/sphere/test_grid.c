@@ -30,7 +30,8 @@ static void test_cells(void)
                "the pole's directions share the polar cap 2 pi (1 - cos(step/2))");
     CHECK_NEAR(sph_cell_sr(37, 72, 18), 2 * M_PI / 72 * 2 * sin(2.5 * M_PI / 180), 1e-15,
                "an equatorial cell: dlon (sin 2.5 - sin -2.5)");
-    CHECK_NEAR(sph_cell_sr(37, 72, 3), sph_cell_sr(37, 72, 33), 1e-16, "cells mirror about the equator");
+    CHECK_NEAR(sph_cell_sr(37, 72, 3), sph_cell_sr(37, 72, 33), 1e-16,
+               "cells mirror about the equator");
 }
 
 static void test_power(void)
@@ -45,10 +46,13 @@ static void test_power(void)
         struct err e;
         sph_levels(&s, V_SPL, L, &e);
         struct sph_stats st;
-        CHECK(sphere_stats(L, s.nlat, s.nlon, 10, rhoc, 1, rg, 2, &st, &e) == 0, "stats of an omnidirectional sphere");
+        CHECK(sphere_stats(L, s.nlat, s.nlon, 10, rhoc, 1, rg, 2, &st, &e) == 0,
+              "stats of an omnidirectional sphere");
         double L1 = db_from_prms(1);
         char what[120];
-        snprintf(what, sizeof what, "omnidirectional 93.98 dB at 10 m (%g deg grid): Lw = L + 10 lg(4 pi 100 m^2)", steps[q]);
+        snprintf(what, sizeof what,
+                 "omnidirectional 93.98 dB at 10 m (%g deg grid): Lw = L + 10 lg(4 pi 100 m^2)",
+                 steps[q]);
         CHECK_NEAR(st.lw, L1 + 10 * log10(4 * M_PI * 100), 1e-9, what);
         CHECK_NEAR(st.lmean, L1, 1e-9, "its mean level is its level");
         CHECK_NEAR(st.di, 0, 1e-9, "its directivity index is 0");
@@ -64,7 +68,8 @@ static void test_power(void)
     struct sph_stats st;
     sphere_stats(L, s.nlat, s.nlon, 46.08, 413.3, 1, NULL, 0, &st, &e);
     double W = 4 * M_PI * 46.08 * 46.08 * 1.0 / 413.3;
-    CHECK_NEAR(st.lw, 10 * log10(W / 1e-12), 1e-9, "sound power of 1 Pa at 46.08 m, rho c 413.3: W = 4 pi r^2 p^2 / rho c");
+    CHECK_NEAR(st.lw, 10 * log10(W / 1e-12), 1e-9,
+               "sound power of 1 Pa at 46.08 m, rho c 413.3: W = 4 pi r^2 p^2 / rho c");
     free(L);
     sph_free(&s);
 
@@ -77,7 +82,8 @@ static void test_power(void)
     CHECK_NEAR(st.di, 10 * log10(3.0), 0.01, "its directivity index is 10 lg 3 = 4.77 dB");
     CHECK(st.lmax_lat == -90 && fabs(st.lmax - db_from_prms(1)) < 1e-9,
           "its maximum, 1 Pa, is at the first pole in grid order (-90)");
-    CHECK(isinf(st.lmin) && st.lmin < 0 && st.lmin_lat == 0, "its minimum, -inf, is on the equator");
+    CHECK(isinf(st.lmin) && st.lmin < 0 && st.lmin_lat == 0,
+          "its minimum, -inf, is on the equator");
     free(L);
     sph_free(&s);
 }
@@ -86,11 +92,14 @@ static void test_regions(void)
 {
     struct region r;
     struct err e;
-    CHECK(region_has(&region_F, 0, 350) && region_has(&region_F, 30, 30) && !region_has(&region_F, 0, 31),
+    CHECK(region_has(&region_F, 0, 350) && region_has(&region_F, 30, 30) &&
+              !region_has(&region_F, 0, 31),
           "F holds lon 350 and its edges, not lon 31");
-    CHECK(region_has(&region_R, -30, 180) && !region_has(&region_R, 31, 180) && !region_has(&region_R, 0, 140),
+    CHECK(region_has(&region_R, -30, 180) && !region_has(&region_R, 31, 180) &&
+              !region_has(&region_R, 0, 140),
           "R holds lon 180 at lat -30, not lat 31 or lon 140");
-    CHECK(region_parse("down=-90:-60/0:360", &r, &e) == 0 && region_has(&r, -70, 123) && !region_has(&r, -50, 0),
+    CHECK(region_parse("down=-90:-60/0:360", &r, &e) == 0 && region_has(&r, -70, 123) &&
+              !region_has(&r, -50, 0),
           "a region of all longitudes");
     CHECK(region_parse("x=10:0/0:10", &r, &e) == -1, "LAT0 > LAT1 is refused");
     CHECK(region_parse("x=0:10", &r, &e) == -1, "a region needs both boxes");
@@ -103,7 +112,8 @@ static void test_regions(void)
     sph_levels(&s, V_SPL, L, &e);
     region_parse("thin=10:20/0:360", &r, &e);
     struct sph_stats st;
-    CHECK(sphere_stats(L, s.nlat, s.nlon, 1, 400, 1, &r, 1, &st, &e) == -1 && strstr(e.msg, "holds no direction"),
+    CHECK(sphere_stats(L, s.nlat, s.nlon, 1, 400, 1, &r, 1, &st, &e) == -1 &&
+              strstr(e.msg, "holds no direction"),
           "a region holding no grid direction is an error");
     /* an arithmetic mean for differences */
     for (size_t k = 0; k < sph_ndir(&s); k++) {
@@ -132,9 +142,10 @@ static void test_sample(void)
     struct err e;
     sph_levels(&s, V_SPL, L, &e);
     Ls[0] = sph_sample(L, s.nlat, s.nlon, 0, 2.5, 1);
-    CHECK_NEAR(Ls[0], db_from_energy((db_to_energy(L[18 * 72]) + db_to_energy(L[18 * 72 + 1])) / 2), 1e-12,
-               "levels sample as energies");
-    CHECK(sph_levels(&s, V_SPLA, L, &e) == -1 && strstr(e.msg, "no spla_dBA"), "a sphere without spla_dBA says so");
+    CHECK_NEAR(Ls[0], db_from_energy((db_to_energy(L[18 * 72]) + db_to_energy(L[18 * 72 + 1])) / 2),
+               1e-12, "levels sample as energies");
+    CHECK(sph_levels(&s, V_SPLA, L, &e) == -1 && strstr(e.msg, "no spla_dBA"),
+          "a sphere without spla_dBA says so");
     free(L);
     sph_free(&s);
 }

@@ -45,12 +45,14 @@ static void test_round_trip(void)
     struct sel h2 = {0};
     h2.m[0] = 2, h2.nm = 1;
     rd = sphr_open(path, &e);
-    CHECK(sphr_next(rd, &h2, &back, &e) == 1 && back.n == 1 && back.s[0].m == 2, "-H 2 keeps harmonic 2");
+    CHECK(sphr_next(rd, &h2, &back, &e) == 1 && back.n == 1 && back.s[0].m == 2,
+          "-H 2 keeps harmonic 2");
     sphr_close(rd);
     struct sel h5 = {0};
     h5.m[0] = 5, h5.nm = 1;
     rd = sphr_open(path, &e);
-    CHECK(sphr_next(rd, &h5, &back, &e) == -1 && strstr(e.msg, "no harmonic 5"), "a missing harmonic is an error");
+    CHECK(sphr_next(rd, &h5, &back, &e) == -1 && strstr(e.msg, "no harmonic 5"),
+          "a missing harmonic is an error");
     sphr_close(rd);
     struct sel wp3 = {0};
     wp3.wp[0] = 3, wp3.nwp = 1;
@@ -70,11 +72,9 @@ static size_t grid90(struct row *r, int single_poles, int signed_lon)
     size_t n = 0;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 4; j++) {
-            if (single_poles && i != 1 && j > 0)
-                continue;
+            if (single_poles && i != 1 && j > 0) continue;
             double lon = 90.0 * j;
-            if (signed_lon && lon > 180)
-                lon -= 360;
+            if (signed_lon && lon > 180) lon -= 360;
             r[n] = (struct row){-90.0 + 90 * i, lon, 1 + 10 * i + j, 0, 0, 0, 0, (long)(100 + n)};
             n++;
         }
@@ -104,22 +104,24 @@ static void test_grid_build(void)
           "rows in any order land on their directions");
     sph_free(&s);
     n = grid90(r, 1, 1);
-    CHECK(build(r, n, NAN, &s, &e) == 0 && s.p[3] == 1 && s.p[2 * 4 + 2] == 21 && s.p[1 * 4 + 3] == 14,
+    CHECK(build(r, n, NAN, &s, &e) == 0 && s.p[3] == 1 && s.p[2 * 4 + 2] == 21 &&
+              s.p[1 * 4 + 3] == 14,
           "single pole rows spread over the pole; lon -90 is lon 270");
     sph_free(&s);
     n = grid90(r, 0, 0);
     r[n] = r[5]; /* lat 0, lon 90 again */
     r[n].line = 200;
-    CHECK(build(r, n + 1, NAN, &s, &e) == -1 && strstr(e.msg, "t.ecsv:200") && strstr(e.msg, "given twice (first at line 105)"),
+    CHECK(build(r, n + 1, NAN, &s, &e) == -1 && strstr(e.msg, "t.ecsv:200") &&
+              strstr(e.msg, "given twice (first at line 105)"),
           "a direction given twice: both lines named");
     n = grid90(r, 0, 0);
     CHECK(build(r, n - 1, NAN, &s, &e) == -1 && strstr(e.msg, "(lat 90, lon 270) is missing"),
           "a missing direction is named");
     n = grid90(r, 0, 0);
     for (size_t i = 0; i < n; i++)
-        if (r[i].lat == 0)
-            r[i].lat = 10;
-    CHECK(build(r, n, NAN, &s, &e) == -1 && strstr(e.msg, "not evenly spaced"), "uneven latitudes are refused");
+        if (r[i].lat == 0) r[i].lat = 10;
+    CHECK(build(r, n, NAN, &s, &e) == -1 && strstr(e.msg, "not evenly spaced"),
+          "uneven latitudes are refused");
     /* hanson --grid 7: latitudes -90 .. 85 do not reach 90 */
     struct row big[78];
     size_t m = 0;
@@ -133,7 +135,8 @@ static void test_grid_build(void)
     for (int i = 0; i < 2; i++)
         for (int j = 0; j < 4; j++, n++)
             r[n] = (struct row){-90.0 + 90 * i, 90.0 * j, 1, 0, 0, 0, 0, (long)n + 2};
-    CHECK(build(r, n, NAN, &s, &e) == -1 && strstr(e.msg, "from -90 to 90"), "a hemisphere alone is not a sphere");
+    CHECK(build(r, n, NAN, &s, &e) == -1 && strstr(e.msg, "from -90 to 90"),
+          "a hemisphere alone is not a sphere");
     CHECK(build(r, n, -INFINITY, &s, &e) == 0 && s.nlat == 3 && s.p[2 * 4 + 1] == 0 && s.p[4] == 1,
           "with --fill -inf the upper half is silent");
     sph_free(&s);
@@ -170,14 +173,23 @@ static void test_reader_errors(void)
         const char *replace, *want, *what;
     } cases[] = {
         {-1, NULL, NULL, "a good plain table reads"},
-        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,0,180,1,80", ":5: column 'spl_dB': 80 disagrees", "spl_dB must match p_rms_Pa"},
-        {3, "0,1.5,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867", ":5: column 't_s': 1.5, where waypoint 0 has 1", "the waypoint columns are constant"},
-        {3, "0,1,0,0,0,0,0,0,0,11,all,1,100,0,180,1,93.9794000867", ":5: column 'radius_m'", "a sphere's radius is constant"},
-        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,0,180,-1,93.9794000867", ":5: column 16 'p_rms_Pa': outside [0, 1e6]: '-1'", "a negative pressure is refused"},
-        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,95,180,1,93.9794000867", ":5: column 14 'lat_deg': outside [-90, 90]: '95'", "a latitude beyond 90 is refused"},
-        {3, "0,x,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867", ":5: column 2 't_s': not a number: 'x'", "a bad number is named with its column"},
-        {3, "1,1,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867", ":2: source 'all', harmonic 1: the latitudes run from -90 to 0", "a waypoint cut short is incomplete"},
-        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,nan,180,1,93.9794000867", ":5: column 14 'lat_deg': nan is not allowed", "nan where the schema forbids it"},
+        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,0,180,1,80", ":5: column 'spl_dB': 80 disagrees",
+         "spl_dB must match p_rms_Pa"},
+        {3, "0,1.5,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867",
+         ":5: column 't_s': 1.5, where waypoint 0 has 1", "the waypoint columns are constant"},
+        {3, "0,1,0,0,0,0,0,0,0,11,all,1,100,0,180,1,93.9794000867", ":5: column 'radius_m'",
+         "a sphere's radius is constant"},
+        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,0,180,-1,93.9794000867",
+         ":5: column 16 'p_rms_Pa': outside [0, 1e6]: '-1'", "a negative pressure is refused"},
+        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,95,180,1,93.9794000867",
+         ":5: column 14 'lat_deg': outside [-90, 90]: '95'", "a latitude beyond 90 is refused"},
+        {3, "0,x,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867",
+         ":5: column 2 't_s': not a number: 'x'", "a bad number is named with its column"},
+        {3, "1,1,0,0,0,0,0,0,0,10,all,1,100,0,180,1,93.9794000867",
+         ":2: source 'all', harmonic 1: the latitudes run from -90 to 0",
+         "a waypoint cut short is incomplete"},
+        {3, "0,1,0,0,0,0,0,0,0,10,all,1,100,nan,180,1,93.9794000867",
+         ":5: column 14 'lat_deg': nan is not allowed", "nan where the schema forbids it"},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         strcpy(text, header);
@@ -192,8 +204,7 @@ static void test_reader_errors(void)
             CHECK(st == 1 && set.n == 1 && set.s[0].nlat == 3 && set.s[0].nlon == 2, cases[c].what);
         } else {
             int ok = st == -1 && strstr(e.msg, cases[c].want) != NULL;
-            if (!ok)
-                printf("# got: %s\n", st == -1 ? e.msg : "(no error)");
+            if (!ok) printf("# got: %s\n", st == -1 ? e.msg : "(no error)");
             CHECK(ok, cases[c].what);
         }
         sphr_close(rd);

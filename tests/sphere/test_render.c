@@ -53,8 +53,7 @@ static void test_map(const char *png)
     const struct image *img = &im;
     int loaded = image_load(png, &im) == 0;
     CHECK(loaded, "the PNG reads back");
-    if (!loaded)
-        return;
+    if (!loaded) return;
     const struct plot_axes *a = &lay.map[0];
     /* pixel statistics inside the map */
     int n = 0, off_map = 0, distinct = 0;
@@ -64,14 +63,14 @@ static void test_map(const char *png)
         for (double x = a->left + 2; x < a->left + a->width - 2; x += 3) {
             struct plot_rgb c = pixel_at(img, x, y);
             n++;
-            if (map_distance(PLOT_CMAP_SEQUENTIAL, c) > 3.0 / 255)
-                off_map++;
+            if (map_distance(PLOT_CMAP_SEQUENTIAL, c) > 3.0 / 255) off_map++;
             int key = (int)(c.r * 31) << 10 | (int)(c.g * 31) << 5 | (int)(c.b * 31);
             distinct += !seen[key];
             seen[key] = 1;
         }
     char what[160];
-    snprintf(what, sizeof what, "the map is not blank: %d of %d samples, %d colours", n - off_map, n, distinct);
+    snprintf(what, sizeof what, "the map is not blank: %d of %d samples, %d colours", n - off_map,
+             n, distinct);
     CHECK(distinct > 40 && off_map < n / 50, what);
     /* the nose at the equator: 80 dB, the top of the range */
     double px, py;
@@ -89,13 +88,17 @@ static void test_map(const char *png)
     double ytop = ceil(b[1]) + 1, ybot = floor(b[1] + b[3]) - 2; /* pixel rows inside */
     double ttop = 1 - (ytop + 0.5 - b[1]) / b[3], tbot = 1 - (ybot + 0.5 - b[1]) / b[3];
     CHECK(ttop > 0.99 && tbot < 0.01 &&
-              near_rgb(pixel_at(img, b[0] + b[2] / 2, ytop), plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, ttop)) &&
-              near_rgb(pixel_at(img, b[0] + b[2] / 2, ybot), plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, tbot)),
+              near_rgb(pixel_at(img, b[0] + b[2] / 2, ytop),
+                       plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, ttop)) &&
+              near_rgb(pixel_at(img, b[0] + b[2] / 2, ybot),
+                       plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, tbot)),
           "the colour bar runs from the bottom colour (50 dB) to the top (80 dB)");
-    CHECK(near_rgb(pixel_at(img, b[0] + b[2] / 2, b[1] + b[3] / 2), plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 0.5)),
+    CHECK(near_rgb(pixel_at(img, b[0] + b[2] / 2, b[1] + b[3] / 2),
+                   plot_cmap_rgb(PLOT_CMAP_SEQUENTIAL, 0.5)),
           "its middle is 65 dB");
     /* outside the map and bar the page is white */
-    CHECK(near_rgb(pixel_at(img, 2, a->top + a->height / 2), (struct plot_rgb){1, 1, 1}), "the margin is white");
+    CHECK(near_rgb(pixel_at(img, 2, a->top + a->height / 2), (struct plot_rgb){1, 1, 1}),
+          "the margin is white");
     image_free(&im);
 
     /* automatic range: 40..80 rounded to the step */
@@ -150,8 +153,7 @@ static void test_grid(const char *svg)
     char head[256] = "";
     size_t got = fp ? fread(head, 1, sizeof head - 1, fp) : 0;
     head[got] = 0;
-    if (fp)
-        fclose(fp);
+    if (fp) fclose(fp);
     CHECK(strstr(head, "<svg") != NULL, "the SVG is written");
     o.path = "x.jpg";
     CHECK(render_spheres(&o, ps, pst, 3, &lay, &e) == -1 && strstr(e.msg, ".png or .svg"),

@@ -37,7 +37,8 @@ static void test_radius(void)
     /* at 33 Hz the air hardly absorbs: spherical spreading alone, to 0.01 dB */
     synth(&s, 30, 33.42, 46.08, omni, NULL);
     resample_radius(&s, 2 * 46.08, &iso_ref, &e);
-    CHECK_NEAR(sph_spl(&s, 0), db_from_prms(1) - 20 * log10(2.0), 0.01, "twice the radius: -6.02 dB");
+    CHECK_NEAR(sph_spl(&s, 0), db_from_prms(1) - 20 * log10(2.0), 0.01,
+               "twice the radius: -6.02 dB");
     s.m = 0;
     CHECK(resample_radius(&s, 10, &iso_ref, &e) == -1 && strstr(e.msg, "no frequency"),
           "an overall sphere has no frequency to absorb at");
@@ -52,7 +53,8 @@ static void test_grid_rotate(void)
     int same = 1;
     for (int i = 0; i < 13; i++)
         for (int j = 0; j < 24; j++)
-            same &= fabs(g.p[i * 24 + j] - s.p[(3 * i) * 72 + 3 * j]) <= 1e-12 * s.p[(3 * i) * 72 + 3 * j];
+            same &= fabs(g.p[i * 24 + j] - s.p[(3 * i) * 72 + 3 * j]) <=
+                    1e-12 * s.p[(3 * i) * 72 + 3 * j];
     CHECK(same, "5 deg onto 15 deg: the common directions keep their values");
     CHECK(g.pre == NULL, "regridding drops the phase");
     sph_free(&g);
@@ -60,7 +62,8 @@ static void test_grid_rotate(void)
     struct sph r;
     sph_copy(&r, &s);
     resample_rotate(&r, 90);
-    CHECK(fabs(r.p[18 * 72 + 18] - s.p[18 * 72 + 0]) < 1e-15, "turned by 90 deg: the nose lobe looks left (lon 90)");
+    CHECK(fabs(r.p[18 * 72 + 18] - s.p[18 * 72 + 0]) < 1e-15,
+          "turned by 90 deg: the nose lobe looks left (lon 90)");
     resample_rotate(&r, -90);
     int back = 1;
     for (size_t k = 0; k < sph_ndir(&s); k++)

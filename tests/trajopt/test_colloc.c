@@ -55,10 +55,23 @@ static struct ocp double_integrator(double d, double ulo, double uhi, double tfm
     xf[1] = 0;
     xs[0] = d;
     xs[1] = sqrt(d * uhi);
-    struct ocp o = {.nx = 2, .nu = 1, .f = di_f, .jac = di_jac, .hess = di_hess,
-                    .c_time = 1, .u_lo = uL, .u_hi = uH, .x0_lo = x0, .x0_hi = x0,
-                    .xf_lo = xf, .xf_hi = xf, .tf_lo = 0.01, .tf_hi = tfmax,
-                    .x_scale = xs, .u_scale = us, .tf_scale = 2 * sqrt(d / uhi)};
+    struct ocp o = {.nx = 2,
+                    .nu = 1,
+                    .f = di_f,
+                    .jac = di_jac,
+                    .hess = di_hess,
+                    .c_time = 1,
+                    .u_lo = uL,
+                    .u_hi = uH,
+                    .x0_lo = x0,
+                    .x0_hi = x0,
+                    .xf_lo = xf,
+                    .xf_hi = xf,
+                    .tf_lo = 0.01,
+                    .tf_hi = tfmax,
+                    .x_scale = xs,
+                    .u_scale = us,
+                    .tf_scale = 2 * sqrt(d / uhi)};
     return o;
 }
 
@@ -114,8 +127,7 @@ struct progress_log {
     int calls, last, in_order;
 };
 
-static void log_progress(void *ctx, int iter, int restoration, double objective,
-                         double constr_viol)
+static void log_progress(void *ctx, int iter, int restoration, double objective, double constr_viol)
 {
     (void)restoration, (void)objective, (void)constr_viol;
     struct progress_log *pl = ctx;
@@ -144,18 +156,14 @@ static void test_progress(void)
     fflush(stdout);
     dup2(keep_out, 1), dup2(keep_err, 2);
     off_t written = fd >= 0 ? lseek(fd, 0, SEEK_END) : -1;
-    if (sink)
-        fclose(sink);
-    if (keep_out >= 0)
-        close(keep_out);
-    if (keep_err >= 0)
-        close(keep_err);
+    if (sink) fclose(sink);
+    if (keep_out >= 0) close(keep_out);
+    if (keep_err >= 0) close(keep_err);
     CHECK(ok && rc == 0, "a solve with a progress callback");
     CHECK(pl.in_order && pl.calls == c.iterations + 1 && pl.last == c.iterations,
           "progress: iterations 0 .. the solve's count, in order");
     CHECK(written == 0, "colloc_solve writes nothing to stdout or stderr");
-    if (rc == 0)
-        colloc_free(&c);
+    if (rc == 0) colloc_free(&c);
 }
 
 static void test_bang_bang(void)
@@ -185,7 +193,8 @@ static void test_bang_bang(void)
         double x[2];
         colloc_eval(&o, &c, 20, x, NULL);
         if (i == 3)
-            CHECK_NEAR(x[1], 20, 0.2, "BangBang N = 80: v_max = 20 at the switch (one interval: 0.375 m/s)");
+            CHECK_NEAR(x[1], 20, 0.2,
+                       "BangBang N = 80: v_max = 20 at the switch (one interval: 0.375 m/s)");
         colloc_free(&c);
     }
 }
@@ -194,10 +203,24 @@ static void test_bryson_denham(void)
 {
     static double x0[2] = {0, 1}, xf[2] = {0, -1}, xl[2] = {-1e19, -1e19}, xh[2] = {1.0 / 9, 1e19},
                   xs[2] = {0.1, 1}, us[1] = {5};
-    struct ocp o = {.nx = 2, .nu = 1, .f = di_f, .jac = di_jac, .hess = di_hess,
-                    .cost = bd_cost, .c_time = 0, .x_lo = xl, .x_hi = xh, .x0_lo = x0,
-                    .x0_hi = x0, .xf_lo = xf, .xf_hi = xf, .tf_lo = 1, .tf_hi = 1,
-                    .x_scale = xs, .u_scale = us, .tf_scale = 1};
+    struct ocp o = {.nx = 2,
+                    .nu = 1,
+                    .f = di_f,
+                    .jac = di_jac,
+                    .hess = di_hess,
+                    .cost = bd_cost,
+                    .c_time = 0,
+                    .x_lo = xl,
+                    .x_hi = xh,
+                    .x0_lo = x0,
+                    .x0_hi = x0,
+                    .xf_lo = xf,
+                    .xf_hi = xf,
+                    .tf_lo = 1,
+                    .tf_hi = 1,
+                    .x_scale = xs,
+                    .u_scale = us,
+                    .tf_scale = 1};
     for (int N = 30; N <= 120; N *= 2) {
         struct colloc c;
         struct err e;
@@ -276,8 +299,7 @@ static void nl_ghess(void *ctx, const double *x, const double *u, const double *
     H[0] = l[0] * 2 * u[1];
     H[3] = H[12] = l[0] * 2 * x[0];
 }
-static void nl_cost(void *ctx, const double *x, const double *u, double L[2], double *g,
-                    double *H)
+static void nl_cost(void *ctx, const double *x, const double *u, double L[2], double *g, double *H)
 {
     (void)ctx;
     L[0] = x[0] * x[1] + u[1] * u[1];
@@ -300,10 +322,26 @@ static void test_derivatives(void)
 {
     static const double one[2] = {1, 1}, glo[1] = {-1}, ghi[1] = {1};
     static const int steady[2] = {1, 0};
-    struct ocp o = {.nx = 2, .nu = 2, .ng = 1, .f = nl_f, .jac = nl_jac, .hess = nl_hess,
-                    .g = nl_g, .gjac = nl_gjac, .ghess = nl_ghess, .g_lo = glo, .g_hi = ghi,
-                    .g_scale = one, .cost = nl_cost, .c_time = 0.7, .steady = steady,
-                    .tf_lo = 0, .tf_hi = 10, .x_scale = one, .u_scale = one, .tf_scale = 1};
+    struct ocp o = {.nx = 2,
+                    .nu = 2,
+                    .ng = 1,
+                    .f = nl_f,
+                    .jac = nl_jac,
+                    .hess = nl_hess,
+                    .g = nl_g,
+                    .gjac = nl_gjac,
+                    .ghess = nl_ghess,
+                    .g_lo = glo,
+                    .g_hi = ghi,
+                    .g_scale = one,
+                    .cost = nl_cost,
+                    .c_time = 0.7,
+                    .steady = steady,
+                    .tf_lo = 0,
+                    .tf_hi = 10,
+                    .x_scale = one,
+                    .u_scale = one,
+                    .tf_scale = 1};
     struct colloc c;
     struct err e;
     colloc_init(&c, &o, 3, NULL, &e);

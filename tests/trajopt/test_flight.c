@@ -13,13 +13,11 @@
 
 static const char *veh = "data/vehicles/quad1.vehicle";
 
-static int load(struct flight *fl, const char *mission, const struct rotormap *map,
-                struct err *e)
+static int load(struct flight *fl, const char *mission, const struct rotormap *map, struct err *e)
 {
     struct vehicle v;
     struct mission m;
-    if (vehicle_load(veh, &v, e) || mission_load(mission, &m, e))
-        return -1;
+    if (vehicle_load(veh, &v, e) || mission_load(mission, &m, e)) return -1;
     return flight_setup(fl, &v, &m, map, e);
 }
 
@@ -28,8 +26,8 @@ static int load(struct flight *fl, const char *mission, const struct rotormap *m
  * model itself, for checks of the map's path against the model's. */
 static int momentum_map(const struct flight *fl, double power_scale, struct rotormap *map)
 {
-    struct rotormap_axis ax[RMAP_DIM] = {{16, 0, 40.0 / 15}, {13, -10, 20.0 / 12},
-                                         {21, 0.002, 0.008 / 20}};
+    struct rotormap_axis ax[RMAP_DIM] = {
+        {16, 0, 40.0 / 15}, {13, -10, 20.0 / 12}, {21, 0.002, 0.008 / 20}};
     size_t n = 16 * 13 * 21;
     double *val = malloc(sizeof(double) * 2 * n);
     struct err e;
@@ -39,8 +37,7 @@ static int momentum_map(const struct flight *fl, double power_scale, struct roto
                 double u = ax[0].lo + i * ax[0].h, w = ax[1].lo + j * ax[1].h,
                        ct = ax[2].lo + k * ax[2].h, wi, P, th;
                 size_t c = ((size_t)i * 13 + j) * 21 + k;
-                if (rotor_inflow(&fl->rp, ct, u, w, &wi, &e))
-                    return free(val), -1;
+                if (rotor_inflow(&fl->rp, ct, u, w, &wi, &e)) return free(val), -1;
                 flight_rotor(fl, fl->rp.rho_kgpm3, ct, u, w, wi, &P, &th);
                 val[MAP_POWER * n + c] = power_scale * P;
                 val[MAP_COLLECTIVE * n + c] = th * 180 / M_PI;
@@ -100,8 +97,7 @@ static void run_map(struct run *r, const char *vehicle, const char *mission, int
     r->ok = vehicle_load(vehicle, &v, &e) == 0 && mission_load(mission, &m, &e) == 0 &&
             flight_setup(&r->fl, &v, &m, map, &e) == 0 &&
             flight_solve(&r->fl, &r->o, &r->c, N, 5e-3, 0, -1, &e) == 0;
-    if (!r->ok)
-        printf("# %s: %s\n", mission, e.msg);
+    if (!r->ok) printf("# %s: %s\n", mission, e.msg);
 }
 
 static void run(struct run *r, const char *vehicle, const char *mission, int N)
@@ -109,7 +105,10 @@ static void run(struct run *r, const char *vehicle, const char *mission, int N)
     run_map(r, vehicle, mission, N, NULL);
 }
 
-static double deg(double r) { return r * 180 / M_PI; }
+static double deg(double r)
+{
+    return r * 180 / M_PI;
+}
 
 /* Every bound at every node and midpoint, to 1e-9 of its scale. */
 static void check_bounds(struct run *r, const char *name)
@@ -123,16 +122,16 @@ static void check_bounds(struct run *r, const char *name)
             worst = fmax(worst, fmax(lo - z[i], z[i] - hi) / o->x_scale[i]);
         }
         for (int j = 0; j < FU; j++)
-            worst = fmax(worst, fmax(o->u_lo[j] - z[NX + j], z[NX + j] - o->u_hi[j]) /
-                                    o->u_scale[j]);
+            worst =
+                fmax(worst, fmax(o->u_lo[j] - z[NX + j], z[NX + j] - o->u_hi[j]) / o->u_scale[j]);
         double g[FG];
         o->g(o->ctx, z, z + NX, g);
         for (int k = 0; k < FG; k++)
             worst = fmax(worst, fmax(o->g_lo[k] - g[k], g[k] - o->g_hi[k]) / o->g_scale[k]);
     }
     char what[160];
-    snprintf(what, sizeof what, "%s: bounds, Glauert and power hold at all %d points (%.2g)",
-             name, 2 * r->c.N + 1, worst);
+    snprintf(what, sizeof what, "%s: bounds, Glauert and power hold at all %d points (%.2g)", name,
+             2 * r->c.N + 1, worst);
     CHECK(worst < 1e-8, what);
     /* and the induced velocities are the branch continuous with hover, the
      * root rotor_inflow picks (Glauert has others in the windmill range) */
@@ -205,8 +204,7 @@ static void test_manoeuvres(void)
     run(&a, veh, "data/missions/approach.mission", 100);
     run(&d, veh, "data/missions/departure.mission", 100);
     CHECK(a.ok && d.ok, "approach and departure solve with N = 100");
-    if (!a.ok || !d.ok)
-        return;
+    if (!a.ok || !d.ok) return;
     char what[160];
     /* the seed: 15.47 s and 17.27 s; quad1's Omega and the cruise speed were
      * chosen to fit them and the waypoints (data/vehicles/quad1.vehicle) */
@@ -214,9 +212,11 @@ static void test_manoeuvres(void)
     CHECK(fabs(a.c.tf - 15.47) < 0.1, what);
     snprintf(what, sizeof what, "departure: t_f = %.4f s (seed 17.27 s)", d.c.tf);
     CHECK(fabs(d.c.tf - 17.27) < 0.3, what);
-    snprintf(what, sizeof what, "approach: pitch reaches the limit (%.6f deg)", deg(max_abs_pitch(&a)));
+    snprintf(what, sizeof what, "approach: pitch reaches the limit (%.6f deg)",
+             deg(max_abs_pitch(&a)));
     CHECK(max_abs_pitch(&a) > a.fl.mis.pitch_max_rad * (1 - 1e-6), what);
-    snprintf(what, sizeof what, "departure: pitch reaches the limit (%.6f deg)", deg(max_abs_pitch(&d)));
+    snprintf(what, sizeof what, "departure: pitch reaches the limit (%.6f deg)",
+             deg(max_abs_pitch(&d)));
     CHECK(max_abs_pitch(&d) > d.fl.mis.pitch_max_rad * (1 - 1e-6), what);
     check_bounds(&a, "approach");
     check_bounds(&d, "departure");
@@ -229,7 +229,8 @@ static void test_manoeuvres(void)
     double pmax = 0;
     for (int p = 0; p <= 2 * d.c.N; p++)
         pmax = fmax(pmax, flight_power(&d.fl, d.c.z + p * d.c.nz));
-    snprintf(what, sizeof what, "departure: the power limit is not reached (%.1f of %.0f kW), as in the seed",
+    snprintf(what, sizeof what,
+             "departure: the power limit is not reached (%.1f of %.0f kW), as in the seed",
              pmax / 1e3, d.fl.power_available_W / 1e3);
     CHECK(pmax < d.fl.power_available_W, what);
 
@@ -269,10 +270,8 @@ static void write_file(const char *path, const char *src, const char *key, const
     size_t n = strlen(key);
     while (in && out && fgets(buf, sizeof buf, in))
         fputs(strncmp(buf, key, n) == 0 ? line : buf, out);
-    if (in)
-        fclose(in);
-    if (out)
-        fclose(out);
+    if (in) fclose(in);
+    if (out) fclose(out);
 }
 
 static void test_power_and_costs(void)
@@ -304,8 +303,10 @@ static void test_power_and_costs(void)
             for (int i = 0; i < rs[k]->c.N; i++) {
                 double h = rs[k]->c.tf * (rs[k]->c.tau[i + 1] - rs[k]->c.tau[i]);
                 const double *z = rs[k]->c.z + 2 * i * rs[k]->c.nz;
-                E[k] += h / 6 * (flight_power(&rs[k]->fl, z) + 4 * flight_power(&rs[k]->fl, z + rs[k]->c.nz) +
-                                 flight_power(&rs[k]->fl, z + 2 * rs[k]->c.nz));
+                E[k] +=
+                    h / 6 *
+                    (flight_power(&rs[k]->fl, z) + 4 * flight_power(&rs[k]->fl, z + rs[k]->c.nz) +
+                     flight_power(&rs[k]->fl, z + 2 * rs[k]->c.nz));
             }
         snprintf(what, sizeof what, "minimum energy: %.1f kJ <= minimum time's %.1f kJ", E[1] / 1e3,
                  E[0] / 1e3);
@@ -376,16 +377,15 @@ static void test_rotor_map(void)
     remove(vpath);
     CHECK(a0.ok && a1.ok && d0.ok && d1.ok && l0.ok && l1.ok,
           "approach, departure and the 66 kW departure solve with the map");
-    if (!(a0.ok && a1.ok && d0.ok && d1.ok && l0.ok && l1.ok))
-        return;
+    if (!(a0.ok && a1.ok && d0.ok && d1.ok && l0.ok && l1.ok)) return;
     struct run *with[3] = {&a1, &d1, &l1}, *without[3] = {&a0, &d0, &l0};
     static const char *name[3] = {"approach", "departure", "66 kW departure"};
     /* the power limit is inactive in the first two (t_f is then the
      * kinematic optimum), active in the third, where t_f follows the power */
     static const double tf_tol[3] = {1e-6, 1e-6, 1e-3};
     for (int k = 0; k < 3; k++) {
-        snprintf(what, sizeof what, "%s with the momentum map: t_f %.6f s, without %.6f s",
-                 name[k], with[k]->c.tf, without[k]->c.tf);
+        snprintf(what, sizeof what, "%s with the momentum map: t_f %.6f s, without %.6f s", name[k],
+                 with[k]->c.tf, without[k]->c.tf);
         CHECK(fabs(with[k]->c.tf - without[k]->c.tf) < tf_tol[k], what);
         double gap = power_gap(with[k], &without[k]->fl);
         snprintf(what, sizeof what,
@@ -440,7 +440,8 @@ int main(void)
     static struct rotormap map;
     struct err e;
     test_derivatives(NULL);
-    if (load(&fl, "data/missions/approach.mission", NULL, &e) == 0 && momentum_map(&fl, 1, &map) == 0)
+    if (load(&fl, "data/missions/approach.mission", NULL, &e) == 0 &&
+        momentum_map(&fl, 1, &map) == 0)
         test_derivatives(&map);
     else
         CHECK(0, "the momentum model's map is built");

@@ -48,8 +48,7 @@ static void test_derivatives(void)
             /* central differences, step scaled to the variable; truncation
              * error O(h^2) ~ 1e-10 relative, round-off ~ 1e-16/h ~ 1e-10 */
             double h = 1e-5 * fmax(1, fabs(z[j]));
-            if (k == 2 && (j == X_U || j == X_W))
-                h = 1e-7; /* inside the 1e-3 m/s smoothing */
+            if (k == 2 && (j == X_U || j == X_W)) h = 1e-7; /* inside the 1e-3 m/s smoothing */
             double zp[NZ], zm[NZ], fp[NX], fm[NX], Jp[NX][NZ], Jm[NX][NZ];
             memcpy(zp, z, sizeof zp);
             memcpy(zm, z, sizeof zm);
@@ -74,8 +73,8 @@ static void test_derivatives(void)
         snprintf(what, sizeof what, "point %zu: Jacobian = central differences (max rel %.1e)", k,
                  jerr);
         CHECK(jerr < 1e-6, what);
-        snprintf(what, sizeof what, "point %zu: Hessian = differences of the Jacobian (max rel %.1e)",
-                 k, herr);
+        snprintf(what, sizeof what,
+                 "point %zu: Hessian = differences of the Jacobian (max rel %.1e)", k, herr);
         CHECK(herr < 1e-5, what);
     }
 }
@@ -187,8 +186,8 @@ static void test_path_angle(void)
     double Vh = MODEL_GAMMA_HOLD_MPS, worst = 0;
     for (int k = 0; k < 360; k++) {
         double a = k * M_PI / 180, V = Vh * (1 + k % 7);
-        worst = fmax(worst, fabs(model_path_angle(V * cos(a), V * sin(a)) -
-                                 atan2(V * sin(a), V * cos(a))));
+        worst = fmax(
+            worst, fabs(model_path_angle(V * cos(a), V * sin(a)) - atan2(V * sin(a), V * cos(a))));
     }
     char what[160];
     snprintf(what, sizeof what, "gamma is atan2(hdot, xdot) at V >= %g m/s (%.2g rad)", Vh, worst);

@@ -346,8 +346,7 @@ static void test_file(void)
     char what[160];
     snprintf(what, sizeof what, "the file's map equals the one fitted in memory (%.2g)", worst);
     CHECK(!rc && worst < 1e-9, what);
-    if (!rc)
-        rotormap_free(&m);
+    if (!rc) rotormap_free(&m);
     want.rho_kgpm3 = 1.21;
     CHECK(mapfile_load(path, &want, &m, &e) < 0 && strstr(e.msg, ":2: rho_kgpm3 1.2 is not"),
           "a map of other air is refused at its first row (line 2)");
