@@ -11,6 +11,7 @@
 #include "rec.h"
 #include "rotor.h"
 #include "rows.h"
+#include "streams.h"
 #include "vehicle.h"
 #include "xfoil.h"
 
@@ -140,171 +141,6 @@ static void rotor_setup(struct rotor_aero *ra, const struct blade *b, const stru
             err_die(EXIT_DATA, "%s", e.msg);
     }
     if (rotor_aero_make(ra, b, sets, v->R_m, &e)) err_die(EXIT_DATA, "%s", e.msg);
-}
-
-/* ---- waypoints in, loads or totals out ---- */
-
-/* The waypoints/1 columns bemt reads (units and types from the schema). */
-enum {
-    C_WP,
-    C_T,
-    C_V,
-    C_ALPHA,
-    C_RHO,
-    C_C,
-    C_ROTOR,
-    C_BLADES,
-    C_R,
-    C_SPIN,
-    C_OMEGA,
-    C_CT,
-    C_COLL,
-    NCOL
-};
-static const char *const in_cols[NCOL] = {
-    [C_WP] = "wp",
-    [C_T] = "t_s",
-    [C_V] = "V_mps",
-    [C_ALPHA] = "alpha_disk_deg",
-    [C_RHO] = "rho_kgpm3",
-    [C_C] = "c_mps",
-    [C_ROTOR] = "rotor",
-    [C_BLADES] = "blades",
-    [C_R] = "R_m",
-    [C_SPIN] = "spin",
-    [C_OMEGA] = "omega_radps",
-    [C_CT] = "ct",
-    [C_COLL] = "collective_deg",
-};
-
-/* The columns of loads/1 and of totals/1 that bemt adds to the waypoints'. */
-enum {
-    L_STATION,
-    L_R,
-    L_DR,
-    L_CHORD,
-    L_TC,
-    L_TWIST,
-    L_K,
-    L_FX_RE,
-    L_FX_IM,
-    L_FPHI_RE,
-    L_FPHI_IM,
-    L_AOA,
-    L_CL,
-    L_CD,
-    L_RE,
-    L_MACH,
-    NLOAD
-};
-static const char *const load_cols[NLOAD] = {
-    [L_STATION] = "station",
-    [L_R] = "r_m",
-    [L_DR] = "dr_m",
-    [L_CHORD] = "chord_m",
-    [L_TC] = "tc",
-    [L_TWIST] = "twist_deg",
-    [L_K] = "k",
-    [L_FX_RE] = "fx_re_Npm",
-    [L_FX_IM] = "fx_im_Npm",
-    [L_FPHI_RE] = "fphi_re_Npm",
-    [L_FPHI_IM] = "fphi_im_Npm",
-    [L_AOA] = "aoa_deg",
-    [L_CL] = "cl",
-    [L_CD] = "cd",
-    [L_RE] = "re",
-    [L_MACH] = "mach",
-};
-enum { T_THRUST, T_CT, T_TORQUE, T_POWER, T_CP, T_FM, T_COLLECTIVE, NTOTAL };
-static const char *const total_cols[NTOTAL] = {
-    [T_THRUST] = "thrust_N",
-    [T_CT] = "ct_bemt",
-    [T_TORQUE] = "torque_Nm",
-    [T_POWER] = "power_bemt_W",
-    [T_CP] = "cp",
-    [T_FM] = "fm",
-    [T_COLLECTIVE] = "collective_bemt_deg",
-};
-
-/* The streams of a waypoints run, their columns bound. */
-struct streams {
-    struct rec_reader *r;
-    struct rec_writer *w;
-    int in[NCOL];
-    int out[NLOAD]; /* the columns L_* or T_* (NTOTAL < NLOAD) */
-};
-
-static void open_streams(struct streams *io, const struct options *op, const struct opt_state *st,
-                         const char *in)
-{
-    struct err e;
-    if (!(io->r = rec_open_path(in, "waypoints/1", 0, &e))) err_die(EXIT_DATA, "%s", e.msg);
-    if (rec_bind_fields(io->r, in_cols, NCOL, REC_REQUIRED, io->in, &e))
-        err_die(EXIT_DATA, "%s", e.msg);
-    io->w = rec_writer_new(stdout, "standard output", op->totals ? "totals/1" : "loads/1",
-                           st->header_mode);
-    rec_w_input_cols(io->w, io->r);
-    const char *const *cols = op->totals ? total_cols : load_cols;
-    int ncols = op->totals ? NTOTAL : NLOAD;
-    for (int k = 0; k < ncols; k++)
-        if ((io->out[k] = rec_w_schema_col(io->w, cols[k], &e)) < 0)
-            err_die(EXIT_DATA, "%s", e.msg);
-    rec_w_history(io->w, io->r, st->command);
-}
-
-static void write_totals(struct rec_writer *w, const int *oc, const struct rec_row *row,
-                         const struct blade *b, const struct rotor_row *j, double R)
-{
-    struct err e;
-    const struct disk_loads *L = &j->L;
-    double rho = j->f.rho_kgpm3, omega = j->f.omega_radps;
-    double A = M_PI * R * R, vt = omega * R;
-    double ctb = L->thrust_N / (rho * A * vt * vt), cp = L->power_W / (rho * A * vt * vt * vt);
-    double fm = fabs(j->f.V_mps) < 1e-6 && cp > 0 && ctb > 0 ? pow(ctb, 1.5) / sqrt(2) / cp : NAN;
-    double v[NTOTAL] = {[T_THRUST] = L->thrust_N,
-                        [T_CT] = ctb,
-                        [T_TORQUE] = L->torque_Nm,
-                        [T_POWER] = L->power_W,
-                        [T_CP] = cp,
-                        [T_FM] = fm,
-                        [T_COLLECTIVE] = (j->f.collective_rad + b->twist75_rad) * 180 / M_PI};
-    rec_w_copy_row(w, row);
-    for (int k = 0; k < NTOTAL; k++)
-        rec_w_num(w, oc[k], v[k]);
-    if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
-}
-
-/* One loads/1 row per station and harmonic; the section's means on k = 0. */
-static void write_loads(struct rec_writer *w, const int *oc, const struct rec_row *row,
-                        const struct blade *b, const struct rotor_row *j, int steady)
-{
-    struct err e;
-    const struct disk_loads *L = &j->L;
-    int K = steady ? 0 : L->K;
-    for (int s = 0; s < b->n; s++) {
-        const struct blade_station *st = &b->st[s];
-        for (int k = 0; k <= K; k++) {
-            size_t i = (size_t)s * (L->K + 1) + k;
-            rec_w_copy_row(w, row);
-            rec_w_int(w, oc[L_STATION], s);
-            rec_w_num(w, oc[L_R], st->r_m);
-            rec_w_num(w, oc[L_DR], st->dr_m);
-            rec_w_num(w, oc[L_CHORD], st->chord_m);
-            rec_w_num(w, oc[L_TC], st->tc);
-            rec_w_num(w, oc[L_TWIST], (st->twist_rad + j->f.collective_rad) * 180 / M_PI);
-            rec_w_int(w, oc[L_K], k);
-            rec_w_num(w, oc[L_FX_RE], L->fx_re[i]);
-            rec_w_num(w, oc[L_FX_IM], L->fx_im[i]);
-            rec_w_num(w, oc[L_FPHI_RE], L->fphi_re[i]);
-            rec_w_num(w, oc[L_FPHI_IM], L->fphi_im[i]);
-            rec_w_num(w, oc[L_AOA], k == 0 ? L->aoa_rad[s] * 180 / M_PI : NAN);
-            rec_w_num(w, oc[L_CL], k == 0 ? L->cl[s] : NAN);
-            rec_w_num(w, oc[L_CD], k == 0 ? L->cd[s] : NAN);
-            rec_w_num(w, oc[L_RE], k == 0 ? L->re[s] : NAN);
-            rec_w_num(w, oc[L_MACH], k == 0 ? L->mach[s] : NAN);
-            if (rec_w_row(w, &e)) err_die(EXIT_DATA, "%s", e.msg);
-        }
-    }
 }
 
 static int find_rotor(const struct vehicle *v, const char *name)
@@ -452,9 +288,9 @@ static void write_batch(struct run *run, const struct batch *bt)
                      bt->in[i].wp, bt->in[i].rotor, j->L.thrust_N, j->T_req_N, 100 * j->mismatch,
                      j->L.power_W / 1e3);
         if (op->totals)
-            write_totals(run->io.w, run->io.out, bt->in[i].row, b, j, run->v->R_m);
+            streams_write_totals(run->io.w, run->io.out, bt->in[i].row, b, j, run->v->R_m);
         else
-            write_loads(run->io.w, run->io.out, bt->in[i].row, b, j, op->steady);
+            streams_write_loads(run->io.w, run->io.out, bt->in[i].row, b, j, op->steady);
     }
 }
 
@@ -512,7 +348,7 @@ static void run_waypoints(const struct options *op, const struct opt_state *st,
 {
     struct err e;
     struct run run = {.op = op, .st = st, .v = v, .b = b, .vfile = vfile};
-    open_streams(&run.io, op, st, in);
+    streams_open(&run.io, op->totals, st->header_mode, st->command, in);
     run.d = (struct disk){v->blades, v->R_m, v->hub_radius_m, b->n, run.ra.stations, 1, 1};
     struct batch *bt[2] = {NULL, NULL}; /* the second only for a stream of more rows */
     struct pending done = {&run, NULL};
