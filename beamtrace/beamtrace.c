@@ -12,6 +12,7 @@
 #include "rec.h"
 #include "scene.h"
 #include "spacing.h"
+#include "spherein.h"
 #include "wpgroup.h"
 #include "sphere_rows.h"
 
@@ -73,134 +74,12 @@ struct options {
     int have_T, reflections, incoherent;
 };
 
-enum {
-    C_WP,
-    C_T,
-    C_X,
-    C_Y,
-    C_Z,
-    C_HEAD,
-    C_PITCH,
-    C_GAMMA,
-    C_V,
-    C_RAD,
-    C_SRC,
-    C_M,
-    C_F,
-    C_LAT,
-    C_LON,
-    C_PRMS,
-    C_PRE,
-    C_PIM,
-    NCOL
-};
-/* The columns of sphere/1 it reads (units and types from the schema); the
- * phasor is optional. */
-static const char *const in_names[NCOL] = {
-    "wp",        "t_s",       "x_m",     "y_m",      "z_m",     "heading_deg",
-    "pitch_deg", "gamma_deg", "V_mps",   "radius_m", "source",  "m",
-    "f_Hz",      "lat_deg",   "lon_deg", "p_rms_Pa", "p_re_Pa", "p_im_Pa",
-};
-
 /* The columns of ground/1 it writes. */
 enum { O_WP, O_T, O_M, O_F, O_RX, O_RY, O_RZ, O_SURFACE, O_SPL, O_PRE, O_PIM, NOUT };
 static const char *const out_names[NOUT] = {
     "wp", "t_s", "m", "f_Hz", "rx_m", "ry_m", "rz_m", "surface", "spl_dB", "p_re_Pa", "p_im_Pa"};
 
-/* The rows of one source and harmonic at the current waypoint. */
-struct chan {
-    char source[64];
-    long long m;
-    double f_Hz, Rs;
-    int has_phase;
-    long line;
-    int n, cap;
-    double *lat, *lon;
-    double complex *p;
-    struct sphere_grid g;
-};
-
-/* The columns that say where the source is and how it flies: one value a
- * waypoint, on every row of it (lib/wpgroup checks them), in_names[C_T..C_V]. */
-enum { NSRC = C_V - C_T + 1 };
-
-struct waypoint {
-    long long wp;
-    long line;
-    double t, x, y, z, heading, pitch, gamma, V;
-    int nch, cap;
-    struct chan *ch;
-};
-
 static const char *fname;
-
-static void add_row(struct waypoint *w, struct rec_reader *r, const int *h)
-{
-    const char *src = rec_str(r, h[C_SRC]);
-    long long m = rec_int(r, h[C_M]);
-    long line = rec_line(r);
-    struct chan *c = NULL;
-    for (int i = w->nch - 1; i >= 0 && !c; i--)
-        if (w->ch[i].m == m && strcmp(w->ch[i].source, src) == 0) c = &w->ch[i];
-    if (!c) {
-        if (w->nch == BEAM_MAX_CH)
-            err_die(EXIT_DATA, "%s:%ld: more than %d sources and harmonics at a waypoint", fname,
-                    line, BEAM_MAX_CH);
-        if (w->nch == w->cap) {
-            w->cap = w->cap ? 2 * w->cap : 8;
-            w->ch = err_xrealloc(w->ch, (size_t)w->cap * sizeof *w->ch);
-        }
-        c = &w->ch[w->nch++];
-        memset(c, 0, sizeof *c);
-        snprintf(c->source, sizeof c->source, "%s", src);
-        c->m = m, c->line = line;
-        c->f_Hz = rec_num(r, h[C_F]);
-        c->Rs = rec_num(r, h[C_RAD]);
-        c->has_phase = h[C_PRE] >= 0 && h[C_PIM] >= 0;
-        if (!(c->f_Hz > 0) || !isfinite(c->f_Hz) || !(c->Rs > 0) || !isfinite(c->Rs))
-            err_die(EXIT_DATA, "%s:%ld: f_Hz and radius_m must be positive", fname, line);
-    }
-    if (rec_num(r, h[C_F]) != c->f_Hz || rec_num(r, h[C_RAD]) != c->Rs)
-        err_die(EXIT_DATA,
-                "%s:%ld: source '%s', harmonic %lld: f_Hz or radius_m changes within "
-                "the sphere",
-                fname, line, src, m);
-    if (c->n == c->cap) {
-        c->cap = c->cap ? 2 * c->cap : 256;
-        c->lat = err_xrealloc(c->lat, (size_t)c->cap * sizeof *c->lat);
-        c->lon = err_xrealloc(c->lon, (size_t)c->cap * sizeof *c->lon);
-        c->p = err_xrealloc(c->p, (size_t)c->cap * sizeof *c->p);
-    }
-    double lat = rec_num(r, h[C_LAT]), lon = rec_num(r, h[C_LON]), prms = rec_num(r, h[C_PRMS]);
-    if (!(lat >= -90 && lat <= 90) || !isfinite(lon) || !(prms >= 0) || !isfinite(prms))
-        err_die(EXIT_DATA, "%s:%ld: lat_deg must be in -90..90, lon_deg finite and p_rms_Pa >= 0",
-                fname, line);
-    c->lat[c->n] = lat, c->lon[c->n] = fmod(fmod(lon, 360) + 360, 360);
-    c->p[c->n] = c->has_phase ? rec_num(r, h[C_PRE]) + I * rec_num(r, h[C_PIM]) : prms;
-    c->n++;
-}
-
-/* The channel's rows as its sphere, or a data error naming the first row of
- * the sphere. */
-static void make_grid(const struct waypoint *w, struct chan *c)
-{
-    struct sphere_rows_fault f;
-    if (!sphere_rows_grid(&c->g, c->lat, c->lon, c->p, c->n, &f)) return;
-    if (f.kind == ROWS_TWICE)
-        err_die(EXIT_DATA,
-                "%s:%ld: waypoint %lld, source '%s', harmonic %lld: direction (%g, %g) "
-                "given twice",
-                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
-    if (f.kind == ROWS_HOLE)
-        err_die(EXIT_DATA,
-                "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere has a "
-                "hole at lat %g, lon %g",
-                fname, c->line, w->wp, c->source, c->m, f.lat_deg, f.lon_deg);
-    err_die(EXIT_DATA,
-            "%s:%ld: waypoint %lld, source '%s', harmonic %lld: the sphere's "
-            "directions are not a grid (%s)",
-            fname, c->line, w->wp, c->source, c->m, f.why);
-}
 
 /* The bar of -v on a terminal: the beams of a waypoint done. */
 struct waypoint_progress {
@@ -423,7 +302,7 @@ static void write_waypoint(struct run *run, struct waypoint *w)
 {
     const struct options *op = run->op;
     for (int k = 0; k < w->nch; k++)
-        make_grid(w, &w->ch[k]);
+        spherein_grid(w, &w->ch[k]);
     struct profile *uni;
     const struct profile *atm = waypoint_air(run, w, &uni);
     const struct sphere_grid **grid = err_xrealloc(NULL, (size_t)w->nch * sizeof *grid);
@@ -462,17 +341,6 @@ static void write_waypoint(struct run *run, struct waypoint *w)
     free(grid);
     free(f);
     profile_free(uni);
-}
-
-static void clear_waypoint(struct waypoint *w)
-{
-    for (int k = 0; k < w->nch; k++) {
-        free(w->ch[k].lat);
-        free(w->ch[k].lon);
-        free(w->ch[k].p);
-        free(w->ch[k].g.p);
-    }
-    w->nch = 0;
 }
 
 static void parse_options(int argc, char **argv, struct opt_state *st, struct options *op)
@@ -560,9 +428,10 @@ static struct rec_reader *open_streams(struct run *run, const struct opt_state *
     struct rec_reader *r = rec_open_path(in, "sphere/1", 0, &e);
     if (!r) err_die(EXIT_DATA, "%s", e.msg);
     fname = rec_filename(r);
-    if (wpgroup_bind(g, r, in_names + C_T, NSRC, "one source position and flight a waypoint", &e) ||
-        rec_bind_fields(r, in_names, C_PRE, REC_REQUIRED, h, &e) ||
-        rec_bind_fields(r, in_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
+    if (wpgroup_bind(g, r, spherein_names + C_T, NSRC, "one source position and flight a waypoint",
+                     &e) ||
+        rec_bind_fields(r, spherein_names, C_PRE, REC_REQUIRED, h, &e) ||
+        rec_bind_fields(r, spherein_names + C_PRE, NCOL - C_PRE, 0, h + C_PRE, &e))
         err_die(EXIT_DATA, "%s", e.msg);
     run->w = rec_writer_new(stdout, "standard output", "ground/1", st->header_mode);
     for (int k = 0; k < NOUT; k++)
@@ -583,11 +452,11 @@ static void run_waypoints(struct run *run, struct rec_reader *r, struct wpgroup 
     while ((status = wpgroup_next(g, &e)) > 0) {
         if (status == WPGROUP_END) {
             write_waypoint(run, &wp);
-            clear_waypoint(&wp);
+            spherein_clear(&wp);
             continue;
         }
         if (status == WPGROUP_BEGIN) {
-            wp.wp = g->wp, wp.line = g->line;
+            wp.wp = g->wp, wp.line = g->line, wp.file = fname;
             wp.t = g->v[C_T - C_T], wp.x = g->v[C_X - C_T], wp.y = g->v[C_Y - C_T];
             wp.z = g->v[C_Z - C_T], wp.heading = g->v[C_HEAD - C_T];
             wp.pitch = g->v[C_PITCH - C_T], wp.gamma = g->v[C_GAMMA - C_T];
@@ -598,7 +467,7 @@ static void run_waypoints(struct run *run, struct rec_reader *r, struct wpgroup 
                         "and speed must be finite",
                         fname, wp.line, wp.wp);
         }
-        add_row(&wp, r, h);
+        spherein_add_row(&wp, r, h);
     }
     if (status < 0) err_die(EXIT_DATA, "%s", e.msg);
     if (!g->nwp) err_die(EXIT_DATA, "%s: no sphere", fname);
