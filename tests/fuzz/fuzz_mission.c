@@ -1,5 +1,5 @@
 /* fuzz_mission: a fuzz target for the mission file (mission/1,
- * trajopt/mission.c through lib/kv.c).  The input is the file.  A mission
+ * lib/mission.c through lib/kv.c).  The input is the file.  A mission
  * that loads must hold finite numbers and at least one collocation node. */
 #include "fuzz.h"
 #include "mission.h"
