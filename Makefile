@@ -118,7 +118,7 @@ bench: all $(BUILD)/bench/gen_loads $(BUILD)/bench/read_bench
 	@BUILD=$(BUILD) sh bench/run
 
 # lays out every C file as .clang-format says (tests/cli/style.sh checks it)
-FORMAT_DIRS := lib rec trajopt bemt hanson sphere beamtrace footprint bench tests
+FORMAT_DIRS := lib rec trajopt bemt hanson bpm sphere beamtrace footprint bench tests
 format: | $(DEPSTAMP)
 	find $(FORMAT_DIRS) -name '*.[ch]' | xargs clang-format -i
 

@@ -2,7 +2,7 @@
 # lays it out (format the tree with `make format`), and no function of the
 # programs and lib/ longer than 80 lines but the exceptions named, each with
 # its reason, in tools/long-functions.txt.
-SRC_DIRS="lib rec trajopt bemt hanson sphere beamtrace footprint bench tests"
+SRC_DIRS="lib rec trajopt bemt hanson bpm sphere beamtrace footprint bench tests"
 find $SRC_DIRS -name '*.[ch]' | sort > "$T/files"
 : > "$T/unformatted"
 while read -r f; do
