@@ -268,13 +268,7 @@ void bpm_section_levels(const struct bpm_section *s, double f, struct bpm_levels
     struct bpm_bl bl;
     bpm_boundary_layer(s->c, s->u * s->c / s->nu, s->alpha_deg, s->tripped, &bl);
     tbl_te(s, &bl, f, out);
-    if (s->tripped) {
-        out->lbl = -INFINITY;
-    } else {
-        struct bpm_bl un;
-        bpm_boundary_layer(s->c, s->u * s->c / s->nu, s->alpha_deg, 0, &un);
-        out->lbl = lbl_vs(s, &un, f);
-    }
+    out->lbl = s->tripped ? -INFINITY : lbl_vs(s, &bl, f); /* bl is the untripped one */
     out->blunt = teb_vs(s, &bl, f);
     out->tip = s->alpha_tip_deg != 0 ? tip_vortex(s, f) : -INFINITY;
 }
