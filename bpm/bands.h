@@ -1,7 +1,7 @@
 /* bands: base-10 1/3-octave bands (IEC 61260-1): band n has the exact
  * centre 10^(n/10) Hz and edges 10^((n -+ 0.5)/10) (n 13 is 20 Hz, n 43 is
  * 20 kHz), and a band spectrum moved by a Doppler factor and shared out over
- * the bands it then covers. */
+ * the bands it then covers (docs/physics.md §7.2). */
 #ifndef BPM_BANDS_H
 #define BPM_BANDS_H
 

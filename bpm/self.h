@@ -5,7 +5,8 @@
  * trailing-edge bluntness, and the tip vortex.  Equation numbers are the
  * report's.  Angles of attack alpha* are the report's effective incidence,
  * in degrees, as every correlation takes them; levels are dB re 20 uPa per
- * 1/3-octave band (a band level, not a spectral density); log is log10. */
+ * 1/3-octave band (a band level, not a spectral density); log is log10;
+ * docs/physics.md §7. */
 #ifndef BPM_SELF_H
 #define BPM_SELF_H
 
